@@ -49,6 +49,14 @@ pub struct Dag {
 }
 
 impl Dag {
+    /// Makes `symbol` stand for `value` in the expressions added after it: the value is
+    /// emitted where first needed, and never multiplied out into its users.
+    pub fn define(&mut self, symbol: Symbol, value: &Atom) -> Result<(), String> {
+        let id = self.insert(value.as_view())?;
+        self.index.insert(Atom::var(symbol), id);
+        Ok(())
+    }
+
     /// Adds an expression; returns its node.
     pub fn add(&mut self, e: &Atom) -> Result<usize, String> {
         let id = self.insert(e.as_view())?;

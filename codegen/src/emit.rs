@@ -3,14 +3,16 @@
 use std::collections::{BTreeSet, HashMap};
 
 use model_spec::Model;
+use model_spec::ir::Role;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 use symbolica::atom::{Atom, AtomCore};
 
-use crate::GenerateError;
-use crate::cse::Dag;
+use crate::algebra::{Symbol, symbol};
+use crate::cse::{Dag, OperationCount};
 use crate::linearise::CanonicalForm;
 use crate::symbols::Symbols;
+use crate::{Derived, GenerateError};
 
 /// The command that regenerates the files, as named in their headers.
 pub const REGENERATE: &str = "cargo run -p bikedyn-codegen --release";
@@ -31,78 +33,257 @@ fn format(tokens: TokenStream) -> Result<String, String> {
     Ok(prettyplease::unparse(&file))
 }
 
-/// The module of one model: its parameters, coordinates and canonical-form evaluator.
-pub fn model_module(
-    model: &Model,
-    symbols: &Symbols,
-    canonical: &CanonicalForm,
-    spec_hash: &str,
-    spec_path: &str,
-) -> Result<String, GenerateError> {
-    let fail = |m: String| GenerateError::new(model, m);
-    let blocks = [&canonical.m, &canonical.c0, &canonical.c1, &canonical.k0, &canonical.k2, &canonical.ks];
-    let n = canonical.m.len();
+/// Where an evaluator's inputs come from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Argument {
+    /// `p`: the parameters in spec order.
+    Parameters,
+    /// `q`: every coordinate in spec order.
+    Coordinates,
+    /// `u`: every speed, independent then dependent.
+    Speeds,
+    /// `inputs`: the inputs in spec order.
+    Inputs,
+    /// `v`: the forward speed.
+    ForwardSpeed,
+}
 
-    let mut dag = Dag::default();
-    let mut roots = Vec::new();
-    let mut used = BTreeSet::new();
-    for block in blocks {
-        for entry in block.iter().flatten() {
-            // Horner-like nesting of common factors: fewer multiplications than the expanded form.
-            let nested = entry.collect_horner(None::<&[symbolica::atom::Symbol]>);
-            roots.push(dag.add(&nested).map_err(&fail)?);
-            used.extend(entry.get_all_symbols(false));
+/// The statements and result expressions of one evaluator.
+struct Body {
+    statements: TokenStream,
+    results: Vec<TokenStream>,
+    count: OperationCount,
+    trig_calls: usize,
+}
+
+/// Symbols of `roots` and of the definitions they reach, and those definitions in order.
+fn reach<'d>(roots: &[Atom], definitions: &'d [(Symbol, Atom)]) -> (BTreeSet<Symbol>, Vec<&'d (Symbol, Atom)>) {
+    let mut used: BTreeSet<Symbol> = roots.iter().flat_map(|r| r.get_all_symbols(false)).collect();
+    let mut needed = vec![false; definitions.len()];
+    for (k, (s, value)) in definitions.iter().enumerate().rev() {
+        if used.contains(s) {
+            needed[k] = true;
+            used.extend(value.get_all_symbols(false));
         }
     }
-    let mut names: HashMap<_, Ident> = HashMap::new();
-    let parameter_bindings: Vec<Ident> = model
-        .parameters
-        .iter()
-        .map(|p| {
-            let s = symbols.parameter[&p.name];
-            names.insert(s, ident(&p.name));
-            // Parameters that reach the matrices only through a sine and cosine are still read.
-            let read = used.contains(&s)
-                || symbols.trig.get(&p.name).is_some_and(|t| used.contains(&t.sin) || used.contains(&t.cos));
-            if read { ident(&p.name) } else { ident("_") }
-        })
-        .collect();
-    let mut trig_lets = TokenStream::new();
+    let reached = definitions.iter().zip(needed).filter(|(_, n)| *n).map(|(d, _)| d).collect();
+    (used, reached)
+}
+
+fn body(
+    model: &Model,
+    symbols: &Symbols,
+    speeds: &[String],
+    definitions: &[(Symbol, Atom)],
+    roots: &[Atom],
+    arguments: &[Argument],
+) -> Result<Body, String> {
+    let (used, reached) = reach(roots, definitions);
+    let mut dag = Dag::default();
+    // Horner-like nesting of common factors: fewer multiplications than the expanded form.
+    let nested = |e: &Atom| e.collect_horner(None::<&[Symbol]>);
+    for (s, value) in &reached {
+        dag.define(*s, &nested(value))?;
+    }
+    let root_ids = roots.iter().map(|r| dag.add(&nested(r))).collect::<Result<Vec<_>, _>>()?;
+
+    let mut names: HashMap<Symbol, Ident> = HashMap::new();
+    for (s, _) in &reached {
+        names.insert(*s, ident("_"));
+    }
+    let mut statements = TokenStream::new();
+    // Binds `let [a, b, _, …] = *arg;`, a name where the evaluator reads the value.
+    let mut bind = |arg: &str, entries: Vec<(String, Vec<Symbol>)>, names: &mut HashMap<Symbol, Ident>| {
+        let arg = ident(arg);
+        let slots = entries.iter().map(|(name, reads)| {
+            let read = reads.iter().any(|s| used.contains(s));
+            if read { ident(name) } else { ident("_") }
+        });
+        let slots: Vec<Ident> = slots.collect();
+        for ((name, reads), _) in entries.iter().zip(&slots) {
+            if let Some(first) = reads.first() {
+                names.insert(*first, ident(name));
+            }
+        }
+        statements.extend(quote!(let [#(#slots),*] = *#arg;));
+    };
+    let trig_reads = |name: &str| symbols.trig.get(name).map(|t| vec![t.sin, t.cos]).unwrap_or_default();
+    let mut bound_angles = BTreeSet::new();
+    for argument in arguments {
+        match argument {
+            Argument::Parameters => {
+                let entries = model
+                    .parameters
+                    .iter()
+                    .map(|p| {
+                        bound_angles.insert(p.name.clone());
+                        let mut reads = vec![symbols.parameter[&p.name]];
+                        reads.extend(trig_reads(&p.name));
+                        (p.name.clone(), reads)
+                    })
+                    .collect();
+                bind("p", entries, &mut names);
+            }
+            Argument::Coordinates => {
+                let entries = model
+                    .coordinates
+                    .iter()
+                    .map(|c| {
+                        bound_angles.insert(c.name.clone());
+                        let mut reads: Vec<Symbol> = symbols.coordinate.get(&c.name).copied().into_iter().collect();
+                        if reads.is_empty() {
+                            // An ignorable coordinate enters only through its sine and cosine;
+                            // this placeholder keeps the value's name free.
+                            reads.push(symbol(&format!("unused_value_{}", c.name)));
+                        }
+                        reads.extend(trig_reads(&c.name));
+                        (c.name.clone(), reads)
+                    })
+                    .collect();
+                bind("q", entries, &mut names);
+            }
+            Argument::Speeds => {
+                let entries = speeds.iter().map(|s| (s.clone(), vec![symbols.speed[s]])).collect();
+                bind("u", entries, &mut names);
+            }
+            Argument::Inputs => {
+                let entries = model.inputs.iter().map(|i| (i.name.clone(), vec![symbols.input[&i.name]])).collect();
+                bind("inputs", entries, &mut names);
+            }
+            Argument::ForwardSpeed => {
+                names.insert(symbols.forward_speed, ident("v"));
+            }
+        }
+    }
     let mut trig_calls = 0;
     for (angle, t) in symbols.trig.iter().collect::<std::collections::BTreeMap<_, _>>() {
         if !(used.contains(&t.sin) || used.contains(&t.cos)) {
             continue;
         }
-        if !symbols.parameter.contains_key(angle) {
-            return Err(fail(format!("the canonical form depends on the coordinate `{angle}`")));
+        if !bound_angles.contains(angle) {
+            return Err(format!("the evaluator depends on the angle `{angle}`, which it does not take"));
         }
         let (sin, cos, a) = (ident(&format!("sin_{angle}")), ident(&format!("cos_{angle}")), ident(angle));
         names.insert(t.sin, sin.clone());
         names.insert(t.cos, cos.clone());
-        trig_lets.extend(quote!(let (#sin, #cos) = #a.sin_cos();));
+        statements.extend(quote!(let (#sin, #cos) = #a.sin_cos();));
         trig_calls += 2;
     }
     if let Some(s) = used.iter().find(|s| !names.contains_key(s)) {
-        return Err(fail(format!("the canonical form depends on `{}`, which is not a parameter", s.get_name())));
+        return Err(format!("the evaluator depends on `{}`, which it does not take", s.get_name()));
     }
-    let (lets, exprs, count) = dag.emit(&roots, &names);
-    let matrix = |k: usize| {
-        let rows = (0..n).map(|i| {
-            let row = &exprs[k * n * n + i * n..k * n * n + (i + 1) * n];
-            quote!([#(#row),*])
-        });
-        quote!([#(#rows),*])
+    let (lets, results, count) = dag.emit(&root_ids, &names);
+    statements.extend(lets);
+    Ok(Body { statements, results, count, trig_calls })
+}
+
+/// `[[…], …]` of `rows` rows from row-major expressions.
+fn matrix(entries: &[TokenStream], rows: usize) -> TokenStream {
+    let columns = entries.len().checked_div(rows).unwrap_or(0);
+    let rows = entries.chunks(columns.max(1)).take(rows).map(|row| quote!([#(#row),*]));
+    quote!([#(#rows),*])
+}
+
+fn describe(what: &str, body: &Body) -> String {
+    format!("{what}: {}, {} trigonometric calls", body.count, body.trig_calls)
+}
+
+/// The module of one model: its parameters, coordinates and evaluators.
+pub fn model_module(
+    model: &Model,
+    derived: &Derived,
+    spec_hash: &str,
+    spec_path: &str,
+) -> Result<String, GenerateError> {
+    let fail = |m: String| GenerateError::new(model, m);
+    let (symbols, canonical, nonlinear) = (&derived.symbols, &derived.canonical, &derived.nonlinear);
+    let speeds: Vec<String> = model.independent_speeds.iter().chain(&model.dependent_speeds).cloned().collect();
+    let evaluator = |roots: Vec<Atom>, arguments: &[Argument]| {
+        body(model, symbols, &speeds, &nonlinear.definitions, &roots, arguments).map_err(fail)
     };
-    let (m, c0, c1, k0, k2, ks) = (matrix(0), matrix(1), matrix(2), matrix(3), matrix(4), matrix(5));
+    use Argument::*;
+
+    let blocks = [&canonical.m, &canonical.c0, &canonical.c1, &canonical.k0, &canonical.k2, &canonical.ks];
+    let n = canonical.m.len();
+    let linear = evaluator(blocks.iter().flat_map(|b| b.iter().flatten().cloned()).collect(), &[Parameters])?;
+    let (m, c0, c1, k0, k2, ks) = {
+        let e = &linear.results;
+        let block = |k: usize| matrix(&e[k * n * n..(k + 1) * n * n], n);
+        (block(0), block(1), block(2), block(3), block(4), block(5))
+    };
+
+    let (u, c, h, nq, ni) = (
+        speeds.len(),
+        nonlinear.constraint_matrix.len(),
+        nonlinear.holonomic.len(),
+        model.coordinates.len(),
+        model.independent_speeds.len(),
+    );
+    let constraints =
+        evaluator(nonlinear.constraint_matrix.iter().flatten().cloned().collect(), &[Parameters, Coordinates])?;
+    let constraint_matrix = matrix(&constraints.results, c);
+    let motion = evaluator(
+        nonlinear
+            .mass_matrix
+            .iter()
+            .flatten()
+            .chain(&nonlinear.forcing)
+            .chain(&nonlinear.constraint_bias)
+            .chain(&nonlinear.contact_velocity)
+            .cloned()
+            .collect(),
+        &[Parameters, Coordinates, Speeds, Inputs],
+    )?;
+    let (mass_matrix, forcing, bias, contact_velocity) = {
+        let e = &motion.results;
+        let (forcing, rest) = e[u * u..].split_at(u);
+        let (bias, velocity) = rest.split_at(c);
+        (matrix(&e[..u * u], u), forcing.to_vec(), bias.to_vec(), velocity.to_vec())
+    };
+    let contact = evaluator(
+        nonlinear.holonomic.iter().chain(nonlinear.holonomic_jacobian.iter().flatten()).cloned().collect(),
+        &[Parameters, Coordinates],
+    )?;
+    let (residual, jacobian) = (&contact.results[..h], matrix(&contact.results[h..], h));
+    let potential = evaluator(vec![nonlinear.potential_energy.clone()], &[Parameters, Coordinates])?;
+    let potential_energy = &potential.results[0];
+    let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed])?;
+    let steady_speeds = &steady.results;
+    let statements = [
+        &linear.statements,
+        &constraints.statements,
+        &motion.statements,
+        &contact.statements,
+        &potential.statements,
+        &steady.statements,
+    ];
+    let [linear_lets, constraint_lets, motion_lets, contact_lets, potential_lets, steady_lets] = statements;
 
     let p = model.parameters.len();
+    let inputs = model.inputs.len();
     let name = &model.name;
     let description = &model.description;
     let params = model.parameters.iter().map(|x| {
         let (n, u, m) = (&x.name, &x.unit, &x.meaning);
         quote!(Parameter { name: #n, unit: #u, meaning: #m })
     });
-    let coordinates = model.linearisation.coordinates.iter().map(|&c| model.coordinates[c].name.as_str());
+    let canonical_coordinates = model.linearisation.coordinates.iter().map(|&c| model.coordinates[c].name.as_str());
+    let coordinates = model.coordinates.iter().enumerate().map(|(k, x)| {
+        let (n, m) = (&x.name, &x.meaning);
+        let wheel = model.wheels.iter().any(|w| w.angle == k);
+        let role = match x.role {
+            Role::Independent => quote!(Role::Independent),
+            Role::Dependent => quote!(Role::Dependent),
+            Role::Ignorable => quote!(Role::Ignorable),
+        };
+        let speed = speeds.iter().position(|s| *s == x.speed).expect("validated: every coordinate has a speed");
+        quote!(Coordinate { name: #n, meaning: #m, role: #role, speed: #speed, wheel: #wheel })
+    });
+    let input_entries = model.inputs.iter().map(|x| {
+        let (n, u, m) = (&x.name, &x.unit, &x.meaning);
+        let coordinate = &model.coordinates[x.coordinate].name;
+        quote!(Input { name: #n, unit: #u, meaning: #m, coordinate: #coordinate })
+    });
     let head = header(&[
         format!("The `{name}` model's evaluators, generated from `{spec_path}`. Do not edit by hand."),
         String::new(),
@@ -110,32 +291,113 @@ pub fn model_module(
         String::new(),
         format!("{}{spec_hash}", model_spec::HASH_LABEL),
         String::new(),
-        format!("canonical form: {count}, {trig_calls} trigonometric calls"),
+        describe("canonical form", &linear),
+        String::new(),
+        describe("velocity constraints", &constraints),
+        String::new(),
+        describe("mass matrix, forcing, constraint rate, contact velocity", &motion),
+        String::new(),
+        describe("contact heights and their Jacobian", &contact),
+        String::new(),
+        describe("potential energy", &potential),
     ]);
     let tokens = quote! {
         #head
-        use crate::{Canonical, Parameter};
+        use crate::{Canonical, Contact, Coordinate, Dynamics, Input, Nonlinear, Parameter, Role};
 
         pub const NAME: &str = #name;
         pub const DESCRIPTION: &str = #description;
-        /// Parameters in the order the evaluators take them.
+        /// Parameters in the order the evaluators take them (`p`).
         pub const PARAMETERS: [Parameter; #p] = [#(#params),*];
         /// The canonical coordinates q, in matrix order.
-        pub const COORDINATES: [&str; #n] = [#(#coordinates),*];
+        pub const CANONICAL_COORDINATES: [&str; #n] = [#(#canonical_coordinates),*];
+        /// Every coordinate, in the order the nonlinear evaluators take them (`q`).
+        pub const COORDINATES: [Coordinate; #nq] = [#(#coordinates),*];
+        /// Every speed, independent then dependent (`u`).
+        pub const SPEEDS: [&str; #u] = [#(#speeds),*];
+        /// The inputs (`inputs`).
+        pub const INPUTS: [Input; #inputs] = [#(#input_entries),*];
 
         /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
         #[allow(non_snake_case, clippy::all)]
         pub fn canonical(p: &[f64; #p]) -> Canonical<#n> {
-            let [#(#parameter_bindings),*] = *p;
-            #trig_lets
-            #lets
+            #linear_lets
             Canonical { m: #m, c0: #c0, c1: #c1, k0: #k0, k2: #k2, ks: #ks }
         }
 
-        /// [`canonical`] on a slice, written row-major into `out` (M, C0, C1, K0, K2, Ks).
-        pub fn canonical_into(p: &[f64], out: &mut [f64]) {
-            let p: &[f64; #p] = p.try_into().expect("one value per entry of PARAMETERS");
-            canonical(p).write_row_major(out);
+        /// The velocity constraints' matrix A(q): A u = 0.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn velocity_constraints(p: &[f64; #p], q: &[f64; #nq]) -> [[f64; #u]; #c] {
+            #constraint_lets
+            #constraint_matrix
+        }
+
+        /// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn dynamics(p: &[f64; #p], q: &[f64; #nq], u: &[f64; #u], inputs: &[f64; #inputs]) -> Dynamics<#u, #c> {
+            #motion_lets
+            Dynamics {
+                mass_matrix: #mass_matrix,
+                forcing: [#(#forcing),*],
+                constraint_bias: [#(#bias),*],
+                contact_velocity: [#(#contact_velocity),*],
+            }
+        }
+
+        /// The constrained wheels' contact heights and their Jacobian in q.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn contact(p: &[f64; #p], q: &[f64; #nq]) -> Contact<#h, #nq> {
+            #contact_lets
+            Contact { residual: [#(#residual),*], jacobian: #jacobian }
+        }
+
+        /// The potential energy of gravity and the joint springs (J).
+        #[allow(non_snake_case, clippy::all)]
+        pub fn potential_energy(p: &[f64; #p], q: &[f64; #nq]) -> f64 {
+            #potential_lets
+            #potential_energy
+        }
+
+        /// The independent speeds of the steady motion at forward speed `v`.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn steady_speeds(p: &[f64; #p], v: f64) -> [f64; #ni] {
+            #steady_lets
+            [#(#steady_speeds),*]
+        }
+
+        fn canonical_into(p: &[f64], out: &mut [f64]) {
+            canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+        }
+
+        fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+            let a = velocity_constraints(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
+            for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
+                *slot = *value;
+            }
+        }
+
+        fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
+            dynamics(
+                p.try_into().expect("one value per parameter"),
+                q.try_into().expect("one value per coordinate"),
+                u.try_into().expect("one value per speed"),
+                inputs.try_into().expect("one value per input"),
+            )
+            .write_into(out);
+        }
+
+        fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+            contact(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate")).write_into(out);
+        }
+
+        fn potential_energy_of(p: &[f64], q: &[f64]) -> f64 {
+            potential_energy(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"))
+        }
+
+        fn steady_speeds_into(p: &[f64], v: f64, out: &mut [f64]) {
+            for (slot, value) in out.iter_mut().zip(steady_speeds(p.try_into().expect("one value per parameter"), v)) {
+                *slot = value;
+            }
         }
 
         /// This model's entry in [`crate::MODELS`].
@@ -143,8 +405,21 @@ pub fn model_module(
             name: NAME,
             description: DESCRIPTION,
             parameters: &PARAMETERS,
-            coordinates: &COORDINATES,
+            coordinates: &CANONICAL_COORDINATES,
             canonical_into,
+            nonlinear: Nonlinear {
+                coordinates: &COORDINATES,
+                speeds: &SPEEDS,
+                independent_speeds: #ni,
+                inputs: &INPUTS,
+                constraints: #c,
+                holonomic: #h,
+                velocity_constraints_into,
+                dynamics_into,
+                contact_into,
+                potential_energy: potential_energy_of,
+                steady_speeds_into,
+            },
         };
     };
     format(tokens).map_err(fail)
@@ -193,16 +468,111 @@ pub fn library(models: &[&Model], spec_hash: &str) -> Result<String, String> {
             }
         }
 
+        /// How a coordinate is determined.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Role {
+            /// Free: part of the state.
+            Independent,
+            /// Fixed by the holonomic contact constraints.
+            Dependent,
+            /// Absent from the equations of motion (position, heading, wheel angles).
+            Ignorable,
+        }
+
+        /// A coordinate as declared in its spec.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub struct Coordinate {
+            pub name: &'static str,
+            pub meaning: &'static str,
+            pub role: Role,
+            /// Index of its rate among the speeds: q̇ = u[speed].
+            pub speed: usize,
+            /// A wheel's rotation relative to its carrier.
+            pub wheel: bool,
+        }
+
+        /// An input (a generalized force on one coordinate).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub struct Input {
+            pub name: &'static str,
+            pub unit: &'static str,
+            pub meaning: &'static str,
+            pub coordinate: &'static str,
+        }
+
+        /// The unconstrained equations M u̇ = f for all U speeds, the rate A u̇ + b = 0 of the
+        /// C velocity constraints, and the root wheel's contact velocity in ground axes.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Dynamics<const U: usize, const C: usize> {
+            pub mass_matrix: [[f64; U]; U],
+            pub forcing: [f64; U],
+            pub constraint_bias: [f64; C],
+            pub contact_velocity: [f64; 3],
+        }
+
+        impl<const U: usize, const C: usize> Dynamics<U, C> {
+            /// Writes M (row-major), f, b and the contact velocity into the first U² + U + C + 3 entries of `out`.
+            pub fn write_into(&self, out: &mut [f64]) {
+                let values = self.mass_matrix.iter().flatten().chain(&self.forcing).chain(&self.constraint_bias).chain(&self.contact_velocity);
+                for (slot, value) in out.iter_mut().zip(values) {
+                    *slot = *value;
+                }
+            }
+        }
+
+        /// The H constrained wheels' contact heights (zero in contact) and their Jacobian in the Q coordinates.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Contact<const H: usize, const Q: usize> {
+            pub residual: [f64; H],
+            pub jacobian: [[f64; Q]; H],
+        }
+
+        impl<const H: usize, const Q: usize> Contact<H, Q> {
+            /// Writes the residual and the Jacobian (row-major) into the first H + H·Q entries of `out`.
+            pub fn write_into(&self, out: &mut [f64]) {
+                for (slot, value) in out.iter_mut().zip(self.residual.iter().chain(self.jacobian.iter().flatten())) {
+                    *slot = *value;
+                }
+            }
+        }
+
+        /// A model's nonlinear evaluators on slices: `p` parameters, `q` coordinates, `u` speeds
+        /// and `inputs`, each in declaration order.
+        #[derive(Debug, Clone, Copy)]
+        #[allow(clippy::type_complexity)]
+        pub struct Nonlinear {
+            pub coordinates: &'static [Coordinate],
+            /// Independent speeds first, then the dependent ones.
+            pub speeds: &'static [&'static str],
+            pub independent_speeds: usize,
+            pub inputs: &'static [Input],
+            /// Number of velocity constraints (rows of A).
+            pub constraints: usize,
+            /// Number of holonomic contact constraints.
+            pub holonomic: usize,
+            /// Writes A (constraints × speeds, row-major).
+            pub velocity_constraints_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
+            /// Writes M, f, b and the contact velocity as [`Dynamics::write_into`].
+            pub dynamics_into: fn(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]),
+            /// Writes the contact heights and their Jacobian as [`Contact::write_into`].
+            pub contact_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
+            pub potential_energy: fn(p: &[f64], q: &[f64]) -> f64,
+            /// Writes the independent speeds of the steady motion at a forward speed.
+            pub steady_speeds_into: fn(p: &[f64], v: f64, out: &mut [f64]),
+        }
+
         /// A generated model.
         #[derive(Debug, Clone, Copy)]
         pub struct Model {
             pub name: &'static str,
             pub description: &'static str,
             pub parameters: &'static [Parameter],
+            /// The canonical coordinates, in matrix order.
             pub coordinates: &'static [&'static str],
             /// Writes M, C0, C1, K0, K2, Ks (each n×n, row-major) into `out` (6·n² values),
             /// from `p` in `parameters` order.
             pub canonical_into: fn(p: &[f64], out: &mut [f64]),
+            pub nonlinear: Nonlinear,
         }
 
         #(pub mod #modules;)*

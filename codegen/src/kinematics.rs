@@ -18,12 +18,19 @@ pub struct InverseRoot {
 
 /// One rolling wheel's contact with the ground.
 pub struct WheelContact {
-    /// Contact point relative to the wheel centre.
+    /// Contact point relative to the wheel centre: radius · inverse_norm · (n − (a·n) a).
     pub centre_to_contact: Vector,
+    /// The axle direction a, in working components.
+    pub axle: Vector,
+    /// 1/√(1 − (a·n)²), n the downward vertical.
+    pub inverse_norm: Atom,
 }
 
 pub struct Kinematics {
     pub working_frame: usize,
+    /// The working frame's components → ground components (rotations by the ignorable
+    /// coordinates about the downward vertical).
+    pub heading: Matrix,
     /// Per frame (descendants of the working frame, and itself): its components → working
     /// components. `None` for the frames above.
     pub rotation: Vec<Option<Matrix>>,
@@ -59,6 +66,7 @@ impl Kinematics {
         // Descend from the ground through frames rotated by ignorable coordinates.
         let mut working = 0;
         let mut heading_rates = Vec::new();
+        let mut heading = identity();
         loop {
             let children: Vec<usize> = (0..model.frames.len())
                 .filter(|&f| model.frames[f].parent == Some(working))
@@ -79,6 +87,10 @@ impl Kinematics {
                     let speed = &model.coordinates[model.coordinate(c).expect("validated")].speed;
                     let rate = var(symbols.speed[speed]);
                     heading_rates.push(if angle.negated { -rate } else { rate });
+                    let trig = symbols.trig[c];
+                    let sin = if angle.negated { -var(trig.sin) } else { var(trig.sin) };
+                    heading =
+                        algebra.reduce_matrix(&matmul(&heading, &rotation_about(frame.axis, &sin, &var(trig.cos))));
                     working = *f;
                 }
                 _ => {
@@ -168,7 +180,9 @@ impl Kinematics {
             let radius = var(symbols.parameter[&wheel.radius]);
             let towards_ground = [0, 1, 2].map(|i| &down[i] - &a_dot_n * &axle[i]);
             wheel_contact.push(WheelContact {
-                centre_to_contact: algebra.reduce_vector(&scale(&(radius * inverse_norm), &towards_ground)),
+                centre_to_contact: algebra.reduce_vector(&scale(&(radius * &inverse_norm), &towards_ground)),
+                axle,
+                inverse_norm,
             });
         }
 
@@ -202,6 +216,7 @@ impl Kinematics {
 
         Ok(Self {
             working_frame: working,
+            heading,
             rotation,
             angular_velocity,
             position,

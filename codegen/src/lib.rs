@@ -17,6 +17,7 @@ pub mod expression;
 pub mod kane;
 pub mod kinematics;
 pub mod linearise;
+pub mod nonlinear;
 pub mod symbols;
 
 use std::fmt;
@@ -57,10 +58,11 @@ impl From<model_spec::SpecError> for GenerateError {
     }
 }
 
-/// One derived model: its symbols and canonical form.
+/// One derived model: its symbols, canonical form and nonlinear equations.
 pub struct Derived {
     pub symbols: symbols::Symbols,
     pub canonical: linearise::CanonicalForm,
+    pub nonlinear: nonlinear::NonlinearForm,
 }
 
 /// Derives a model's equations and linearises them.
@@ -71,7 +73,8 @@ pub fn derive(model: &Model) -> Result<Derived, GenerateError> {
     let calculus = calculus::Calculus::new(model, &symbols, &algebra, &kin.inverse_roots);
     let dynamics = kane::Dynamics::new(model, &symbols, &algebra, &kin, &calculus);
     let canonical = linearise::linearise(model, &symbols, &algebra, &kin, &calculus, &dynamics)?;
-    Ok(Derived { symbols, canonical })
+    let nonlinear = nonlinear::nonlinear(model, &symbols, &algebra, &kin, &calculus, &dynamics)?;
+    Ok(Derived { symbols, canonical, nonlinear })
 }
 
 /// A generated file: where it goes (relative to the generated crate) and its text.
@@ -90,7 +93,7 @@ pub fn generate(spec_dir: &Path) -> Result<Vec<GeneratedFile>, GenerateError> {
         let derived = derive(model)?;
         let hash = model_spec::spec_hash(std::slice::from_ref(file))?;
         let shown = format!("model-spec/models/{}", file.file_name().map(|n| n.to_string_lossy()).unwrap_or_default());
-        let contents = emit::model_module(model, &derived.symbols, &derived.canonical, &hash, &shown)?;
+        let contents = emit::model_module(model, &derived, &hash, &shown)?;
         out.push(GeneratedFile { path: PathBuf::from(format!("src/{}.rs", model.name)), contents });
     }
     let all_hash = model_spec::spec_hash(&files)?;

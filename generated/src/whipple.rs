@@ -5,10 +5,18 @@
 //! spec-sha256: 38bebe2ccdfd09766971edf17e618b081d6fccf2bcc023977e6e4265c9e15fb1
 //!
 //! canonical form: 97 additions, 163 multiplications, 4 divisions, 0 square roots, 2 trigonometric calls
-use crate::{Canonical, Parameter};
+//!
+//! velocity constraints: 114 additions, 235 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! mass matrix, forcing, constraint rate, contact velocity: 783 additions, 1374 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
+//!
+//! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! potential energy: 36 additions, 59 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
+use crate::{Canonical, Contact, Coordinate, Dynamics, Input, Nonlinear, Parameter, Role};
 pub const NAME: &str = "whipple";
 pub const DESCRIPTION: &str = "Whipple bicycle (Meijaard et al. 2007 benchmark): rear wheel, rear frame with rigid rider, front frame, front wheel";
-/// Parameters in the order the evaluators take them.
+/// Parameters in the order the evaluators take them (`p`).
 pub const PARAMETERS: [Parameter; 26usize] = [
     Parameter {
         name: "w",
@@ -142,7 +150,76 @@ pub const PARAMETERS: [Parameter; 26usize] = [
     },
 ];
 /// The canonical coordinates q, in matrix order.
-pub const COORDINATES: [&str; 2usize] = ["lean", "steer"];
+pub const CANONICAL_COORDINATES: [&str; 2usize] = ["lean", "steer"];
+/// Every coordinate, in the order the nonlinear evaluators take them (`q`).
+pub const COORDINATES: [Coordinate; 6usize] = [
+    Coordinate {
+        name: "yaw",
+        meaning: "heading of the rear frame, about the downward vertical (rad)",
+        role: Role::Ignorable,
+        speed: 3usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "lean",
+        meaning: "roll of the rear frame, positive to the right (rad)",
+        role: Role::Independent,
+        speed: 0usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "pitch",
+        meaning: "pitch of the rear frame, positive nose up (rad); fixed by the front contact",
+        role: Role::Dependent,
+        speed: 4usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "steer",
+        meaning: "steer angle about the steer axis, positive to the right (rad)",
+        role: Role::Independent,
+        speed: 1usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "rear_wheel_angle",
+        meaning: "rear wheel rotation relative to the rear frame (rad)",
+        role: Role::Ignorable,
+        speed: 2usize,
+        wheel: true,
+    },
+    Coordinate {
+        name: "front_wheel_angle",
+        meaning: "front wheel rotation relative to the front frame (rad)",
+        role: Role::Ignorable,
+        speed: 5usize,
+        wheel: true,
+    },
+];
+/// Every speed, independent then dependent (`u`).
+pub const SPEEDS: [&str; 6usize] = [
+    "lean_rate",
+    "steer_rate",
+    "rear_wheel_rate",
+    "yaw_rate",
+    "pitch_rate",
+    "front_wheel_rate",
+];
+/// The inputs (`inputs`).
+pub const INPUTS: [Input; 2usize] = [
+    Input {
+        name: "lean_torque",
+        unit: "N m",
+        meaning: "torque acting on the lean coordinate",
+        coordinate: "lean",
+    },
+    Input {
+        name: "steer_torque",
+        unit: "N m",
+        meaning: "torque between the rear and front frames about the steer axis",
+        coordinate: "steer",
+    },
+];
 /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
 #[allow(non_snake_case, clippy::all)]
 pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
@@ -244,16 +321,1346 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
         ks: [[0.0, 0.0], [0.0, 0.0]],
     }
 }
-/// [`canonical`] on a slice, written row-major into `out` (M, C0, C1, K0, K2, Ks).
-pub fn canonical_into(p: &[f64], out: &mut [f64]) {
-    let p: &[f64; 26usize] = p.try_into().expect("one value per entry of PARAMETERS");
-    canonical(p).write_row_major(out);
+/// The velocity constraints' matrix A(q): A u = 0.
+#[allow(non_snake_case, clippy::all)]
+pub fn velocity_constraints(
+    p: &[f64; 26usize],
+    q: &[f64; 6usize],
+) -> [[f64; 6usize]; 3usize] {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _, _,
+    ] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+            + cos_steer
+                * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
+    let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
+    let t9 = rF * t6 * t5;
+    let t10 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t11 = sin_lean * t10;
+    let t12 = -rR;
+    let t13 = -sin_pitch * w;
+    let t14 = -cos_steer * rF;
+    let t15 = t14 + rR;
+    let t16 = cos_pitch * t15;
+    let t17 = 1.0 - cos_steer;
+    let t18 = cos_steer * c - c;
+    let t19 = sin_pitch * t18;
+    let t20 = -1.0 + cos_steer;
+    let t21 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t22 = sin_lam * cos_steer * c - sin_lam * c;
+    let t23 = cos_steer * rF;
+    let t24 = t23 - rF;
+    let t25 = sin_pitch * cos_lam + cos_pitch * sin_lam;
+    let t26 = sin_lean * cos_steer + cos_lean * sin_steer * t25;
+    let t27 = sin_lean * sin_steer * (-sin_pitch * cos_lam - cos_pitch * sin_lam)
+        + cos_lean * cos_steer;
+    let t28 = t23 + t12;
+    let t29 = -cos_steer * c + c;
+    let t30 = sin_pitch * w + cos_pitch * t28
+        + cos_lam
+            * (sin_pitch * sin_lam * rF * t20 + cos_pitch * sin_lam * t29
+                + cos_lam * (sin_pitch * t29 + cos_pitch * rF * t17)) + rR;
+    let t31 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (-sin_pitch + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t32 = sin_pitch * t15 + cos_pitch * w
+        + cos_lam
+            * (sin_pitch * t22 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                + cos_lam * (sin_pitch * t24 + cos_pitch * t29));
+    let t33 = sin_steer * t10;
+    [
+        [
+            0.0,
+            -t7 * t8 + t9 * t11
+                + sin_steer
+                    * (sin_pitch * rF
+                        + cos_lam
+                            * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                                + cos_lam * (-sin_pitch * rF + cos_pitch * c))),
+            t12,
+            -t7
+                + sin_lean
+                    * (t13 + t16
+                        + cos_lam
+                            * (sin_pitch * sin_lam * rF * t17 + cos_pitch * sin_lam * t18
+                                + cos_lam * (t19 + cos_pitch * rF * t20)) + t12)
+                - cos_lean * sin_lam * sin_steer * rF
+                + cos_lean * cos_lam * sin_steer * c,
+            -sin_lean * t7 + cos_lean * t9 + t13 + t16
+                + cos_lam
+                    * (sin_pitch * t21 + cos_pitch * t22
+                        + cos_lam * (t19 + cos_pitch * t24)) + t12,
+            -t7 * t26 + t9 * t27,
+        ],
+        [
+            -t9 + -sin_lean * sin_lam * sin_steer * rF
+                + sin_lean * cos_lam * sin_steer * c + cos_lean * t30,
+            t31 * t8 - t9 * t25
+                + sin_lean
+                    * (-cos_pitch * sin_steer * rF
+                        + cos_lam
+                            * (cos_lam * sin_steer * (sin_pitch * c + cos_pitch * rF)
+                                + sin_steer
+                                    * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+                + cos_lean * sin_lam * cos_steer * rF
+                - cos_lean * cos_lam * cos_steer * c,
+            0.0,
+            t31 + t32,
+            sin_lean * t31 + sin_lean * t32,
+            t31 * t26 - t9 * t33,
+        ],
+        [
+            t7 + sin_lean * t30 + cos_lean * sin_lam * sin_steer * rF
+                - cos_lean * cos_lam * sin_steer * c,
+            -t31 * t11 + t7 * t25 + sin_lean * sin_lam * cos_steer * rF
+                - sin_lean * cos_lam * cos_steer * c
+                + cos_lean
+                    * (cos_pitch * sin_steer * rF
+                        + cos_lam
+                            * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
+                                + sin_steer
+                                    * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c))),
+            0.0,
+            0.0,
+            -cos_lean * t31
+                + cos_lean
+                    * (sin_pitch * t28 - cos_pitch * w
+                        + cos_lam
+                            * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c)
+                                + cos_pitch * t21
+                                + cos_lam * (sin_pitch * (t14 + rF) + cos_pitch * t18))),
+            -t31 * t27 + t7 * t33,
+        ],
+    ]
+}
+/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+#[allow(non_snake_case, clippy::all)]
+pub fn dynamics(
+    p: &[f64; 26usize],
+    q: &[f64; 6usize],
+    u: &[f64; 6usize],
+    inputs: &[f64; 2usize],
+) -> Dynamics<6usize, 3usize> {
+    let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy] = *p;
+    let [yaw, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate, yaw_rate, pitch_rate, front_wheel_rate,
+    ] = *u;
+    let [lean_torque, steer_torque] = *inputs;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let (sin_yaw, cos_yaw) = yaw.sin_cos();
+    let t0 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t1 = sin_pitch * IRxx;
+    let t2 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t3 = cos_pitch * IRxx;
+    let t4 = cos_lean * rR;
+    let t5 = sin_lean * rR;
+    let t6 = sin_pitch * xB;
+    let t7 = -rR;
+    let t8 = t7 - zB;
+    let t9 = cos_pitch * t8;
+    let t10 = t6 + t9 + rR;
+    let t11 = cos_lean * t10;
+    let t12 = sin_lean * t10;
+    let t13 = -cos_steer * zH;
+    let t14 = t13 + t7;
+    let t15 = t13 + zH;
+    let t16 = -w;
+    let t17 = -c;
+    let t18 = t16 + t17 + xH;
+    let t19 = -xH;
+    let t20 = cos_steer * t18 + w + c + t19;
+    let t21 = cos_steer * zH;
+    let t22 = t21 - zH;
+    let t23 = cos_lam
+        * (sin_pitch * sin_lam * t15 + cos_pitch * sin_lam * t20
+            + cos_lam * (sin_pitch * t20 + cos_pitch * t22));
+    let t24 = sin_pitch * xH + cos_pitch * t14 + t23 + rR;
+    let t25 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t24
+        + cos_lam
+            * (sin_lean * sin_steer * w + sin_lean * sin_steer * c
+                - sin_lean * sin_steer * xH);
+    let t26 = -cos_lean * sin_lam * sin_steer * zH;
+    let t27 = cos_lam
+        * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+            + cos_lean * sin_steer * xH);
+    let t28 = sin_lean * t24 + t26 + t27;
+    let t29 = cos_steer * rF;
+    let t30 = t29 + t7;
+    let t31 = -1.0 + cos_steer;
+    let t32 = sin_pitch * sin_lam * rF * t31;
+    let t33 = -cos_steer * c + c;
+    let t34 = 1.0 - cos_steer;
+    let t35 = cos_pitch * rF * t34;
+    let t36 = sin_pitch * w + cos_pitch * t30
+        + cos_lam * (t32 + cos_pitch * sin_lam * t33 + cos_lam * (sin_pitch * t33 + t35))
+        + rR;
+    let t37 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t36;
+    let t38 = cos_lean * sin_lam * sin_steer * rF;
+    let t39 = -cos_lean * cos_lam * sin_steer * c;
+    let t40 = sin_lean * t36 + t38 + t39;
+    let t41 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t34 + cos_pitch * cos_lam * t31);
+    let t42 = sin_pitch * cos_steer;
+    let t43 = sin_pitch * cos_lam * t34;
+    let t44 = cos_pitch * sin_lam;
+    let t45 = -cos_pitch * sin_lam * cos_steer;
+    let t46 = t42 + cos_lam * (t43 + t44 + t45);
+    let t47 = IHxx * t41 + IHxz * t46;
+    let t48 = IHzz * t46 + IHxz * t41;
+    let t49 = IFxx * t41;
+    let t50 = IFxx * t46;
+    let t51 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t52 = sin_steer * t51;
+    let t53 = IHyy * t52;
+    let t54 = IFyy * t52;
+    let t55 = w + c + t19;
+    let t56 = sin_pitch * t55;
+    let t57 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t56 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t55)
+                + cos_lean * cos_steer * t18);
+    let t58 = sin_pitch * t18;
+    let t59 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t18
+                + cos_lean * cos_lam * sin_steer * (t58 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t18));
+    let t60 = mH * (t25 * t57 + t28 * t59);
+    let t61 = sin_pitch * c;
+    let t62 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (t61 + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t63 = -sin_pitch * c;
+    let t64 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (t63 - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t65 = mF * (t37 * t62 + t40 * t64);
+    let t66 = sin_lam * IHxx + cos_lam * IHxz;
+    let t67 = sin_lam * IHxz + cos_lam * IHzz;
+    let t68 = sin_lam * IFxx;
+    let t69 = cos_lam * IFxx;
+    let t70 = cos_lean * cos_pitch;
+    let t71 = -cos_lean * sin_pitch;
+    let t72 = IBzz * t70 + IBxz * t71;
+    let t73 = IRxx * t70;
+    let t74 = IBxx * t71 + IBxz * t70;
+    let t75 = IRxx * t71;
+    let t76 = rR + zB;
+    let t77 = sin_pitch * t76 + cos_pitch * xB;
+    let t78 = mB * t11 * t77;
+    let t79 = t21 + rR;
+    let t80 = sin_lam * cos_steer * t55 + sin_lam * t18;
+    let t81 = cos_lam
+        * (sin_pitch * t80 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+            + cos_lam * (sin_pitch * t15 + cos_pitch * t20));
+    let t82 = sin_pitch * t79 + cos_pitch * xH + t81;
+    let t83 = mH * t25 * t82;
+    let t84 = -cos_steer * rF;
+    let t85 = t84 + rR;
+    let t86 = sin_lam * cos_steer * c - sin_lam * c;
+    let t87 = t29 - rF;
+    let t88 = cos_lam
+        * (sin_pitch * t86 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+            + cos_lam * (sin_pitch * t87 + cos_pitch * t33));
+    let t89 = sin_pitch * t85 + cos_pitch * w + t88;
+    let t90 = mF * t37 * t89;
+    let t91 = -sin_pitch;
+    let t92 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t91 + cos_lam * (t43 + cos_pitch * sin_lam * t34));
+    let t93 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t34 + sin_lam * (t91 + t42)));
+    let t94 = IHxx * t92 + IHxz * t93;
+    let t95 = sin_lean * cos_steer;
+    let t96 = sin_pitch * cos_lam + t44;
+    let t97 = t95 + cos_lean * sin_steer * t96;
+    let t98 = IHyy * t97;
+    let t99 = IHzz * t93 + IHxz * t92;
+    let t100 = IFxx * t92;
+    let t101 = IFyy * t97;
+    let t102 = IFxx * t93;
+    let t103 = sin_lean * t77;
+    let t104 = cos_lean * (sin_pitch * t8 - cos_pitch * xB);
+    let t105 = mB * (t11 * t103 + t12 * t104);
+    let t106 = sin_lean * t82;
+    let t107 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t108 = cos_steer * t55 + t16 + t17 + xH;
+    let t109 = cos_lean
+        * (sin_pitch * t14 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t18 + sin_lam * t55)
+                    + cos_pitch * t107
+                    + cos_lam * (sin_pitch * t22 + cos_pitch * t108)));
+    let t110 = mH * (t25 * t106 + t28 * t109);
+    let t111 = sin_lean * t89;
+    let t112 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t113 = cos_steer * c + t17;
+    let t114 = cos_lean
+        * (sin_pitch * t30 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c)
+                    + cos_pitch * t112
+                    + cos_lam * (sin_pitch * (t84 + rF) + cos_pitch * t113)));
+    let t115 = mF * (t37 * t111 + t40 * t114);
+    let t116 = cos_lam * sin_steer;
+    let t117 = -sin_lam * sin_steer;
+    let t118 = IHxx * t116 + IHxz * t117;
+    let t119 = cos_steer * IHyy;
+    let t120 = IHzz * t117 + IHxz * t116;
+    let t121 = IFxx * t116;
+    let t122 = cos_steer * IFyy;
+    let t123 = IFxx * t117;
+    let t124 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t18 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t55)));
+    let t125 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t126 = mH * t124 * t7 + mF * t125 * t7;
+    let t127 = -sin_pitch * xH;
+    let t128 = cos_pitch * t79;
+    let t129 = cos_lam * (sin_pitch * t108 + cos_pitch * t15);
+    let t130 = cos_lam * (sin_pitch * sin_lam * t22 + cos_pitch * sin_lam * t108 + t129);
+    let t131 = sin_lean * (t127 + t128 + t130 + t7) + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
+                - cos_lean * sin_steer * xH);
+    let t132 = mH * (t131 * t124 + t57 * t82);
+    let t133 = -sin_pitch * w;
+    let t134 = cos_pitch * t85;
+    let t135 = sin_pitch * sin_lam * rF * t34;
+    let t136 = sin_pitch * t113;
+    let t137 = cos_pitch * rF * t31;
+    let t138 = sin_lean
+        * (t133 + t134
+            + cos_lam * (t135 + cos_pitch * sin_lam * t113 + cos_lam * (t136 + t137))
+            + t7) - cos_lean * sin_lam * sin_steer * rF
+        + cos_lean * cos_lam * sin_steer * c;
+    let t139 = mF * (t138 * t125 + t62 * t89);
+    let t140 = t127 + t128 + cos_lam * (sin_pitch * t107 + cos_pitch * t80 + t129) + t7;
+    let t141 = mH * (t140 * t124 + t106 * t57 + t59 * t109);
+    let t142 = t133 + t134
+        + cos_lam
+            * (sin_pitch * t112 + cos_pitch * t86 + cos_lam * (t136 + cos_pitch * t87))
+        + t7;
+    let t143 = mF * (t142 * t125 + t62 * t111 + t64 * t114);
+    let t144 = -sin_lean * rR;
+    let t145 = mR * t144 * t7;
+    let t146 = -sin_pitch * xB;
+    let t147 = cos_pitch * t76;
+    let t148 = t146 + t147 + t7;
+    let t149 = sin_lean * t148;
+    let t150 = mB * t7 * t149;
+    let t151 = mH * t131 * t7;
+    let t152 = mF * t138 * t7;
+    let t153 = sin_lean * IRyy;
+    let t154 = mR * t7 * t7 + IRyy + mB * t7 * t148 + mH * t140 * t7 + mF * t142 * t7;
+    let t155 = sin_lean * IByy;
+    let t156 = mR * t144 * t7;
+    let t157 = mB * (t149 * t148 + t103 * t77);
+    let t158 = mH * (t131 * t140 + t106 * t82);
+    let t159 = mF * (t138 * t142 + t89 * t111);
+    let t160 = -sin_lean * yaw_rate;
+    let t161 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
+        + cos_pitch * lean_rate * (t160 + pitch_rate);
+    let t162 = sin_lean * yaw_rate;
+    let t163 = -pitch_rate;
+    let t164 = -cos_lean * cos_pitch * yaw_rate * pitch_rate
+        + sin_pitch * lean_rate * (t162 + t163);
+    let t165 = -cos_lean * sin_pitch * yaw_rate;
+    let t166 = cos_pitch * lean_rate;
+    let t167 = t165 + t166;
+    let t168 = t162 + pitch_rate;
+    let t169 = IByy * t168;
+    let t170 = cos_lean * cos_pitch * yaw_rate;
+    let t171 = sin_pitch * lean_rate;
+    let t172 = t170 + t171;
+    let t173 = IBxx * t167 + IBxz * t172;
+    let t174 = IBzz * t161 + IBxz * t164 + t167 * t169 - t168 * t173;
+    let t175 = IRyy * (t162 + rear_wheel_rate + pitch_rate);
+    let t176 = IRxx * t167;
+    let t177 = IRxx * t161 + t167 * t175 - t168 * t176;
+    let t178 = IBzz * t172 + IBxz * t167;
+    let t179 = IBxx * t164 + IBxz * t161 + t168 * t178 - t172 * t169;
+    let t180 = IRxx * t172;
+    let t181 = IRxx * t164 + t168 * t180 - t172 * t175;
+    let t182 = sin_lean * (t6 + t9);
+    let t183 = cos_lean * pitch_rate;
+    let t184 = lean_rate * t182 - t77 * t183;
+    let t185 = lean_rate * lean_rate;
+    let t186 = t160 - rear_wheel_rate + t163;
+    let t187 = rR * (-sin_lean * t185 + yaw_rate * t186);
+    let t188 = cos_lean * lean_rate * pitch_rate;
+    let t189 = cos_lean * (t146 + t147);
+    let t190 = -cos_lean * yaw_rate * pitch_rate;
+    let t191 = sin_lean * pitch_rate;
+    let t192 = t191 + yaw_rate;
+    let t193 = -t182 * t192 + t189 * t183;
+    let t194 = -mB * (-lean_rate * t184 + t187 + t77 * t188 - t189 * t190 + t192 * t193);
+    let t195 = -lean_rate * t189 + t77 * t192;
+    let t196 = cos_lean * rR * t185;
+    let t197 = -sin_lean * pitch_rate;
+    let t198 = lean_rate * (t197 + yaw_rate);
+    let t199 = mB
+        * (g - (lean_rate * t195 + t196 - t77 * t198 + t182 * t190 - t183 * t193));
+    let t200 = w + c;
+    let t201 = sin_lean * (sin_pitch * t200 - cos_pitch * rR);
+    let t202 = sin_pitch * rR + cos_pitch * t200;
+    let t203 = lean_rate * t201 - t202 * t183;
+    let t204 = cos_lean * (sin_pitch * (t16 + t17) + cos_pitch * rR);
+    let t205 = -t201 * t192 + t204 * t183;
+    let t206 = -lean_rate * t203 + t187 + t202 * t188 - t204 * t190 + t192 * t205;
+    let t207 = sin_pitch * cos_steer * zH + cos_pitch * t18 + t81;
+    let t208 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t209 = t188
+        + steer_rate * (sin_lean * lean_rate * t51 + cos_lean * pitch_rate * t208);
+    let t210 = -sin_lean * sin_lam * sin_steer * zH
+        + cos_lean * (t56 + cos_pitch * cos_steer * zH + t130)
+        + cos_lam
+            * (-sin_lean * sin_steer * w - sin_lean * sin_steer * c
+                + sin_lean * sin_steer * xH);
+    let t211 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t212 = t190 + steer_rate * (sin_lean * yaw_rate * t211 + pitch_rate * t211);
+    let t213 = lean_rate + steer_rate * t96;
+    let t214 = sin_lean * steer_rate * t51 + t183;
+    let t215 = sin_lean * (t58 - cos_pitch * cos_steer * zH + t23) + t26 + t27;
+    let t216 = -t207 * t214 + t215 * t213;
+    let t217 = t191 + cos_lean * steer_rate * t211 + yaw_rate;
+    let t218 = -t215 * t217 + t210 * t214;
+    let t219 = -mH * (t206 + t207 * t209 - t210 * t212 - t213 * t216 + t217 * t218);
+    let t220 = -lean_rate * t204 + t202 * t192;
+    let t221 = lean_rate * t220 + t196 - t202 * t198 + t201 * t190 - t183 * t205;
+    let t222 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t223 = sin_lean * t222;
+    let t224 = t198
+        + steer_rate
+            * (t223 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+                + lean_rate
+                    * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
+    let t225 = t207 * t217 - t210 * t213;
+    let t226 = mH * (g - (t221 - t207 * t224 + t215 * t212 + t213 * t225 - t214 * t218));
+    let t227 = -sin_lean + t95;
+    let t228 = -sin_pitch * lean_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * pitch_rate * t34 - cos_pitch * sin_steer * steer_rate)
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * sin_steer * steer_rate
+                            + cos_lean * cos_pitch * pitch_rate * t34
+                            + sin_pitch * lean_rate * t227))
+                + cos_steer * steer_rate * pitch_rate
+                + lean_rate
+                    * (sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam * pitch_rate * t34)
+                + yaw_rate
+                    * (sin_lean * cos_steer * steer_rate
+                        + cos_lean * sin_pitch * sin_lam * pitch_rate * t31
+                        + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
+                        + lean_rate
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t227)))
+        + yaw_rate
+            * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
+    let t229 = -sin_lam * cos_steer * steer_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * sin_steer * steer_rate
+                        + cos_pitch * (-cos_steer * pitch_rate + pitch_rate))
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * cos_steer * pitch_rate
+                            - cos_lean * sin_pitch * pitch_rate
+                            + cos_lean * cos_pitch * sin_steer * steer_rate
+                            + cos_pitch * lean_rate * t227))
+                + lean_rate
+                    * (cos_pitch * sin_lam * sin_steer * steer_rate
+                        + sin_lam
+                            * (sin_pitch * cos_steer * pitch_rate
+                                - sin_pitch * pitch_rate))
+                + yaw_rate
+                    * (-cos_lean * sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam
+                            * (cos_lean * cos_steer * pitch_rate - cos_lean * pitch_rate)
+                        + sin_lam * lean_rate
+                            * (sin_lean * sin_pitch - sin_lean * sin_pitch * cos_steer)))
+        + lean_rate
+            * (-sin_pitch * sin_steer * steer_rate + cos_pitch * cos_steer * pitch_rate)
+        + yaw_rate
+            * (-sin_lean * sin_lam * cos_steer * steer_rate
+                - cos_lean * sin_pitch * cos_steer * pitch_rate
+                - cos_lean * cos_pitch * sin_steer * steer_rate
+                + lean_rate
+                    * (-sin_lean * cos_pitch * cos_steer
+                        - cos_lean * sin_lam * sin_steer));
+    let t230 = sin_lean * cos_steer * yaw_rate;
+    let t231 = sin_steer
+        * (cos_lean * yaw_rate * t96 + sin_pitch * sin_lam * lean_rate
+            - cos_pitch * cos_lam * lean_rate);
+    let t232 = cos_steer * pitch_rate;
+    let t233 = t230 + t231 + t232;
+    let t234 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+        + cos_lam
+            * (sin_lam
+                * (t165 + t166
+                    + cos_steer
+                        * (cos_lean * sin_pitch * yaw_rate - cos_pitch * lean_rate))
+                + cos_lam
+                    * (t170 + t171
+                        + cos_steer
+                            * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
+                + steer_rate) + cos_steer * t172;
+    let t235 = sin_lam * steer_rate;
+    let t236 = t165 + t166 + t235
+        + cos_lam
+            * (sin_pitch * sin_lam * lean_rate * t34
+                + cos_lam
+                    * (cos_lean * sin_pitch * yaw_rate * t34
+                        + cos_pitch * lean_rate * t31) + sin_steer * pitch_rate
+                + yaw_rate
+                    * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t34));
+    let t237 = IHzz * t234 + IHxz * t236;
+    let t238 = IHyy * t233;
+    let t239 = IHxx * t228 + IHxz * t229 + t233 * t237 - t234 * t238;
+    let t240 = -sin_pitch * sin_lam * pitch_rate;
+    let t241 = cos_pitch * cos_lam * pitch_rate;
+    let t242 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t243 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t244 = sin_steer
+        * (lean_rate * t222 - steer_rate * pitch_rate
+            + yaw_rate
+                * (-sin_lean * steer_rate + cos_lean * (t240 + t241)
+                    + lean_rate
+                        * (-sin_lean * sin_pitch * cos_lam
+                            - sin_lean * cos_pitch * sin_lam)))
+        + lean_rate * steer_rate * t242
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t243);
+    let t245 = IHxx * t236 + IHxz * t234;
+    let t246 = IHyy * t244 - t236 * t237 + t234 * t245;
+    let t247 = IHzz * t229 + IHxz * t228 + t236 * t238 - t233 * t245;
+    let t248 = -sin_pitch * cos_steer * rF - cos_pitch * c + t88;
+    let t249 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + cos_lean
+            * (t61 - cos_pitch * cos_steer * rF
+                + cos_lam
+                    * (t135 + cos_pitch * sin_lam * c * t31
+                        + cos_lam * (sin_pitch * c * t31 + t137)));
+    let t250 = sin_lean
+        * (t63 + cos_pitch * cos_steer * rF
+            + cos_lam
+                * (t32 + cos_pitch * sin_lam * c * t34
+                    + cos_lam * (sin_pitch * c * t34 + t35))) + t38 + t39;
+    let t251 = -t248 * t214 + t250 * t213;
+    let t252 = -t250 * t217 + t249 * t214;
+    let t253 = t206 + t248 * t209 - t249 * t212 - t213 * t251 + t217 * t252;
+    let t254 = -mF * t253;
+    let t255 = t248 * t217 - t249 * t213;
+    let t256 = t221 - t248 * t224 + t250 * t212 + t213 * t255 - t214 * t252;
+    let t257 = mF * (g - t256);
+    let t258 = IFxx * t234;
+    let t259 = IFyy * (t230 + t231 + t232 + front_wheel_rate);
+    let t260 = IFxx * t228 + t233 * t258 - t234 * t259;
+    let t261 = IFxx * t236;
+    let t262 = IFyy * t244 - t236 * t258 + t234 * t261;
+    let t263 = IFxx * t229 + t236 * t259 - t233 * t261;
+    let t264 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t265 = t264 - t201 * t188 + t204 * t198 + t183 * t203 - t192 * t220;
+    let t266 = -mH * (t265 - t215 * t209 + t210 * t224 + t214 * t216 - t217 * t225);
+    let t267 = t265 - t250 * t209 + t249 * t224 + t214 * t251 - t217 * t255;
+    let t268 = -mF * t267;
+    let t269 = -mB * (t264 - t182 * t188 + t189 * t198 + t183 * t184 - t192 * t195);
+    let t270 = -mR * t264;
+    let t271 = cos_lean * lean_rate * yaw_rate;
+    let t272 = -(IRyy * t271 - t167 * t180 + t172 * t176);
+    let t273 = -(IByy * t271 - t167 * t178 + t172 * t173);
+    let t274 = -t262;
+    let t275 = cos_lam * cos_lam;
+    let t276 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t275));
+    let t277 = -t275;
+    let t278 = cos_steer * cos_steer;
+    let t279 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t275));
+    let t280 = 1.0
+        + cos_lean
+            * (cos_lean * (t276 + t277 + t278 * (1.0 + t279 + t275))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t278;
+    let t281 = 1.0 / t280.sqrt();
+    let t282 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t283 = sin_lean * cos_steer * front_wheel_rate + t191
+        + cos_lean
+            * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
+                + front_wheel_rate * t282) + yaw_rate;
+    let t284 = sin_lean * sin_steer * t208 + cos_lean * cos_steer;
+    let t285 = -cos_lean * pitch_rate * t52 + lean_rate * t284
+        + steer_rate * (sin_lean * t52 * t211 + t284 * t96);
+    let t286 = t283 * t284 * t285;
+    let t287 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t288 = sin_lean
+        * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
+            + front_wheel_rate * t287) + cos_lean * cos_steer * front_wheel_rate + t183;
+    let t289 = -lean_rate * t97 + steer_rate * (cos_lean * t52 * t211 + t97 * t208)
+        + t52 * t192;
+    let t290 = t281 * t281;
+    let t291 = rF * t281
+        * (cos_lean
+            * (sin_lean * (t279 + t275 + t278 * (-1.0 + t276 + t277))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t282);
+    let t292 = sin_lean * lean_rate * steer_rate * t51
+        + cos_lean
+            * (lean_rate * pitch_rate
+                + steer_rate
+                    * (-sin_pitch * cos_lam * pitch_rate
+                        - cos_pitch * sin_lam * pitch_rate)
+                + front_wheel_rate
+                    * (-sin_pitch * sin_lam * sin_steer * pitch_rate
+                        + cos_pitch * cos_lam * sin_steer * pitch_rate
+                        + cos_steer * lean_rate + steer_rate * t243))
+        + front_wheel_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t287);
+    let t293 = rF * t281 * t280;
+    let t294 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+        + steer_rate
+            * (t223 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+                + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
+        + front_wheel_rate
+            * (sin_lean
+                * (sin_pitch * sin_lam * sin_steer * pitch_rate
+                    - cos_pitch * cos_lam * sin_steer * pitch_rate
+                    - cos_steer * lean_rate)
+                + sin_pitch
+                    * (-cos_lean * cos_lam * sin_steer * lean_rate
+                        + sin_lam * sin_steer * yaw_rate)
+                + cos_pitch
+                    * (-cos_lean * sin_lam * sin_steer * lean_rate
+                        - cos_lam * sin_steer * yaw_rate)
+                + steer_rate
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t45)
+                        - cos_lean * sin_steer));
+    let t295 = -t283 * t52 * t285;
+    let t296 = sin_pitch
+        * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
+        + cos_pitch * (t235 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t297 = cos_lean * pitch_rate * t97
+        + steer_rate * (sin_lean * t97 * t51 + cos_lean * t284 * t51)
+        + t284 * (t197 - yaw_rate);
+    let t298 = rF * t281
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t91 + sin_pitch * t278
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t278)
+                        + t275 * (2.0 * sin_pitch - 2.0 * sin_pitch * t278))
+                    + cos_lam * (-sin_lam + sin_lam * t278)));
+    let t299 = t190
+        + steer_rate
+            * (t240 + t241
+                + yaw_rate
+                    * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
+        + front_wheel_rate
+            * (sin_pitch * cos_lam * sin_steer * pitch_rate
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t242
+                + yaw_rate
+                    * (sin_lean * sin_pitch * cos_lam * sin_steer
+                        + sin_lean * cos_pitch * sin_lam * sin_steer
+                        - cos_lean * cos_steer));
+    let t300 = -t296 * t284 + t288 * t52;
+    let t301 = 1.0 / cos_lean;
+    let t302 = -sin_lean * lean_rate;
+    let t303 = cos_lean * lean_rate;
+    let t304 = t301 * t301;
+    let t305 = cos_lean * cos_lean;
+    let t306 = -cos_lean * yaw_rate;
+    Dynamics {
+        mass_matrix: [
+            [
+                sin_pitch * (t0 + t1) + cos_pitch * (t2 + t3) + mR * (t4 * t4 + t5 * t5)
+                    + mB * (t11 * t11 + t12 * t12) + mH * (t25 * t25 + t28 * t28)
+                    + mF * (t37 * t37 + t40 * t40) + t47 * t41 + t48 * t46 + t49 * t41
+                    + t50 * t46 + t52 * t53 + t52 * t54,
+                t60 + t65 + t41 * t66 + t46 * t67 + t41 * t68 + t46 * t69,
+                0.0,
+                sin_pitch * (t72 + t73) + cos_pitch * (t74 + t75) + t78 + t83 + t90
+                    + t41 * t94 + t52 * t98 + t46 * t99 + t41 * t100 + t52 * t101
+                    + t46 * t102,
+                t105 + t110 + t115 + t118 * t41 + t119 * t52 + t120 * t46 + t121 * t41
+                    + t122 * t52 + t123 * t46,
+                t54,
+            ],
+            [
+                sin_lam * (t47 + t49) + cos_lam * (t48 + t50) + t60 + t65,
+                sin_lam * (t66 + t68) + cos_lam * (t67 + t69)
+                    + mH * (t124 * t124 + t57 * t57 + t59 * t59)
+                    + mF * (t125 * t125 + t62 * t62 + t64 * t64),
+                t126,
+                sin_lam * (t94 + t100) + cos_lam * (t99 + t102) + t132 + t139,
+                sin_lam * (t118 + t121) + cos_lam * (t120 + t123) + t141 + t143,
+                0.0,
+            ],
+            [
+                0.0,
+                t126,
+                mR * (t7 * t7) + IRyy + mB * (t7 * t7) + mH * (t7 * t7) + mF * (t7 * t7),
+                t145 + t150 + t151 + t152 + t153,
+                t154,
+                0.0,
+            ],
+            [
+                t78 + t83 + t90 + t2 * t71 + t0 * t70 + t47 * t92 + t48 * t93 + t3 * t71
+                    + t1 * t70 + t49 * t92 + t50 * t93 + t53 * t97 + t54 * t97,
+                t132 + t139 + t66 * t92 + t67 * t93 + t68 * t92 + t69 * t93,
+                t153 + t145 + t150 + t151 + t152,
+                sin_lean * (t155 + t153) + mR * (t144 * t144)
+                    + mB * (t149 * t149 + t77 * t77) + mH * (t131 * t131 + t82 * t82)
+                    + mF * (t138 * t138 + t89 * t89) + t71 * t74 + t70 * t72 + t92 * t94
+                    + t97 * t98 + t93 * t99 + t71 * t75 + t70 * t73 + t92 * t100
+                    + t97 * t101 + t93 * t102,
+                sin_lean * (IRyy + IByy) + t156 + t157 + t158 + t159 + t118 * t92
+                    + t119 * t97 + t120 * t93 + t121 * t92 + t122 * t97 + t123 * t93,
+                t101,
+            ],
+            [
+                cos_steer * (t53 + t54) + t105 + t110 + t115 + t47 * t116 + t48 * t117
+                    + t49 * t116 + t50 * t117,
+                t141 + t143 + t116 * t66 + t117 * t67 + t116 * t68 + t117 * t69,
+                t154,
+                cos_steer * (t98 + t101) + t156 + t157 + t158 + t159 + t116 * t94
+                    + t117 * t99 + t116 * t100 + t117 * t102 + t155 + t153,
+                cos_steer * (t119 + t122) + mR * (t7 * t7) + IRyy
+                    + mB * (t148 * t148 + t103 * t103 + t104 * t104) + IByy
+                    + mH * (t140 * t140 + t106 * t106 + t109 * t109)
+                    + mF * (t142 * t142 + t111 * t111 + t114 * t114) + t116 * t118
+                    + t117 * t120 + t116 * t121 + t117 * t123,
+                t122,
+            ],
+            [t54, 0.0, 0.0, t101, t122, IFyy],
+        ],
+        forcing: [
+            sin_pitch * (-t174 - t177) + cos_pitch * (-t179 - t181) + lean_torque
+                + t11 * t194 + t12 * t199 + t25 * t219 + t28 * t226 - t239 * t41
+                - t246 * t52 - t247 * t46 + t4 * (-mR * t187) + t5 * (mR * (g - t196))
+                + t37 * t254 + t40 * t257 - t260 * t41 - t262 * t52 - t263 * t46,
+            sin_lam * (-t239 - t260) + cos_lam * (-t247 - t263) + steer_torque
+                + t266 * t124 + t219 * t57 + t226 * t59 + t268 * t125 + t254 * t62
+                + t257 * t64,
+            t7 * t269 + t266 * t7 + t270 * t7 + t272 + t268 * t7,
+            sin_lean * (t273 + t272) + t149 * t269 + t194 * t77 - t179 * t71 - t174 * t70
+                + t131 * t266 + t219 * t82 - t239 * t92 - t246 * t97 - t247 * t93
+                + t144 * t270 - t181 * t71 - t177 * t70 + t138 * t268 + t254 * t89
+                - t260 * t92 - t262 * t97 - t263 * t93,
+            cos_steer * (-t246 + t274) + t148 * t269 + t103 * t194 + t199 * t104 + t273
+                + t140 * t266 + t106 * t219 - t116 * t239 - t117 * t247 + t226 * t109
+                + t7 * t270 + t272 + t142 * t268 - t116 * t260 - t117 * t263
+                + t254 * t111 + t257 * t114,
+            t274,
+        ],
+        constraint_bias: [
+            rF * t281
+                * (t286 + t97 * (-2.0 * t288 * t285 + t283 * t289)
+                    + t290 * t97 * (t288 * t285 + t97 * (-t288 * t97 * t285 + t286)))
+                + t267 - t291 * t292 + t293 * t294,
+            rF * t281
+                * (t295 + t97 * (2.0 * t296 * t285 - t283 * t297)
+                    + t290 * t97 * (-t296 * t285 + t97 * (t296 * t97 * t285 + t295)))
+                + t253 + t298 * t292 - t293 * t299,
+            rF * t281
+                * (t97 * (-t296 * t289 + t288 * t297) + t285 * t300
+                    + t290 * (t97 * t97) * t285 * t300) + t256 - t298 * t294
+                + t291 * t299,
+        ],
+        contact_velocity: [
+            rR
+                * (sin_yaw
+                    * (-cos_lean * lean_rate
+                        + t301
+                            * (sin_lean * t302 + cos_lean * t303
+                                + cos_lean * t304 * (t303 - t305 * t303)))
+                    - cos_yaw * sin_lean * t306 * t301 + cos_yaw * t186),
+            rR
+                * (-sin_yaw * sin_lean * t306 * t301 + sin_yaw * t186
+                    + cos_yaw
+                        * (t303
+                            + t301
+                                * (-sin_lean * t302 - cos_lean * t303
+                                    + cos_lean * t304 * (-t303 + t305 * t303)))),
+            sin_lean * rR * (lean_rate + t303 * t301 * (-2.0 + t305 * t304)),
+        ],
+    }
+}
+/// The constrained wheels' contact heights and their Jacobian in q.
+#[allow(non_snake_case, clippy::all)]
+pub fn contact(p: &[f64; 26usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _, _,
+    ] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_steer * cos_steer;
+    let t2 = 1.0
+        / (1.0
+            + cos_lean
+                * (cos_lean
+                    * (cos_pitch
+                        * (-2.0 * sin_pitch * sin_lam * cos_lam
+                            + cos_pitch * (-1.0 + 2.0 * t0)) - t0
+                        + t1
+                            * (1.0
+                                + cos_pitch
+                                    * (2.0 * sin_pitch * sin_lam * cos_lam
+                                        + cos_pitch * (1.0 - 2.0 * t0)) + t0))
+                    + cos_steer
+                        * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                            - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t1)
+            .sqrt();
+    let t3 = -t2;
+    let t4 = cos_pitch * cos_pitch;
+    let t5 = t1 * t2;
+    let t6 = 2.0 * sin_lean * t4;
+    let t7 = -2.0 * sin_lean;
+    let t8 = -2.0 * sin_lean * t4;
+    let t9 = 4.0 * sin_lean * t4;
+    let t10 = t2 * t2;
+    let t11 = cos_pitch * cos_pitch * cos_pitch * cos_pitch;
+    let t12 = -12.0 * sin_pitch * t4 * sin_steer;
+    let t13 = cos_pitch * cos_pitch * cos_pitch;
+    let t14 = 4.0 * sin_pitch * sin_steer;
+    let t15 = 12.0 * sin_pitch * t4 * sin_steer;
+    let t16 = -8.0 * sin_lean * sin_pitch * t4 * sin_lam;
+    let t17 = cos_lam
+        * (cos_pitch * (4.0 * sin_lean * sin_pitch * sin_lam + t16)
+            + cos_lam * (sin_lean + t4 * (-8.0 * sin_lean + 8.0 * sin_lean * t4)));
+    let t18 = 6.0 * sin_lean;
+    let t19 = -8.0 * sin_lean * t4;
+    let t20 = -6.0 * sin_lean;
+    let t21 = -sin_lean;
+    let t22 = t2 * t2 * t2;
+    let t23 = cos_steer * cos_steer * cos_steer * cos_steer;
+    let t24 = -8.0 * sin_pitch;
+    let t25 = -4.0 * sin_pitch;
+    let t26 = 8.0 * sin_pitch;
+    let t27 = -8.0 * sin_lam;
+    let t28 = 8.0 * sin_lam;
+    let t29 = -4.0 * sin_lam;
+    let t30 = -9.0 * sin_lean * sin_steer + 9.0 * sin_lean * sin_steer * t1;
+    let t31 = 3.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+        - 3.0 * sin_lean * sin_pitch * sin_lam * sin_steer * t1;
+    let t32 = 2.0 * sin_pitch;
+    let t33 = 2.0 * sin_lam;
+    let t34 = -sin_steer;
+    let t35 = -8.0 * t4 * sin_steer;
+    let t36 = -3.0 * sin_steer;
+    let t37 = 6.0 * sin_steer;
+    let t38 = -6.0 * sin_steer;
+    let t39 = 4.0 * sin_lean * sin_pitch;
+    let t40 = -2.0 * sin_steer;
+    let t41 = 4.0 * t4 * sin_steer;
+    let t42 = t1
+        * (-4.0 * sin_lean * sin_pitch * cos_lam - 4.0 * sin_lean * cos_pitch * sin_lam);
+    Contact {
+        residual: [
+            -sin_lean * cos_lam * sin_steer * c
+                + cos_lean
+                    * (cos_lean * rF
+                        * (cos_lam
+                            * (cos_pitch
+                                * (-2.0 * sin_pitch * sin_lam * t2
+                                    + 2.0 * sin_pitch * sin_lam * t1 * t2)
+                                + cos_lam * (t3 + t4 * (2.0 * t2 - 2.0 * t1 * t2) + t5))
+                            + t4 * (t3 + t5) + t5) - sin_pitch * w + cos_pitch * rR
+                        + cos_lam
+                            * (cos_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                                + cos_lam * (sin_pitch * cos_steer * c - sin_pitch * c))
+                        - rR
+                        + rF
+                            * (cos_pitch * cos_steer
+                                * (-1.0 - 2.0 * sin_lean * sin_lam * sin_steer * t2)
+                                + cos_lam
+                                    * (sin_pitch * sin_lam
+                                        + cos_pitch * cos_lam * (-1.0 + cos_steer)
+                                        + cos_steer
+                                            * (-2.0 * sin_lean * sin_pitch * sin_steer * t2
+                                                - sin_pitch * sin_lam))))
+                + rF * (sin_lean * sin_lam * sin_steer + t2 - t1 * t2),
+        ],
+        jacobian: [
+            [
+                0.0,
+                -sin_lean * cos_pitch * rR + sin_lean * (sin_pitch * w + rR)
+                    - cos_lean * cos_lam * sin_steer * c
+                    + cos_lam * cos_steer
+                        * (-sin_lean * sin_pitch * cos_lam * c
+                            - sin_lean * cos_pitch * sin_lam * c)
+                    + cos_lam
+                        * (sin_lean * sin_pitch * cos_lam * c
+                            + sin_lean * cos_pitch * sin_lam * c)
+                    + rF
+                        * (cos_lean * sin_lam * sin_steer
+                            + cos_lam
+                                * (-sin_lean * sin_pitch * sin_lam
+                                    + sin_lean * cos_pitch * cos_lam)
+                            + cos_steer
+                                * (sin_lean * cos_pitch
+                                    + cos_lam
+                                        * (sin_lean * sin_pitch * sin_lam
+                                            - sin_lean * cos_pitch * cos_lam))
+                            + t2
+                                * (cos_lean
+                                    * (t6
+                                        + cos_lean * cos_steer
+                                            * (-4.0 * sin_pitch * cos_lam * sin_steer
+                                                - 4.0 * cos_pitch * sin_lam * sin_steer)
+                                        + cos_lam
+                                            * (4.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                + cos_lam * (2.0 * sin_lean - 4.0 * sin_lean * t4))
+                                        + t1
+                                            * (t7 + t8
+                                                + cos_lam
+                                                    * (-4.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                        + cos_lam * (t7 + t9))))
+                                    + cos_steer
+                                        * (2.0 * sin_pitch * cos_lam * sin_steer
+                                            + 2.0 * cos_pitch * sin_lam * sin_steer)
+                                    + t10
+                                        * (cos_lean
+                                            * (-sin_lean * t4
+                                                + cos_lean
+                                                    * (cos_lean
+                                                        * (sin_lean * t11
+                                                            + cos_lean * cos_steer
+                                                                * (cos_lam
+                                                                    * (t12
+                                                                        + cos_lam
+                                                                            * (cos_pitch
+                                                                                * (-12.0 * sin_lam * sin_steer
+                                                                                    + 16.0 * t4 * sin_lam * sin_steer)
+                                                                                + cos_lam
+                                                                                    * (-4.0 * sin_pitch * sin_steer
+                                                                                        + 16.0 * sin_pitch * t4 * sin_steer)))
+                                                                    - 4.0 * t13 * sin_lam * sin_steer
+                                                                    + t1
+                                                                        * (cos_pitch
+                                                                            * (4.0 * sin_lam * sin_steer
+                                                                                + 4.0 * t4 * sin_lam * sin_steer)
+                                                                            + cos_lam
+                                                                                * (t14 + t15
+                                                                                    + cos_lam
+                                                                                        * (cos_pitch
+                                                                                            * (12.0 * sin_lam * sin_steer
+                                                                                                - 16.0 * t4 * sin_lam * sin_steer)
+                                                                                            + cos_lam * (t14 - 16.0 * sin_pitch * t4 * sin_steer)))))
+                                                            + cos_lam
+                                                                * (4.0 * sin_lean * sin_pitch * t13 * sin_lam
+                                                                    + cos_lam * (t17 + t4 * (t18 + t19)))
+                                                            + t1
+                                                                * (cos_lam
+                                                                    * (cos_pitch
+                                                                        * (-12.0 * sin_lean * sin_pitch * sin_lam + t16)
+                                                                        + cos_lam
+                                                                            * (t20 + 16.0 * sin_lean * t11
+                                                                                + cos_lam
+                                                                                    * (cos_pitch
+                                                                                        * (-8.0 * sin_lean * sin_pitch * sin_lam
+                                                                                            + 16.0 * sin_lean * sin_pitch * t4 * sin_lam)
+                                                                                        + cos_lam
+                                                                                            * (t7 + t4 * (16.0 * sin_lean - 16.0 * sin_lean * t4)))))
+                                                                    + t4 * (t20 + t8)
+                                                                    + t1
+                                                                        * (sin_lean
+                                                                            + cos_lam
+                                                                                * (cos_pitch
+                                                                                    * (12.0 * sin_lean * sin_pitch * sin_lam
+                                                                                        + 4.0 * sin_lean * sin_pitch * t4 * sin_lam)
+                                                                                    + cos_lam * (t18 + t17 + t4 * (t20 + t19)))
+                                                                            + t4 * (t18 + sin_lean * t4))))
+                                                        + cos_steer
+                                                            * (cos_pitch
+                                                                * (2.0 * sin_lam * sin_steer
+                                                                    + 3.0 * t4 * sin_lam * sin_steer)
+                                                                + cos_lam
+                                                                    * (2.0 * sin_pitch * sin_steer
+                                                                        + 9.0 * sin_pitch * t4 * sin_steer
+                                                                        + cos_lam
+                                                                            * (cos_pitch
+                                                                                * (9.0 * sin_lam * sin_steer
+                                                                                    - 12.0 * t4 * sin_lam * sin_steer)
+                                                                                + cos_lam * (3.0 * sin_pitch * sin_steer + t12)))
+                                                                + t1
+                                                                    * (cos_pitch
+                                                                        * (-5.0 * sin_lam * sin_steer
+                                                                            - 3.0 * t4 * sin_lam * sin_steer)
+                                                                        + cos_lam
+                                                                            * (-5.0 * sin_pitch * sin_steer
+                                                                                - 9.0 * sin_pitch * t4 * sin_steer
+                                                                                + cos_lam
+                                                                                    * (cos_pitch
+                                                                                        * (-9.0 * sin_lam * sin_steer
+                                                                                            + 12.0 * t4 * sin_lam * sin_steer)
+                                                                                        + cos_lam * (-3.0 * sin_pitch * sin_steer + t15))))))
+                                                + cos_lam
+                                                    * (-2.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                        + cos_lam * (t21 + t6))
+                                                + t1
+                                                    * (sin_lean + t9
+                                                        + cos_lam
+                                                            * (8.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                                + cos_lam * (4.0 * sin_lean + t19))
+                                                        + t1
+                                                            * (t21 - 3.0 * sin_lean * t4
+                                                                + cos_lam
+                                                                    * (-6.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                                        + cos_lam * (-3.0 * sin_lean + 6.0 * sin_lean * t4)))))
+                                            + cos_steer
+                                                * (-sin_pitch * cos_lam * sin_steer
+                                                    - cos_pitch * sin_lam * sin_steer
+                                                    + t1
+                                                        * (sin_pitch * cos_lam * sin_steer
+                                                            + cos_pitch * sin_lam * sin_steer))))),
+                cos_lean
+                    * (cos_lean
+                        * (cos_lean
+                            * (cos_lean * rF * t22
+                                * (cos_pitch
+                                    * (t4
+                                        * (sin_pitch + t1 * (-2.0 * sin_pitch + sin_pitch * t1))
+                                        + t1 * (-3.0 * sin_pitch + 3.0 * sin_pitch * t1))
+                                    + cos_lam
+                                        * (cos_lam
+                                            * (cos_pitch
+                                                * (3.0 * sin_pitch - 3.0 * sin_pitch * t23
+                                                    + t4
+                                                        * (t24 + t1 * (16.0 * sin_pitch - 8.0 * sin_pitch * t1)))
+                                                + cos_lam
+                                                    * (cos_pitch * cos_lam
+                                                        * (t25
+                                                            + t4
+                                                                * (t26 + t1 * (-16.0 * sin_pitch + 8.0 * sin_pitch * t1))
+                                                            + t1 * (t26 - 4.0 * sin_pitch * t1)) + sin_lam
+                                                        + t4
+                                                            * (t27
+                                                                + t4 * (t28 + t1 * (-16.0 * sin_lam + 8.0 * sin_lam * t1))
+                                                                + t1 * (16.0 * sin_lam - 8.0 * sin_lam * t1))
+                                                        + t1 * (-2.0 * sin_lam + sin_lam * t1)))
+                                            + t4
+                                                * (3.0 * sin_lam - 3.0 * sin_lam * t23
+                                                    + t4 * (t29 + t1 * (t28 - 4.0 * sin_lam * t1)))
+                                            + t1 * (-3.0 * sin_lam + 3.0 * sin_lam * t1)))
+                                + rF * t22
+                                    * (-sin_lean * sin_pitch * sin_lam * sin_steer
+                                        * (cos_steer * cos_steer * cos_steer)
+                                        + cos_lam
+                                            * (cos_pitch
+                                                * (cos_steer
+                                                    * (6.0 * sin_lean * sin_steer
+                                                        - 5.0 * sin_lean * sin_steer * t1) + t4 * cos_steer * t30)
+                                                + cos_lam
+                                                    * (cos_pitch * cos_lam
+                                                        * (cos_steer * t30
+                                                            + t4 * cos_steer
+                                                                * (12.0 * sin_lean * sin_steer
+                                                                    - 12.0 * sin_lean * sin_steer * t1)) + cos_steer * t31
+                                                        + t4 * cos_steer
+                                                            * (-12.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+                                                                + 12.0 * sin_lean * sin_pitch * sin_lam * sin_steer * t1)))
+                                        + t4 * cos_steer * t31))
+                            + rF * t2
+                                * (cos_pitch * (t32 - 2.0 * sin_pitch * t1)
+                                    + cos_lam
+                                        * (cos_pitch * cos_lam * (t25 + 4.0 * sin_pitch * t1) + t33
+                                            - 2.0 * sin_lam * t1 + t4 * (t29 + 4.0 * sin_lam * t1))
+                                    + t10
+                                        * (cos_pitch
+                                            * (-sin_pitch
+                                                + t1 * (4.0 * sin_pitch - 3.0 * sin_pitch * t1))
+                                            + cos_lam
+                                                * (cos_pitch * cos_lam
+                                                    * (t32 + t1 * (t24 + 6.0 * sin_pitch * t1)) - sin_lam
+                                                    + t4 * (t33 + t1 * (t27 + 6.0 * sin_lam * t1))
+                                                    + t1 * (4.0 * sin_lam - 3.0 * sin_lam * t1)))))
+                        - sin_pitch * rR - cos_pitch * w
+                        + cos_lam
+                            * (-sin_pitch * sin_lam * cos_steer * c
+                                + sin_pitch * sin_lam * c
+                                + cos_pitch * cos_lam * (cos_steer * c - c))
+                        + rF
+                            * (sin_pitch * cos_steer
+                                + cos_lam
+                                    * (cos_pitch * (sin_lam - sin_lam * cos_steer)
+                                        + cos_lam * (sin_pitch - sin_pitch * cos_steer))
+                                + t2
+                                    * (2.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+                                        * cos_steer
+                                        - 2.0 * sin_lean * cos_pitch * cos_lam * sin_steer
+                                            * cos_steer
+                                        + t10
+                                            * (cos_pitch * cos_lam * cos_steer
+                                                * (sin_lean * sin_steer - sin_lean * sin_steer * t1)
+                                                + cos_steer
+                                                    * (-sin_lean * sin_pitch * sin_lam * sin_steer
+                                                        + sin_lean * sin_pitch * sin_lam * sin_steer * t1))))),
+                -sin_lean * cos_lam * cos_steer * c
+                    + cos_lean * cos_lam
+                        * (-sin_pitch * cos_lam * sin_steer * c
+                            - cos_pitch * sin_lam * sin_steer * c)
+                    + rF
+                        * (sin_lean * sin_lam * cos_steer
+                            + cos_lean
+                                * (cos_lean
+                                    * (cos_lean
+                                        * (cos_lean * cos_steer * t22
+                                            * (cos_lam
+                                                * (cos_pitch
+                                                    * (-6.0 * sin_pitch * sin_lam * sin_steer
+                                                        - 4.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                    + cos_lam
+                                                        * (cos_lam
+                                                            * (cos_pitch
+                                                                * (-4.0 * sin_pitch * sin_lam * sin_steer
+                                                                    + 8.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                                + cos_lam * (t34 + t4 * (8.0 * sin_steer + t35))) + t36
+                                                            + 8.0 * t11 * sin_steer)) + t4 * (t36 - t4 * sin_steer)
+                                                + t1
+                                                    * (cos_lam
+                                                        * (cos_pitch
+                                                            * (12.0 * sin_pitch * sin_lam * sin_steer
+                                                                + 4.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                            + cos_lam
+                                                                * (cos_lam
+                                                                    * (cos_pitch
+                                                                        * (4.0 * sin_pitch * sin_lam * sin_steer
+                                                                            - 8.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                                        + cos_lam
+                                                                            * (sin_steer
+                                                                                + t4 * (-8.0 * sin_steer + 8.0 * t4 * sin_steer))) + t37
+                                                                    + t4 * (t38 + t35))) + sin_steer
+                                                        + t4 * (t37 + t4 * sin_steer)))
+                                            + t22
+                                                * (sin_lean * t13 * sin_lam
+                                                    + cos_lam
+                                                        * (3.0 * sin_lean * sin_pitch * t4
+                                                            + cos_lam
+                                                                * (cos_pitch
+                                                                    * (3.0 * sin_lean * sin_lam - 4.0 * sin_lean * t4 * sin_lam)
+                                                                    + cos_lam
+                                                                        * (sin_lean * sin_pitch - 4.0 * sin_lean * sin_pitch * t4)))
+                                                    + t1
+                                                        * (cos_pitch
+                                                            * (-3.0 * sin_lean * sin_lam
+                                                                - 5.0 * sin_lean * t4 * sin_lam)
+                                                            + cos_lam
+                                                                * (-3.0 * sin_lean * sin_pitch
+                                                                    - 15.0 * sin_lean * sin_pitch * t4
+                                                                    + cos_lam
+                                                                        * (cos_pitch
+                                                                            * (-15.0 * sin_lean * sin_lam
+                                                                                + 20.0 * sin_lean * t4 * sin_lam)
+                                                                            + cos_lam
+                                                                                * (-5.0 * sin_lean * sin_pitch
+                                                                                    + 20.0 * sin_lean * sin_pitch * t4)))
+                                                            + t1
+                                                                * (cos_pitch
+                                                                    * (4.0 * sin_lean * sin_lam + 4.0 * sin_lean * t4 * sin_lam)
+                                                                    + cos_lam
+                                                                        * (t39 + 12.0 * sin_lean * sin_pitch * t4
+                                                                            + cos_lam
+                                                                                * (cos_pitch
+                                                                                    * (12.0 * sin_lean * sin_lam
+                                                                                        - 16.0 * sin_lean * t4 * sin_lam)
+                                                                                    + cos_lam * (t39 - 16.0 * sin_lean * sin_pitch * t4)))))))
+                                        + t2
+                                            * (cos_steer
+                                                * (cos_lam
+                                                    * (-4.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                        + cos_lam * (t40 + t41)) + t40 - 2.0 * t4 * sin_steer)
+                                                + cos_steer * t10
+                                                    * (cos_lam
+                                                        * (8.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                            + cos_lam * (4.0 * sin_steer + t35)) + sin_steer + t41
+                                                        + t1
+                                                            * (cos_lam
+                                                                * (-12.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                                    + cos_lam * (t38 + 12.0 * t4 * sin_steer)) + t40
+                                                                - 6.0 * t4 * sin_steer)))) + cos_pitch * sin_steer
+                                    + cos_lam
+                                        * (sin_pitch * sin_lam * sin_steer
+                                            - cos_pitch * cos_lam * sin_steer)
+                                    + t2
+                                        * (2.0 * sin_lean * sin_pitch * cos_lam
+                                            + 2.0 * sin_lean * cos_pitch * sin_lam + t42
+                                            + t10
+                                                * (-sin_lean * sin_pitch * cos_lam
+                                                    - sin_lean * cos_pitch * sin_lam
+                                                    + t1
+                                                        * (5.0 * sin_lean * sin_pitch * cos_lam
+                                                            + 5.0 * sin_lean * cos_pitch * sin_lam + t42))))
+                            + t2
+                                * (2.0 * sin_steer * cos_steer
+                                    + cos_steer * t10 * (t34 + sin_steer * t1))),
+                0.0,
+                0.0,
+            ],
+        ],
+    }
+}
+/// The potential energy of gravity and the joint springs (J).
+#[allow(non_snake_case, clippy::all)]
+pub fn potential_energy(p: &[f64; 26usize], q: &[f64; 6usize]) -> f64 {
+    let [w, c, lam, g, rR, mR, _, _, xB, zB, mB, _, _, _, _, xH, zH, mH, _, _, _, _, rF,
+    mF, _, _] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_steer * rF * mF;
+    let t1 = -cos_steer * c * mF + c * mF;
+    let t2 = -xH;
+    let t3 = cos_steer * (-w - c + xH) + w + c + t2;
+    let t4 = -cos_steer * zH;
+    g
+        * (sin_lean * sin_lam * sin_steer * zH * mH
+            - sin_lean * sin_lam * sin_steer * rF * mF
+            + cos_lean
+                * (sin_pitch * (w * mF + xB * mB)
+                    + cos_pitch * (t0 - rR * mB - rR * mF - zB * mB)
+                    + cos_lam
+                        * (sin_pitch * sin_lam * (t0 - rF * mF)
+                            + cos_pitch * sin_lam * t1
+                            + cos_lam
+                                * (sin_pitch * t1
+                                    + cos_pitch * (-cos_steer * rF * mF + rF * mF)
+                                    + mH * (sin_pitch * t3 + cos_pitch * (cos_steer * zH - zH)))
+                            + mH
+                                * (sin_pitch * sin_lam * (t4 + zH)
+                                    + cos_pitch * sin_lam * t3)) + rR * mF + rR * (mR + mB)
+                    + mH * (sin_pitch * xH + cos_pitch * (t4 - rR) + rR))
+            + cos_lam
+                * (sin_lean * sin_steer * c * mF
+                    + mH * (sin_lean * sin_steer * c + sin_lean * sin_steer * (w + t2))))
+}
+/// The independent speeds of the steady motion at forward speed `v`.
+#[allow(non_snake_case, clippy::all)]
+pub fn steady_speeds(p: &[f64; 26usize], v: f64) -> [f64; 3usize] {
+    let [_, _, _, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
+    ] = *p;
+    [0.0, 0.0, -(1.0 / rR) * v]
+}
+fn canonical_into(p: &[f64], out: &mut [f64]) {
+    canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+}
+fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let a = velocity_constraints(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
+        *slot = *value;
+    }
+}
+fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
+    dynamics(
+            p.try_into().expect("one value per parameter"),
+            q.try_into().expect("one value per coordinate"),
+            u.try_into().expect("one value per speed"),
+            inputs.try_into().expect("one value per input"),
+        )
+        .write_into(out);
+}
+fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    contact(
+            p.try_into().expect("one value per parameter"),
+            q.try_into().expect("one value per coordinate"),
+        )
+        .write_into(out);
+}
+fn potential_energy_of(p: &[f64], q: &[f64]) -> f64 {
+    potential_energy(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    )
+}
+fn steady_speeds_into(p: &[f64], v: f64, out: &mut [f64]) {
+    for (slot, value) in out
+        .iter_mut()
+        .zip(steady_speeds(p.try_into().expect("one value per parameter"), v))
+    {
+        *slot = value;
+    }
 }
 /// This model's entry in [`crate::MODELS`].
 pub const MODEL: crate::Model = crate::Model {
     name: NAME,
     description: DESCRIPTION,
     parameters: &PARAMETERS,
-    coordinates: &COORDINATES,
+    coordinates: &CANONICAL_COORDINATES,
     canonical_into,
+    nonlinear: Nonlinear {
+        coordinates: &COORDINATES,
+        speeds: &SPEEDS,
+        independent_speeds: 3usize,
+        inputs: &INPUTS,
+        constraints: 3usize,
+        holonomic: 1usize,
+        velocity_constraints_into,
+        dynamics_into,
+        contact_into,
+        potential_energy: potential_energy_of,
+        steady_speeds_into,
+    },
 };

@@ -7,6 +7,7 @@ pub mod design;
 pub mod geometry;
 pub mod models;
 pub mod params;
+pub mod simulation;
 pub mod study;
 pub mod web;
 

@@ -34,6 +34,57 @@ pub(super) fn determinant(a: &mut [f64], n: usize) -> f64 {
     det
 }
 
+/// LU factorisation with partial pivoting of the `n`×`n` row-major matrix in `a`, in place
+/// (unit lower factor below the diagonal); `pivots[k]` is the row swapped into row k.
+/// `false` when the matrix is singular to working precision.
+pub(crate) fn lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> bool {
+    let scale = a[..n * n].iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    for pivot in 0..n {
+        let best =
+            (pivot..n).max_by(|&i, &j| a[i * n + pivot].abs().total_cmp(&a[j * n + pivot].abs())).unwrap_or(pivot);
+        pivots[pivot] = best;
+        if best != pivot {
+            for column in 0..n {
+                a.swap(pivot * n + column, best * n + column);
+            }
+        }
+        let head = a[pivot * n + pivot];
+        // NaN entries count as singular too.
+        if head.is_nan() || head.abs() <= f64::EPSILON * scale {
+            return false;
+        }
+        for row in pivot + 1..n {
+            let factor = a[row * n + pivot] / head;
+            a[row * n + pivot] = factor;
+            for column in pivot + 1..n {
+                a[row * n + column] -= factor * a[pivot * n + column];
+            }
+        }
+    }
+    true
+}
+
+/// Solves A x = b in place in `b`, from [`lu_factor`]'s result.
+pub(crate) fn lu_solve(a: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
+    for (k, &pivot) in pivots.iter().enumerate().take(n) {
+        b.swap(k, pivot);
+    }
+    for row in 0..n {
+        let mut x = b[row];
+        for column in 0..row {
+            x -= a[row * n + column] * b[column];
+        }
+        b[row] = x;
+    }
+    for row in (0..n).rev() {
+        let mut x = b[row];
+        for column in row + 1..n {
+            x -= a[row * n + column] * b[column];
+        }
+        b[row] = x / a[row * n + row];
+    }
+}
+
 /// Determinant of the Bézout matrix of `f` and `g` (coefficients constant term first, `g`
 /// padded with zeros to the length of `f`), which vanishes exactly when they have a common
 /// root: it is ±f_m^(m - deg g) times their resultant, with m = deg f (Sylvester's matrix
@@ -76,6 +127,24 @@ mod tests {
         let mut a = values;
         let got = determinant(&mut a, 4);
         assert!((got - expected).abs() <= 1e-12 * expected.abs(), "{got} vs {expected}");
+    }
+
+    #[test]
+    fn lu_solves_like_nalgebra() {
+        let values = [2.0, -1.0, 0.5, 3.0, 0.0, 4.0, -2.0, 1.0, 1.0, 7.0, -3.0, 2.0, 0.25, 5.0, 1.5, -1.0];
+        let rhs = [1.0, -2.0, 0.5, 3.0];
+        let expected = nalgebra::DMatrix::from_row_slice(4, 4, &values)
+            .lu()
+            .solve(&nalgebra::DVector::from_row_slice(&rhs))
+            .expect("nonsingular");
+        let (mut a, mut b, mut pivots) = (values, rhs, [0; 4]);
+        assert!(lu_factor(&mut a, 4, &mut pivots));
+        lu_solve(&a, 4, &pivots, &mut b);
+        for (got, want) in b.iter().zip(expected.iter()) {
+            assert!((got - want).abs() <= 1e-13 * want.abs().max(1.0), "{got} vs {want}");
+        }
+        let mut singular = [1.0, 2.0, 2.0, 4.0];
+        assert!(!lu_factor(&mut singular, 2, &mut pivots));
     }
 
     #[test]

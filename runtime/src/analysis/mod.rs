@@ -19,7 +19,7 @@ pub mod eigen;
 pub mod grid;
 pub mod modes;
 
-mod linalg;
+pub(crate) mod linalg;
 #[cfg(test)]
 mod test_data;
 

@@ -2,11 +2,14 @@
 
 mod design;
 mod eig;
+mod eom;
 mod estimate;
 mod listing;
 mod matrices;
+mod motion;
 mod plot;
 mod serve;
+mod simulate;
 mod source;
 mod speed;
 mod stability;
@@ -51,6 +54,17 @@ pub enum Command {
     /// set that is not a physical bicycle) does not stop the sweep: its row carries an `error`
     /// and no speeds. Geometry warnings at a point are listed with its row.
     Sweep(sweep::Args),
+    /// The nonlinear equations of motion at one state: accelerations, dependent speeds, pitch
+    ///
+    /// The pitch follows from the front wheel's contact with the ground; the yaw, pitch and
+    /// front wheel rates from rolling without slip. Angles in rad, rates in rad/s.
+    Eom(eom::Args),
+    /// Simulate the nonlinear motion: a time series sampled every --step seconds
+    ///
+    /// From steady running at --speed with the given lean, steer and rates, under constant
+    /// torques and an optional steer torque pulse. Stops, and says so, when |lean| reaches
+    /// --fall-lean. Angles in rad, rates in rad/s, torques in N·m, times in s.
+    Simulate(simulate::Args),
 }
 
 /// Runs the command line; `Err` carries the message for stderr.
@@ -66,6 +80,8 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Some(Command::Serve(args)) => serve::run(&args),
         Some(Command::Estimate(args)) => estimate::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&args),
+        Some(Command::Eom(args)) => eom::run(&args),
+        Some(Command::Simulate(args)) => simulate::run(&args),
     }
 }
 

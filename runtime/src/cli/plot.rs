@@ -8,6 +8,7 @@ use std::ops::Range;
 use std::path::Path;
 
 use bikedyn::analysis::{Mode, ModeName, Stability};
+use bikedyn::simulation::Trajectory;
 use bikedyn::study::{Study, StudyPoint};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -159,6 +160,40 @@ pub fn study(path: &Path, title: &str, study: &Study, points: &[StudyPoint], max
             }
         }
         legend(&mut chart, SeriesLabelPosition::LowerRight)
+    })
+}
+
+/// Draws lean and steer against time, the fall marked when there is one.
+pub fn time_series(path: &Path, title: &str, trajectory: &Trajectory) -> Result<(), String> {
+    let column = |name: &str| trajectory.column(name).ok_or_else(|| format!("nothing to plot: no `{name}` column"));
+    let (t, lean, steer) = (column("t")?, column("lean")?, column("steer")?);
+    let (Some(&first), Some(&last)) = (t.first(), t.last()) else {
+        return Err("nothing to plot: no samples".to_string());
+    };
+    let top = lean.iter().chain(steer).fold(1e-6_f64, |m, x| m.max(x.abs()));
+    let y_range = padded(-top, top);
+    let x_range = first..last.max(first + 1e-9);
+    draw(path, |root| {
+        let axes = Axes { x: x_range, y: y_range.clone(), x_desc: "time t (s)", y_desc: "angle (rad)" };
+        let mut chart = chart(root, title, axes)?;
+        chart.draw_series([PathElement::new([(first, 0.0), (last, 0.0)], BLACK.stroke_width(1))])?;
+        for (name, values, colour) in [("lean φ", lean, WEAVE), ("steer δ", steer, CAPSIZE)] {
+            chart
+                .draw_series(LineSeries::new(t.iter().copied().zip(values.iter().copied()), colour.stroke_width(2)))?
+                .label(name)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
+        }
+        if let Some(fall) = trajectory.summary.fall_time {
+            vertical_line(&mut chart, fall, &y_range, BLACK.mix(0.7))?;
+            label_at(&mut chart, (fall, y_range.end), format!("fell at {fall:.2} s"))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font((FONT, 15))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.4))
+            .draw()
     })
 }
 

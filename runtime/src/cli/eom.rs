@@ -1,0 +1,56 @@
+//! `bikedyn eom`: the nonlinear equations of motion evaluated at one state.
+
+use serde_json::{Map, Value, json};
+
+use bikedyn::simulation::motion_at;
+
+use super::motion::StartArgs;
+use super::print_json;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub start: StartArgs,
+    /// Print JSON: {"pitch": .., "lean_acc": .., "steer_acc": .., "speed_rate": .., "yaw_rate": .., ...}
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &Args) -> Result<(), String> {
+    let mut equations = args.start.equations()?;
+    let motion = motion_at(&mut equations, &args.start.start(), &args.start.loads()).map_err(|e| e.to_string())?;
+    let n = &equations.model.nonlinear;
+    // (name, value, unit), in the order shown.
+    let mut rows: Vec<(String, f64, &str)> = Vec::new();
+    for (c, &value) in n.coordinates.iter().zip(&motion.state.coordinates) {
+        if !c.wheel {
+            rows.push((c.name.to_string(), value, "rad"));
+        }
+    }
+    for (s, &value) in n.speeds.iter().zip(&motion.speeds) {
+        rows.push((s.to_string(), value, "rad/s"));
+    }
+    for (k, &value) in motion.accelerations.iter().enumerate().take(n.independent_speeds) {
+        if let Some(c) = n.coordinates.iter().find(|c| c.speed == k) {
+            rows.push((format!("{}_acc", c.name), value, "rad/s²"));
+        }
+    }
+    rows.push(("speed".into(), equations.forward_speed(&motion.state.speeds), "m/s"));
+    rows.push(("speed_rate".into(), motion.speed_rate, "m/s²"));
+    rows.push(("contact_x_rate".into(), motion.contact_velocity[0], "m/s"));
+    rows.push(("contact_y_rate".into(), motion.contact_velocity[1], "m/s"));
+    rows.push(("kinetic_energy".into(), motion.kinetic_energy, "J"));
+    rows.push(("potential_energy".into(), motion.potential_energy, "J"));
+    if args.json {
+        let mut map: Map<String, Value> = rows.iter().map(|(name, value, _)| (name.clone(), json!(value))).collect();
+        let units: Map<String, Value> = rows.iter().map(|(name, _, unit)| (name.clone(), json!(unit))).collect();
+        map.insert("units".into(), Value::Object(units));
+        return print_json(&Value::Object(map));
+    }
+    println!("{} at this state: independent speeds set, the rest from the constraints", equations.model.name);
+    let width = rows.iter().map(|(name, _, _)| name.len()).max().unwrap_or(0);
+    for (name, value, unit) in rows {
+        println!("  {name:<width$}  {value:>22.15e} {unit}");
+    }
+    Ok(())
+}

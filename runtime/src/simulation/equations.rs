@@ -1,0 +1,327 @@
+//! The constrained nonlinear equations of motion on a model's generated evaluators.
+//!
+//! The generated code gives the unconstrained equations M u̇ = f for all speeds u (independent
+//! u_i, then dependent u_d), the velocity constraints A u = 0 with their rate A u̇ + b = 0, and
+//! the contact heights h(q) = 0. Here they are eliminated numerically:
+//! u_d = B u_i with B = −A_d⁻¹ A_i, u̇ = T u̇_i + t with T = [I; B], t = [0; −A_d⁻¹ b], and
+//! Kane's constrained equations (Tᵀ M T) u̇_i = Tᵀ (f − M t). The dependent coordinates are
+//! found from h(q) = 0 by Newton's method.
+
+use std::fmt;
+
+use generated::{Model, Role};
+
+use crate::ParameterSet;
+use crate::analysis::linalg::{lu_factor, lu_solve};
+use crate::models::{ModelError, parameter_vector};
+
+/// Largest contact height accepted as "in contact" (m).
+pub const CONTACT_TOLERANCE: f64 = 1e-12;
+const NEWTON_ITERATIONS: usize = 50;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum EquationsError {
+    Model(ModelError),
+    /// The model's generated equations cannot be eliminated as this module does.
+    Unsupported {
+        model: &'static str,
+        reason: String,
+    },
+    /// No configuration puts every wheel on the ground.
+    NoContact {
+        reason: String,
+    },
+    /// The velocity constraints or the reduced mass matrix are singular here.
+    Singular {
+        what: &'static str,
+    },
+    /// A value became non-finite.
+    NonFinite {
+        what: &'static str,
+    },
+}
+
+impl fmt::Display for EquationsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EquationsError::Model(e) => write!(f, "{e}"),
+            EquationsError::Unsupported { model, reason } => write!(f, "model `{model}`: {reason}"),
+            EquationsError::NoContact { reason } => write!(f, "no contact configuration: {reason}"),
+            EquationsError::Singular { what } => write!(f, "the {what} is singular in this configuration"),
+            EquationsError::NonFinite { what } => write!(f, "the {what} is not finite in this configuration"),
+        }
+    }
+}
+
+impl std::error::Error for EquationsError {}
+
+impl From<ModelError> for EquationsError {
+    fn from(e: ModelError) -> Self {
+        EquationsError::Model(e)
+    }
+}
+
+/// Everything the equations give at one state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rates {
+    /// Every speed, independent then dependent.
+    pub speeds: Vec<f64>,
+    /// Every speed's time derivative.
+    pub accelerations: Vec<f64>,
+    /// The root wheel's contact point velocity in ground axes (m/s).
+    pub contact_velocity: [f64; 3],
+    pub kinetic_energy: f64,
+}
+
+/// A model's equations of motion for one parameter set, with their workspace.
+pub struct Equations {
+    pub model: &'static Model,
+    parameters: Vec<f64>,
+    dependent_coordinates: Vec<usize>,
+    /// Unit forward speed's independent speeds: u_i = v · steady.
+    steady: Vec<f64>,
+    constraint_matrix: Vec<f64>,
+    dynamics: Vec<f64>,
+    contact: Vec<f64>,
+    factor: Vec<f64>,
+    pivots: Vec<usize>,
+    elimination: Vec<f64>,
+    offset: Vec<f64>,
+    column: Vec<f64>,
+    mass_transform: Vec<f64>,
+    reduced: Vec<f64>,
+    weighted: Vec<f64>,
+    independent_accelerations: Vec<f64>,
+    rates: Rates,
+}
+
+impl Equations {
+    pub fn new(model: &'static Model, set: &ParameterSet) -> Result<Self, EquationsError> {
+        let unsupported = |reason: String| EquationsError::Unsupported { model: model.name, reason };
+        let n = &model.nonlinear;
+        let (nq, nu, ni) = (n.coordinates.len(), n.speeds.len(), n.independent_speeds);
+        let nd = nu - ni;
+        if n.constraints != nd {
+            return Err(unsupported(format!(
+                "{} velocity constraints for {nd} dependent speeds; elimination needs as many of each",
+                n.constraints
+            )));
+        }
+        let dependent_coordinates: Vec<usize> = (0..nq).filter(|&k| n.coordinates[k].role == Role::Dependent).collect();
+        if dependent_coordinates.len() != n.holonomic {
+            return Err(unsupported(format!(
+                "{} dependent coordinates for {} contact constraints",
+                dependent_coordinates.len(),
+                n.holonomic
+            )));
+        }
+        let parameters = parameter_vector(model, set)?;
+        let mut steady = vec![0.0; ni];
+        (n.steady_speeds_into)(&parameters, 1.0, &mut steady);
+        let mut at_rest = vec![0.0; ni];
+        (n.steady_speeds_into)(&parameters, 0.0, &mut at_rest);
+        if at_rest.iter().any(|&x| x != 0.0)
+            || steady.iter().all(|&x| x == 0.0)
+            || steady.iter().any(|x| !x.is_finite())
+        {
+            return Err(unsupported("the steady speeds are not proportional to the forward speed".into()));
+        }
+        Ok(Self {
+            model,
+            parameters,
+            dependent_coordinates,
+            steady,
+            constraint_matrix: vec![0.0; nd * nu],
+            dynamics: vec![0.0; nu * nu + nu + nd + 3],
+            contact: vec![0.0; n.holonomic * (1 + nq)],
+            factor: vec![0.0; nd.max(ni) * nd.max(ni)],
+            pivots: vec![0; nd.max(ni)],
+            elimination: vec![0.0; nd * ni],
+            offset: vec![0.0; nd],
+            column: vec![0.0; nd.max(n.holonomic)],
+            mass_transform: vec![0.0; nu * ni],
+            reduced: vec![0.0; ni * ni],
+            weighted: vec![0.0; nu],
+            independent_accelerations: vec![0.0; ni],
+            rates: Rates {
+                speeds: vec![0.0; nu],
+                accelerations: vec![0.0; nu],
+                contact_velocity: [0.0; 3],
+                kinetic_energy: 0.0,
+            },
+        })
+    }
+
+    pub fn parameters(&self) -> &[f64] {
+        &self.parameters
+    }
+
+    /// The independent speeds of steady straight running at forward speed `v`.
+    pub fn steady_speeds(&self, v: f64) -> Vec<f64> {
+        self.steady.iter().map(|s| s * v).collect()
+    }
+
+    /// The forward speed of independent speeds `u_i`: their component along the steady motion.
+    pub fn forward_speed(&self, independent_speeds: &[f64]) -> f64 {
+        let norm: f64 = self.steady.iter().map(|s| s * s).sum();
+        self.steady.iter().zip(independent_speeds).map(|(s, u)| s * u).sum::<f64>() / norm
+    }
+
+    /// The largest contact height |h(q)| (m).
+    pub fn contact_residual(&mut self, q: &[f64]) -> f64 {
+        let h = self.model.nonlinear.holonomic;
+        (self.model.nonlinear.contact_into)(&self.parameters, q, &mut self.contact);
+        self.contact[..h].iter().fold(0.0, |m, r| m.max(r.abs()))
+    }
+
+    /// Sets the dependent coordinates of `q` so that every wheel touches the ground, by
+    /// Newton's method from their current values.
+    pub fn solve_contact(&mut self, q: &mut [f64]) -> Result<(), EquationsError> {
+        let n = &self.model.nonlinear;
+        let (h, nq) = (n.holonomic, n.coordinates.len());
+        let names = || self.dependent_coordinates.iter().map(|&k| n.coordinates[k].name).collect::<Vec<_>>().join(", ");
+        for _ in 0..NEWTON_ITERATIONS {
+            (n.contact_into)(&self.parameters, q, &mut self.contact);
+            let (residual, jacobian) = self.contact.split_at(h);
+            if residual.iter().any(|r| !r.is_finite()) {
+                return Err(EquationsError::NoContact {
+                    reason: "the contact geometry is undefined here (a wheel's axle is vertical)".into(),
+                });
+            }
+            if residual.iter().all(|r| r.abs() <= CONTACT_TOLERANCE) {
+                return Ok(());
+            }
+            for (i, row) in jacobian.chunks(nq).enumerate() {
+                for (j, &k) in self.dependent_coordinates.iter().enumerate() {
+                    self.factor[i * h + j] = row[k];
+                }
+            }
+            let step = &mut self.column[..h];
+            step.copy_from_slice(residual);
+            if !lu_factor(&mut self.factor, h, &mut self.pivots) {
+                return Err(EquationsError::NoContact {
+                    reason: format!("the contact heights do not depend on {} here", names()),
+                });
+            }
+            lu_solve(&self.factor, h, &self.pivots, step);
+            for (&k, dx) in self.dependent_coordinates.iter().zip(step.iter()) {
+                q[k] -= dx;
+            }
+        }
+        Err(EquationsError::NoContact {
+            reason: format!("no value of {} puts every wheel on the ground from this configuration", names()),
+        })
+    }
+
+    /// Speeds, accelerations, contact velocity and kinetic energy at coordinates `q`,
+    /// independent speeds `u_i` and inputs.
+    pub fn rates(&mut self, q: &[f64], independent_speeds: &[f64], inputs: &[f64]) -> Result<&Rates, EquationsError> {
+        let n = &self.model.nonlinear;
+        let (nu, ni) = (n.speeds.len(), n.independent_speeds);
+        let nd = nu - ni;
+
+        // u_d = B u_i, B = −A_d⁻¹ A_i.
+        (n.velocity_constraints_into)(&self.parameters, q, &mut self.constraint_matrix);
+        for row in 0..nd {
+            for column in 0..nd {
+                self.factor[row * nd + column] = self.constraint_matrix[row * nu + ni + column];
+            }
+        }
+        if !lu_factor(&mut self.factor[..nd * nd], nd, &mut self.pivots) {
+            return Err(EquationsError::Singular { what: "velocity constraint matrix" });
+        }
+        let column = &mut self.column[..nd];
+        for i in 0..ni {
+            for (row, entry) in column.iter_mut().enumerate() {
+                *entry = -self.constraint_matrix[row * nu + i];
+            }
+            lu_solve(&self.factor, nd, &self.pivots, column);
+            for (row, entry) in column.iter().enumerate() {
+                self.elimination[row * ni + i] = *entry;
+            }
+        }
+        let speeds = &mut self.rates.speeds;
+        speeds[..ni].copy_from_slice(independent_speeds);
+        for d in 0..nd {
+            speeds[ni + d] = (0..ni).map(|i| self.elimination[d * ni + i] * independent_speeds[i]).sum();
+        }
+
+        (n.dynamics_into)(&self.parameters, q, speeds, inputs, &mut self.dynamics);
+        let (mass, rest) = self.dynamics.split_at(nu * nu);
+        let (forcing, rest) = rest.split_at(nu);
+        let (bias, velocity) = rest.split_at(nd);
+        // t_d = −A_d⁻¹ b.
+        for (o, b) in self.offset.iter_mut().zip(bias) {
+            *o = -b;
+        }
+        lu_solve(&self.factor, nd, &self.pivots, &mut self.offset);
+
+        // Tᵀ (f − M t) and Tᵀ M T.
+        for r in 0..nu {
+            let m_t: f64 = (0..nd).map(|d| mass[r * nu + ni + d] * self.offset[d]).sum();
+            self.weighted[r] = forcing[r] - m_t;
+        }
+        let elimination = &self.elimination;
+        for r in 0..nu {
+            for j in 0..ni {
+                self.mass_transform[r * ni + j] =
+                    mass[r * nu + j] + (0..nd).map(|d| mass[r * nu + ni + d] * elimination[d * ni + j]).sum::<f64>();
+            }
+        }
+        let rhs = &mut self.independent_accelerations;
+        for i in 0..ni {
+            rhs[i] = self.weighted[i] + (0..nd).map(|d| elimination[d * ni + i] * self.weighted[ni + d]).sum::<f64>();
+            for j in 0..ni {
+                self.reduced[i * ni + j] = self.mass_transform[i * ni + j]
+                    + (0..nd).map(|d| elimination[d * ni + i] * self.mass_transform[(ni + d) * ni + j]).sum::<f64>();
+            }
+        }
+        if !lu_factor(&mut self.reduced, ni, &mut self.pivots) {
+            return Err(EquationsError::Singular { what: "reduced mass matrix" });
+        }
+        let rhs = &mut self.independent_accelerations;
+        lu_solve(&self.reduced, ni, &self.pivots, rhs);
+        let accelerations = &mut self.rates.accelerations;
+        accelerations[..ni].copy_from_slice(rhs);
+        for d in 0..nd {
+            accelerations[ni + d] =
+                self.offset[d] + (0..ni).map(|i| self.elimination[d * ni + i] * rhs[i]).sum::<f64>();
+        }
+        self.rates.contact_velocity.copy_from_slice(&velocity[..3]);
+        let speeds = &self.rates.speeds;
+        self.rates.kinetic_energy =
+            0.5 * (0..nu).map(|r| speeds[r] * (0..nu).map(|s| mass[r * nu + s] * speeds[s]).sum::<f64>()).sum::<f64>();
+        if accelerations.iter().chain(speeds).any(|x| !x.is_finite()) || !self.rates.kinetic_energy.is_finite() {
+            return Err(EquationsError::NonFinite { what: "equations of motion" });
+        }
+        Ok(&self.rates)
+    }
+
+    /// Gravity's and the joint springs' potential energy at `q` (J).
+    pub fn potential_energy(&self, q: &[f64]) -> f64 {
+        (self.model.nonlinear.potential_energy)(&self.parameters, q)
+    }
+}
+
+impl Equations {
+    /// Index of the coordinate `name` in `q`.
+    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
+        self.model.nonlinear.coordinates.iter().position(|c| c.name == name)
+    }
+
+    /// Index of the independent speed `name` in `u_i`.
+    pub fn independent_speed_index(&self, name: &str) -> Option<usize> {
+        let n = &self.model.nonlinear;
+        n.speeds[..n.independent_speeds].iter().position(|s| *s == name)
+    }
+
+    /// Index of the speed `name` among all speeds.
+    pub fn speed_index(&self, name: &str) -> Option<usize> {
+        self.model.nonlinear.speeds.iter().position(|s| *s == name)
+    }
+
+    /// Index of the input `name`.
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.model.nonlinear.inputs.iter().position(|i| i.name == name)
+    }
+}

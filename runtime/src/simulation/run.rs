@@ -1,0 +1,456 @@
+//! Simulations: a start given by names, constant and pulsed torques, integration with fall
+//! detection, and the sampled time series with a summary.
+
+use std::fmt;
+
+use serde::Serialize;
+
+use super::equations::{Equations, EquationsError};
+use super::integrator::{IntegrationError, Outcome, Statistics, Tolerances, integrate};
+
+/// The lean beyond which the bicycle counts as fallen, by default (rad).
+pub const DEFAULT_FALL_LEAN: f64 = std::f64::consts::FRAC_PI_3;
+
+/// Tolerances that keep the energy of a 10 s free motion to 1e-9 of its kinetic energy.
+pub const DEFAULT_TOLERANCES: Tolerances = Tolerances { relative: 1e-10, absolute: 1e-12 };
+
+/// Bad arguments and failures, each saying what is expected or what happened.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimulationError {
+    /// An argument out of its domain: which one, and what it must be.
+    Argument {
+        name: String,
+        message: String,
+    },
+    Equations(EquationsError),
+    Integration(IntegrationError<EquationsError>),
+}
+
+impl fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulationError::Argument { name, message } => write!(f, "{name}: {message}"),
+            SimulationError::Equations(e) => write!(f, "{e}"),
+            SimulationError::Integration(e) => write!(f, "integration failed: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for SimulationError {}
+
+impl From<EquationsError> for SimulationError {
+    fn from(e: EquationsError) -> Self {
+        SimulationError::Equations(e)
+    }
+}
+
+fn argument(name: &str, message: impl Into<String>) -> SimulationError {
+    SimulationError::Argument { name: name.to_string(), message: message.into() }
+}
+
+fn finite(name: &str, value: f64) -> Result<f64, SimulationError> {
+    if value.is_finite() { Ok(value) } else { Err(argument(name, format!("must be a finite number, got {value}"))) }
+}
+
+/// A starting motion: steady straight running at `speed` (m/s), with the named coordinates
+/// (rad) and independent speeds (rad/s) changed from it. The dependent coordinates follow
+/// from the contact constraints.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Start {
+    pub speed: f64,
+    pub coordinates: Vec<(String, f64)>,
+    pub speeds: Vec<(String, f64)>,
+}
+
+/// A configuration and motion: coordinates q (every coordinate) and independent speeds u_i.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub coordinates: Vec<f64>,
+    pub speeds: Vec<f64>,
+}
+
+impl Start {
+    /// The state this start describes.
+    pub fn state(&self, equations: &mut Equations) -> Result<State, SimulationError> {
+        let speed = finite("speed", self.speed)?;
+        let n = &equations.model.nonlinear;
+        let mut q = vec![0.0; n.coordinates.len()];
+        for (name, value) in &self.coordinates {
+            let k = equations.coordinate_index(name).ok_or_else(|| {
+                let known: Vec<&str> = n.coordinates.iter().map(|c| c.name).collect();
+                argument(
+                    name,
+                    format!("not a coordinate of `{}` (its coordinates: {})", equations.model.name, known.join(", ")),
+                )
+            })?;
+            if n.coordinates[k].role == generated::Role::Dependent {
+                return Err(argument(name, "is fixed by the contact constraints and cannot be set"));
+            }
+            let value = finite(name, *value)?;
+            if !n.coordinates[k].wheel && value.abs() >= std::f64::consts::FRAC_PI_2 && name != "yaw" {
+                return Err(argument(
+                    name,
+                    format!("{value} rad is unreachable with the wheels on the ground: |{name}| < π/2 rad expected"),
+                ));
+            }
+            q[k] = value;
+        }
+        equations.solve_contact(&mut q)?;
+        let mut u = equations.steady_speeds(speed);
+        for (name, value) in &self.speeds {
+            let k = equations.independent_speed_index(name).ok_or_else(|| {
+                let known = &n.speeds[..n.independent_speeds];
+                argument(
+                    name,
+                    format!("not an independent speed of `{}` (they are: {})", equations.model.name, known.join(", ")),
+                )
+            })?;
+            u[k] += finite(name, *value)?;
+        }
+        Ok(State { coordinates: q, speeds: u })
+    }
+}
+
+/// Torques: constant ones on named inputs (N·m) and an optional steer torque pulse.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Loads {
+    pub constant: Vec<(String, f64)>,
+    pub pulse: Option<Pulse>,
+}
+
+/// A torque `amplitude` (N·m) on an input from `start` for `duration` (s).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Pulse {
+    pub input: String,
+    pub amplitude: f64,
+    pub start: f64,
+    pub duration: f64,
+}
+
+/// Loads resolved to input indices.
+struct InputSchedule {
+    constant: Vec<f64>,
+    pulse: Option<(usize, f64, f64, f64)>,
+}
+
+impl InputSchedule {
+    fn new(loads: &Loads, equations: &Equations) -> Result<Self, SimulationError> {
+        let n = &equations.model.nonlinear;
+        let index = |name: &str| {
+            equations.input_index(name).ok_or_else(|| {
+                let known: Vec<&str> = n.inputs.iter().map(|i| i.name).collect();
+                argument(name, format!("not an input of `{}` (its inputs: {})", equations.model.name, known.join(", ")))
+            })
+        };
+        let mut constant = vec![0.0; n.inputs.len()];
+        for (name, value) in &loads.constant {
+            constant[index(name)?] += finite(name, *value)?;
+        }
+        let pulse = match &loads.pulse {
+            None => None,
+            Some(p) => {
+                let amplitude = finite("pulse amplitude", p.amplitude)?;
+                let start = finite("pulse start", p.start)?;
+                let duration = finite("pulse duration", p.duration)?;
+                if start < 0.0 || duration <= 0.0 {
+                    return Err(argument("pulse", "start must be ≥ 0 s and duration > 0 s"));
+                }
+                Some((index(&p.input)?, amplitude, start, start + duration))
+            }
+        };
+        Ok(Self { constant, pulse })
+    }
+
+    /// Inputs on the interval starting at `t` (the pulse is on over [start, end)).
+    fn at(&self, t: f64, inputs: &mut [f64]) {
+        inputs.copy_from_slice(&self.constant);
+        if let Some((k, amplitude, start, end)) = self.pulse
+            && t >= start
+            && t < end
+        {
+            inputs[k] += amplitude;
+        }
+    }
+
+    /// Times where the inputs jump.
+    fn switches(&self) -> Vec<f64> {
+        self.pulse.map(|(_, _, start, end)| vec![start, end]).unwrap_or_default()
+    }
+}
+
+/// The accelerations and dependent quantities at one state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motion {
+    pub state: State,
+    /// Every speed (independent, then dependent) and its rate.
+    pub speeds: Vec<f64>,
+    pub accelerations: Vec<f64>,
+    /// Rate of the forward speed (m/s²).
+    pub speed_rate: f64,
+    pub contact_velocity: [f64; 3],
+    pub kinetic_energy: f64,
+    pub potential_energy: f64,
+}
+
+/// The equations of motion at a start with constant loads.
+pub fn motion_at(equations: &mut Equations, start: &Start, loads: &Loads) -> Result<Motion, SimulationError> {
+    let state = start.state(equations)?;
+    let mut inputs = vec![0.0; equations.model.nonlinear.inputs.len()];
+    InputSchedule::new(loads, equations)?.at(0.0, &mut inputs);
+    let potential_energy = equations.potential_energy(&state.coordinates);
+    let ni = equations.model.nonlinear.independent_speeds;
+    let rates = equations.rates(&state.coordinates, &state.speeds, &inputs)?.clone();
+    let speed_rate = equations.forward_speed(&rates.accelerations[..ni]);
+    Ok(Motion {
+        state,
+        speeds: rates.speeds,
+        accelerations: rates.accelerations,
+        speed_rate,
+        contact_velocity: rates.contact_velocity,
+        kinetic_energy: rates.kinetic_energy,
+        potential_energy,
+    })
+}
+
+/// How long and how finely to simulate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Output interval (s); the integrator chooses its own steps.
+    pub step: f64,
+    pub tolerances: Tolerances,
+    /// |lean| beyond which the bicycle has fallen (rad).
+    pub fall_lean: f64,
+}
+
+impl Settings {
+    pub fn new(duration: f64, step: f64) -> Self {
+        Self { duration, step, tolerances: DEFAULT_TOLERANCES, fall_lean: DEFAULT_FALL_LEAN }
+    }
+
+    fn output_times(&self) -> Result<Vec<f64>, SimulationError> {
+        let duration = finite("duration", self.duration)?;
+        let step = finite("step", self.step)?;
+        if duration < 0.0 {
+            return Err(argument("duration", format!("must be ≥ 0 s, got {duration}")));
+        }
+        if step <= 0.0 {
+            return Err(argument("step", format!("must be > 0 s, got {step}")));
+        }
+        let samples = (duration / step * (1.0 + 1e-12)).floor();
+        if samples > 1e7 {
+            return Err(argument("step", format!("{samples} samples; at most 10 000 000 (use a longer step)")));
+        }
+        let fall = finite("fall lean", self.fall_lean)?;
+        if fall <= 0.0 || fall >= std::f64::consts::FRAC_PI_2 {
+            return Err(argument("fall lean", "must be in (0, π/2) rad"));
+        }
+        Ok((0..=samples as usize).map(|k| k as f64 * step).collect())
+    }
+}
+
+/// One sampled quantity.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Column {
+    pub name: String,
+    pub unit: &'static str,
+    pub values: Vec<f64>,
+}
+
+/// What happened over the whole simulation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    pub fell_over: bool,
+    /// When |lean| reached the fall limit (s).
+    pub fall_time: Option<f64>,
+    /// The fall limit (rad).
+    pub fall_lean: f64,
+    /// The last time simulated (s).
+    pub end_time: f64,
+    /// Largest contact height over the samples (m).
+    pub max_constraint_residual: f64,
+    /// Largest |E(t) − E(0)| over the samples (J).
+    pub energy_drift: f64,
+    /// The same relative to the initial kinetic energy.
+    pub relative_energy_drift: f64,
+    /// Work done by the inputs makes E change; the drift measures conservation only without them.
+    pub inputs_applied: bool,
+    pub tolerances: Tolerances,
+    #[serde(flatten)]
+    pub statistics: Statistics,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub columns: Vec<Column>,
+    pub summary: Summary,
+}
+
+impl Trajectory {
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.columns.iter().find(|c| c.name == name).map(|c| c.values.as_slice())
+    }
+}
+
+/// Where each sampled quantity comes from.
+enum Source {
+    Time,
+    Contact(usize),
+    Coordinate(usize),
+    Speed(usize),
+    ForwardSpeed,
+    Energy,
+}
+
+fn layout(equations: &Equations) -> Vec<(String, &'static str, Source)> {
+    let n = &equations.model.nonlinear;
+    let mut out = vec![
+        ("t".to_string(), "s", Source::Time),
+        ("x".to_string(), "m", Source::Contact(0)),
+        ("y".to_string(), "m", Source::Contact(1)),
+    ];
+    for (k, c) in n.coordinates.iter().enumerate() {
+        if !c.wheel {
+            out.push((c.name.to_string(), "rad", Source::Coordinate(k)));
+        }
+    }
+    let steady = equations.steady_speeds(1.0);
+    for (k, s) in n.speeds[..n.independent_speeds].iter().enumerate() {
+        if steady[k] == 0.0 {
+            out.push((s.to_string(), "rad/s", Source::Speed(k)));
+        }
+    }
+    out.push(("speed".to_string(), "m/s", Source::ForwardSpeed));
+    out.push(("energy".to_string(), "J", Source::Energy));
+    out
+}
+
+/// Simulates from `start` under `loads`, sampling every `settings.step` seconds.
+pub fn simulate(
+    equations: &mut Equations,
+    start: &Start,
+    loads: &Loads,
+    settings: &Settings,
+) -> Result<Trajectory, SimulationError> {
+    let times = settings.output_times()?;
+    let state = start.state(equations)?;
+    let schedule = InputSchedule::new(loads, equations)?;
+    let n = &equations.model.nonlinear;
+    let (nq, ni) = (n.coordinates.len(), n.independent_speeds);
+    let lean = equations.coordinate_index("lean");
+    if let Some(k) = lean
+        && state.coordinates[k].abs() >= settings.fall_lean
+    {
+        return Err(argument(
+            "lean",
+            format!("the start is already beyond the fall limit of {} rad", settings.fall_lean),
+        ));
+    }
+    let speed_of: Vec<usize> = n.coordinates.iter().map(|c| c.speed).collect();
+    let layout = layout(equations);
+    let mut columns: Vec<Column> =
+        layout.iter().map(|(name, unit, _)| Column { name: name.clone(), unit, values: Vec::new() }).collect();
+
+    // y = (contact x, contact y, q, u_i).
+    let mut y: Vec<f64> =
+        [0.0, 0.0].into_iter().chain(state.coordinates.iter().copied()).chain(state.speeds.iter().copied()).collect();
+    let mut inputs = vec![0.0; n.inputs.len()];
+    let no_inputs = vec![0.0; n.inputs.len()];
+    let inputs_applied = schedule.constant.iter().any(|&x| x != 0.0) || schedule.pulse.is_some_and(|p| p.1 != 0.0);
+
+    let mut summary = Summary {
+        fell_over: false,
+        fall_time: None,
+        fall_lean: settings.fall_lean,
+        end_time: 0.0,
+        max_constraint_residual: 0.0,
+        energy_drift: 0.0,
+        relative_energy_drift: 0.0,
+        inputs_applied,
+        tolerances: settings.tolerances,
+        statistics: Statistics::default(),
+    };
+    let mut initial_energy = None;
+    let mut failure: Option<SimulationError> = None;
+
+    // Integrate piecewise between the inputs' jumps, so that no step straddles one.
+    let end = *times.last().expect("at least t = 0");
+    let mut breaks: Vec<f64> = schedule.switches().into_iter().filter(|&t| t > 0.0 && t < end).collect();
+    breaks.push(end);
+    let mut t0 = 0.0;
+    let mut next_sample = 0;
+    for &t1 in &breaks {
+        schedule.at(t0, &mut inputs);
+        let mut segment: Vec<f64> = times[next_sample..].iter().copied().take_while(|&t| t <= t1).collect();
+        if segment.last() != Some(&t1) {
+            segment.push(t1);
+        }
+        let mut end_state = y.clone();
+        let mut rhs = |_t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), EquationsError> {
+            let rates = equations.rates(&y[2..2 + nq], &y[2 + nq..], &inputs)?;
+            dy[0] = rates.contact_velocity[0];
+            dy[1] = rates.contact_velocity[1];
+            for (k, &s) in speed_of.iter().enumerate() {
+                dy[2 + k] = rates.speeds[s];
+            }
+            dy[2 + nq..].copy_from_slice(&rates.accelerations[..ni]);
+            Ok(())
+        };
+        let mut fall_event = |_t: f64, y: &[f64]| lean.map_or(-1.0, |k| y[2 + k].abs() - settings.fall_lean);
+        let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
+        let mut record = |t: f64, y: &[f64]| samples.push((t, y.to_vec()));
+        let solution = integrate(&mut rhs, t0, &y, &segment, settings.tolerances, Some(&mut fall_event), &mut record)
+            .map_err(SimulationError::Integration);
+        let solution = match solution {
+            Ok(s) => s,
+            Err(e) => {
+                failure = Some(e);
+                break;
+            }
+        };
+        let statistics = &mut summary.statistics;
+        statistics.accepted_steps += solution.statistics.accepted_steps;
+        statistics.rejected_steps += solution.statistics.rejected_steps;
+        statistics.evaluations += solution.statistics.evaluations;
+        if let Outcome::Event { t } = solution.outcome {
+            samples.pop();
+            summary.fell_over = true;
+            summary.fall_time = Some(t);
+            summary.end_time = t;
+        }
+        for (t, state) in &samples {
+            if next_sample < times.len() && *t == times[next_sample] {
+                next_sample += 1;
+                let (q, u) = (&state[2..2 + nq], &state[2 + nq..]);
+                let kinetic = equations.rates(q, u, &no_inputs)?.kinetic_energy;
+                let energy = kinetic + equations.potential_energy(q);
+                let (e0, k0) = *initial_energy.get_or_insert((energy, kinetic));
+                summary.energy_drift = summary.energy_drift.max((energy - e0).abs());
+                summary.relative_energy_drift = summary.energy_drift / k0;
+                summary.max_constraint_residual = summary.max_constraint_residual.max(equations.contact_residual(q));
+                for (column, (_, _, source)) in columns.iter_mut().zip(&layout) {
+                    column.values.push(match source {
+                        Source::Time => *t,
+                        Source::Contact(i) => state[*i],
+                        Source::Coordinate(k) => q[*k],
+                        Source::Speed(k) => u[*k],
+                        Source::ForwardSpeed => equations.forward_speed(u),
+                        Source::Energy => energy,
+                    });
+                }
+                summary.end_time = *t;
+            }
+            end_state.clone_from(state);
+        }
+        if summary.fell_over {
+            break;
+        }
+        y = end_state;
+        t0 = t1;
+    }
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    Ok(Trajectory { columns, summary })
+}

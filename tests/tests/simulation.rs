@@ -1,0 +1,108 @@
+//! Nonlinear simulations of the benchmark bicycle: conservation of energy, the contact
+//! constraint, agreement with the linear model for small motions, decay inside the stable
+//! speed range and falls below it, and steady straight running as an exact solution.
+
+use bikedyn::models;
+use bikedyn::params::library;
+use bikedyn::simulation::{Equations, Loads, Settings, Start, Trajectory, simulate};
+use nalgebra::DVector;
+
+fn equations() -> Equations {
+    Equations::new(models::find("whipple").expect("generated"), &library::benchmark()).expect("Whipple equations")
+}
+
+fn start(speed: f64, lean_rate: f64) -> Start {
+    Start { speed, coordinates: vec![], speeds: vec![("lean_rate".into(), lean_rate)] }
+}
+
+fn run(speed: f64, lean_rate: f64, duration: f64, step: f64) -> Trajectory {
+    simulate(&mut equations(), &start(speed, lean_rate), &Loads::default(), &Settings::new(duration, step))
+        .expect("the simulation runs")
+}
+
+fn column<'a>(t: &'a Trajectory, name: &str) -> &'a [f64] {
+    t.column(name).unwrap_or_else(|| panic!("column {name}"))
+}
+
+#[test]
+fn energy_is_conserved_and_the_wheels_stay_on_the_ground() {
+    let t = run(5.0, 0.5, 10.0, 0.01);
+    let s = &t.summary;
+    eprintln!(
+        "5 m/s, lean rate 0.5 rad/s, 10 s at rtol {:e}, atol {:e}: |ΔE|/KE0 = {:.2e}, max contact height {:.2e} m, {} steps ({} rejected), {} evaluations",
+        s.tolerances.relative,
+        s.tolerances.absolute,
+        s.relative_energy_drift,
+        s.max_constraint_residual,
+        s.statistics.accepted_steps,
+        s.statistics.rejected_steps,
+        s.statistics.evaluations
+    );
+    assert!(!s.fell_over);
+    assert_eq!(column(&t, "t").len(), 1001);
+    assert!(s.relative_energy_drift <= 1e-9, "relative energy drift {:.3e}", s.relative_energy_drift);
+    assert!(s.max_constraint_residual <= 1e-10, "contact residual {:.3e} m", s.max_constraint_residual);
+    // The energy really moves between kinetic and potential: the check is not vacuous.
+    let lean = column(&t, "lean");
+    assert!(lean.iter().fold(0.0_f64, |m, x| m.max(x.abs())) > 0.05);
+}
+
+#[test]
+fn small_motions_follow_the_linear_model() {
+    let model = models::find("whipple").expect("generated");
+    let form = models::canonical_form(model, &library::benchmark()).expect("parameters");
+    for speed in [3.0, 5.0, 7.0] {
+        let t = run(speed, 1e-4, 3.0, 0.01);
+        let a = form.state_matrix(speed).expect("regular M");
+        let x0 = DVector::from_vec(vec![0.0, 0.0, 1e-4, 0.0]);
+        for (k, name) in [(0, "lean"), (1, "steer")] {
+            let nonlinear = column(&t, name);
+            let linear: Vec<f64> = column(&t, "t").iter().map(|&time| ((&a * time).exp() * &x0)[k]).collect();
+            let peak = linear.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let worst = nonlinear.iter().zip(&linear).fold(0.0_f64, |m, (n, l)| m.max((n - l).abs()));
+            eprintln!("{speed} m/s {name}: max |nonlinear − linear| / max |linear| = {:.2e}", worst / peak);
+            assert!(worst <= 1e-3 * peak, "{speed} m/s {name}: {worst:.3e} vs peak {peak:.3e}");
+        }
+    }
+}
+
+#[test]
+fn perturbations_decay_inside_the_stable_range() {
+    let t = run(5.0, 0.5, 15.0, 0.01);
+    assert!(!t.summary.fell_over);
+    for name in ["lean", "steer", "lean_rate", "steer_rate"] {
+        let values = column(&t, name);
+        let peak = values.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let last = values.last().expect("samples").abs();
+        eprintln!("5 m/s {name}: peak {peak:.3e}, at 15 s {last:.3e} ({:.2} %)", 100.0 * last / peak);
+        assert!(last < 0.01 * peak, "{name}: {last:.3e} at 15 s, peak {peak:.3e}");
+    }
+}
+
+#[test]
+fn the_bicycle_falls_well_below_the_weave_speed() {
+    let t = run(3.0, 0.5, 10.0, 0.01);
+    let s = &t.summary;
+    eprintln!("3 m/s: fell over {} at {:?} s", s.fell_over, s.fall_time);
+    assert!(s.fell_over);
+    let fall = s.fall_time.expect("a fall time");
+    assert!(fall < 5.0, "fell at {fall} s");
+    // The series stops at the fall, and never shows a lean beyond the limit.
+    assert!(column(&t, "t").last().expect("samples") <= &fall);
+    assert!(column(&t, "lean").iter().all(|x| x.abs() < s.fall_lean && x.is_finite()));
+}
+
+#[test]
+fn steady_straight_running_is_an_exact_solution() {
+    let speed = 4.5;
+    let t = run(speed, 0.0, 10.0, 0.05);
+    for name in ["lean", "steer", "pitch", "yaw", "lean_rate", "steer_rate", "y"] {
+        let worst = column(&t, name).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        assert!(worst <= 1e-12, "{name} reached {worst:.3e}");
+    }
+    let worst = column(&t, "speed").iter().fold(0.0_f64, |m, v| m.max((v - speed).abs()));
+    assert!(worst <= 1e-12, "speed changed by {worst:.3e} m/s");
+    // It moves forward at the speed.
+    let x = column(&t, "x").last().expect("samples");
+    assert!((x - speed * 10.0).abs() <= 1e-9, "x(10 s) = {x}");
+}
