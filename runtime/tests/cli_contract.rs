@@ -2,28 +2,11 @@
 //! line and parameter.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
+mod common;
+
+use common::{bikedyn, json, rejected as fails};
 use serde_json::Value;
-
-fn bikedyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bikedyn")).args(args).output().expect("the binary runs")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = bikedyn(args);
-    assert!(out.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
-
-/// Runs `args`, expects failure, returns stderr.
-fn fails(args: &[&str]) -> String {
-    let out = bikedyn(args);
-    assert!(!out.status.success(), "{args:?} should fail");
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
-    stderr
-}
 
 /// A parameter file in a fresh temporary directory.
 fn file(name: &str, contents: &str) -> PathBuf {

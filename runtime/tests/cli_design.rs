@@ -1,22 +1,13 @@
 //! `bikedyn design`: the command line of the inverse design.
 
-use std::process::{Command, Output};
+mod common;
 
 use bikedyn::design::{self, DesignInput, Outcome, Target};
 use bikedyn::{geometry, models};
+use common::{bikedyn, success as stdout};
 use serde_json::Value;
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");
-
-fn bikedyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bikedyn")).args(args).output().expect("the built binary runs")
-}
-
-fn stdout(args: &[&str]) -> String {
-    let output = bikedyn(args);
-    assert!(output.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&output.stderr));
-    String::from_utf8(output.stdout).expect("stdout is UTF-8")
-}
 
 #[test]
 fn json_gives_the_library_design_with_speeds_in_metres_per_second() {

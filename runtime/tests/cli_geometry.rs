@@ -1,40 +1,19 @@
 //! The geometry commands of the `bikedyn` binary: `estimate`, `--geometry` on the analysis
 //! commands, `sweep`, and the SVG plots.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use bikedyn::analysis::CharacteristicPolynomial;
 use bikedyn::geometry::Geometry;
 use bikedyn::models;
 use bikedyn::params::BENCHMARK_PARAMETERS;
+use common::{bikedyn, failure, json, success};
 use serde_json::Value;
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");
 const BENCHMARK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/benchmark.toml");
-
-fn bikedyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bikedyn")).args(args).output().expect("the built binary runs")
-}
-
-/// Stdout of a run that must succeed.
-fn success(args: &[&str]) -> String {
-    let output = bikedyn(args);
-    assert!(output.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&output.stderr));
-    String::from_utf8(output.stdout).unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&success(args)).unwrap_or_else(|e| panic!("{args:?}: not JSON: {e}"))
-}
-
-/// Stderr of a run that must fail with exit code 1 (an error of the input, not of the
-/// command line's syntax).
-fn failure(args: &[&str]) -> String {
-    let output = bikedyn(args);
-    assert_eq!(output.status.code(), Some(1), "{args:?} should fail: {}", String::from_utf8_lossy(&output.stdout));
-    String::from_utf8(output.stderr).unwrap()
-}
 
 /// A fresh directory for this test's files.
 fn scratch_dir(test: &str) -> PathBuf {

@@ -1,28 +1,13 @@
 //! `bikedyn stability --check-speed`: is a speed inside the self-stable range, for one
 //! bicycle and for the whole library.
 
-use std::process::Command;
+mod common;
 
 use bikedyn::analysis::eigenvalues;
 use bikedyn::params::library;
 use bikedyn::{CanonicalForm, models};
+use common::{json, number, success as bikedyn};
 use serde_json::Value;
-
-/// Stdout of a `bikedyn` run that must succeed.
-fn bikedyn(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_bikedyn")).args(args).output().expect("the built binary runs");
-    assert!(output.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&output.stderr));
-    String::from_utf8(output.stdout).expect("stdout is UTF-8")
-}
-
-fn json(args: &[&str]) -> Value {
-    let text = bikedyn(args);
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{args:?}: not JSON ({e}): {text}"))
-}
-
-fn number(value: &Value, key: &str) -> f64 {
-    value[key].as_f64().unwrap_or_else(|| panic!("`{key}` is not a number in {value}"))
-}
 
 /// The published weave and capsize speeds of the benchmark bicycle (m/s).
 fn published_critical_speeds() -> (f64, f64) {

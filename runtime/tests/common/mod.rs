@@ -33,6 +33,16 @@ pub fn failure(args: &[&str]) -> String {
     stderr
 }
 
+/// Stderr of a run that must fail (any non-zero status, command-line syntax errors
+/// included), without a panic.
+pub fn rejected(args: &[&str]) -> String {
+    let output = bikedyn(args);
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert!(!output.status.success(), "{args:?} should fail");
+    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+    stderr
+}
+
 pub fn number(value: &Value, key: &str) -> f64 {
     value[key].as_f64().unwrap_or_else(|| panic!("`{key}` is not a number in {value}"))
 }
