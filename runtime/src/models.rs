@@ -4,7 +4,7 @@ use std::fmt;
 
 use nalgebra::DMatrix;
 
-pub use generated::{Model, Parameter};
+pub use generated::{Coordinate, Input, Model, Nonlinear, Parameter, Role};
 
 use crate::{CanonicalForm, ParameterSet};
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{failure, json, number, success};
+use common::{failure, json, number, rider_lean_toml, success};
 use serde_json::Value;
 
 const COLUMNS: [&str; 11] =
@@ -95,6 +95,41 @@ fn a_steer_torque_pulse_turns_the_bicycle() {
 }
 
 #[test]
+fn other_models_take_their_own_coordinates_and_inputs_by_name() {
+    let path = std::env::temp_dir().join(format!("bikedyn-simulate-rider-{}.toml", std::process::id()));
+    std::fs::write(&path, rider_lean_toml()).expect("write");
+    let file = path.to_str().expect("UTF-8 path");
+    let out = json(&[
+        "simulate",
+        "--model",
+        "rider_lean",
+        "--params",
+        file,
+        "--speed",
+        "5",
+        "--set",
+        "rider_lean=0.05",
+        "--input",
+        "hip_torque=0.5",
+        "--duration",
+        "1",
+        "--step",
+        "0.5",
+        "--json",
+    ]);
+    let hip: Vec<f64> = out["rider_lean"]
+        .as_array()
+        .expect("a rider_lean column")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect();
+    assert_eq!(hip[0], 0.05);
+    assert!(hip[2] != 0.05, "{hip:?}");
+    assert!(out["rider_lean_rate"].is_array(), "{out}");
+    std::fs::remove_file(&path).ok();
+}
+
+#[test]
 fn a_fall_is_reported_and_stops_the_series() {
     let out = json(&["simulate", "--speed", "3", "--lean-rate", "0.5", "--duration", "10", "--json"]);
     let summary = &out["summary"];
@@ -137,6 +172,12 @@ fn bad_input_is_refused_with_the_reason() {
         let stderr = failure(args);
         assert!(stderr.contains(expected), "{args:?}: `{expected}` missing from: {stderr}");
     }
+    let stderr = failure(&["eom", "--speed", "5", "--set", "nope=1"]);
+    assert!(stderr.contains("`nope` is not a coordinate of `whipple`") && stderr.contains("lean_rate"), "{stderr}");
+    let stderr = failure(&["eom", "--speed", "5", "--input", "hip_torque=1"]);
+    assert!(stderr.contains("hip_torque: not an input of `whipple`"), "{stderr}");
+    let stderr = failure(&["simulate", "--speed", "5", "--duration", "1", "--set", "pitch=0.1"]);
+    assert!(stderr.contains("pitch: is fixed by the contact constraints"), "{stderr}");
     // A lean the geometry cannot reach with the wheels on the ground.
     let stderr = failure(&["eom", "--speed", "5", "--lean", "1.55", "--steer", "1.5"]);
     assert!(stderr.contains("no contact configuration") || stderr.contains("singular"), "{stderr}");

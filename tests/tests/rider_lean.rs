@@ -168,3 +168,54 @@ fn a_vanishing_upper_body_leaves_the_whipple_eigenvalues_and_the_hip_mode() {
         }
     }
 }
+
+/// A nonlinear simulation of `model` at 5 m/s from a 0.5 rad/s lean rate.
+fn simulate(model: &str, set: &ParameterSet, duration: f64) -> bikedyn::simulation::Trajectory {
+    use bikedyn::simulation::{Equations, Loads, Settings, Start};
+    let mut equations = Equations::new(models::find(model).expect("generated"), set).expect("equations");
+    let start = Start { speed: 5.0, coordinates: vec![], speeds: vec![("lean_rate".into(), 0.5)] };
+    bikedyn::simulation::simulate(&mut equations, &start, &Loads::default(), &Settings::new(duration, 0.01))
+        .expect("the simulation runs")
+}
+
+#[test]
+fn the_nonlinear_hip_conserves_energy_without_damping_and_dissipates_it_with() {
+    let lower = combine(body_b(&library::benchmark()), upper_array(&UPPER, 1.0), -1.0);
+    let free = simulate("rider_lean", &extended(lower, upper_array(&UPPER, 1.0), 1000.0, 0.0), 5.0);
+    let s = &free.summary;
+    eprintln!(
+        "undamped hip: |ΔE|/KE0 = {:.2e}, contact height ≤ {:.1e} m",
+        s.relative_energy_drift, s.max_constraint_residual
+    );
+    assert!(s.relative_energy_drift <= 1e-9, "{:.3e}", s.relative_energy_drift);
+    let hip = free.column("rider_lean").expect("the hip angle is a column");
+    assert!(hip.iter().fold(0.0_f64, |m, x| m.max(x.abs())) > 1e-4, "the hip moves");
+
+    let damped = simulate("rider_lean", &extended(lower, upper_array(&UPPER, 1.0), 1000.0, 50.0), 5.0);
+    let energy = damped.column("energy").expect("energy");
+    // The damper only takes energy out, so E never rises (beyond the integration error).
+    let rise = energy.windows(2).map(|w| w[1] - w[0]).fold(f64::MIN, f64::max);
+    assert!(rise <= 1e-7, "energy rose by {rise:.3e} J");
+    let lost = energy[0] - energy.last().expect("samples");
+    eprintln!("damped hip: energy lost over 5 s {lost:.4} J");
+    assert!(lost > 1e-3, "lost {lost:.3e} J");
+}
+
+#[test]
+fn a_stiff_nonlinear_hip_moves_like_the_rigid_rider() {
+    let benchmark = library::benchmark();
+    let lower = combine(body_b(&benchmark), upper_array(&UPPER, 1.0), -1.0);
+    let rigid = simulate("whipple", &benchmark, 3.0);
+    let mut previous = f64::INFINITY;
+    for k in [1e4, 1e5, 1e6] {
+        let stiff = simulate("rider_lean", &extended(lower, upper_array(&UPPER, 1.0), k, 0.0), 3.0);
+        let (a, b) = (rigid.column("lean").expect("lean"), stiff.column("lean").expect("lean"));
+        let peak = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let worst = a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs())) / peak;
+        eprintln!("k = {k:e} N·m/rad: max |lean − rigid lean| / peak = {worst:.2e}");
+        // The hip's give scales like 1/k.
+        assert!(worst < 0.2 * previous, "k = {k}: {worst:.3e} after {previous:.3e}");
+        previous = worst;
+    }
+    assert!(previous < 1e-3, "{previous:.3e}");
+}

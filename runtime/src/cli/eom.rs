@@ -18,7 +18,8 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let mut equations = args.start.equations()?;
-    let motion = motion_at(&mut equations, &args.start.start(), &args.start.loads()).map_err(|e| e.to_string())?;
+    let (start, loads) = (args.start.start(&equations)?, args.start.loads()?);
+    let motion = motion_at(&mut equations, &start, &loads).map_err(|e| e.to_string())?;
     let n = &equations.model.nonlinear;
     // (name, value, unit), in the order shown.
     let mut rows: Vec<(String, f64, &str)> = Vec::new();

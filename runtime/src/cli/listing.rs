@@ -1,6 +1,6 @@
 //! `bikedyn models` and `bikedyn bicycles`: what can be selected.
 
-use bikedyn::models;
+use bikedyn::models::{self, Role};
 use bikedyn::params::library;
 use serde_json::json;
 
@@ -20,12 +20,40 @@ pub struct BicyclesArgs {
     pub json: bool,
 }
 
+fn role(role: Role) -> &'static str {
+    match role {
+        Role::Independent => "independent",
+        Role::Dependent => "dependent",
+        Role::Ignorable => "ignorable",
+    }
+}
+
+/// The nonlinear equations' coordinates, speeds and inputs, as JSON.
+fn nonlinear_json(n: &models::Nonlinear) -> serde_json::Value {
+    let coordinates: Vec<_> = n
+        .coordinates
+        .iter()
+        .map(|c| json!({ "name": c.name, "meaning": c.meaning, "role": role(c.role), "rate": n.speeds[c.speed] }))
+        .collect();
+    let inputs: Vec<_> = n
+        .inputs
+        .iter()
+        .map(|i| json!({ "name": i.name, "unit": i.unit, "meaning": i.meaning, "coordinate": i.coordinate }))
+        .collect();
+    json!({
+        "coordinates": coordinates,
+        "independent_speeds": &n.speeds[..n.independent_speeds],
+        "dependent_speeds": &n.speeds[n.independent_speeds..],
+        "inputs": inputs,
+    })
+}
+
 pub fn models(args: &ModelsArgs) -> Result<(), String> {
     let all = models::all();
     if args.json {
         let list: Vec<_> = all
             .iter()
-            .map(|m| json!({ "name": m.name, "description": m.description, "coordinates": m.coordinates, "parameters": m.parameters.iter().map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning})).collect::<Vec<_>>() }))
+            .map(|m| json!({ "name": m.name, "description": m.description, "coordinates": m.coordinates, "parameters": m.parameters.iter().map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning})).collect::<Vec<_>>(), "nonlinear": nonlinear_json(&m.nonlinear) }))
             .collect();
         return print_json(&json!({ "models": list }));
     }
@@ -33,6 +61,17 @@ pub fn models(args: &ModelsArgs) -> Result<(), String> {
         let default = if m.name == models::DEFAULT_MODEL { " (default)" } else { "" };
         println!("{}{default}: {}", m.name, m.description);
         println!("  q = ({}); {} parameters", m.coordinates.join(", "), m.parameters.len());
+        let n = &m.nonlinear;
+        let names = |role_wanted: Role| {
+            n.coordinates.iter().filter(|c| c.role == role_wanted).map(|c| c.name).collect::<Vec<_>>().join(", ")
+        };
+        println!(
+            "  nonlinear: state ({}), from the contact ({}), ignorable ({}); inputs ({})",
+            names(Role::Independent),
+            names(Role::Dependent),
+            names(Role::Ignorable),
+            n.inputs.iter().map(|i| i.name).collect::<Vec<_>>().join(", ")
+        );
     }
     Ok(())
 }

@@ -29,6 +29,22 @@ pub struct StartArgs {
     /// Constant steer torque between the rear and front frames, positive to the right (N·m)
     #[arg(long, value_name = "N·M", default_value_t = 0.0, allow_hyphen_values = true)]
     pub steer_torque: f64,
+    /// Any other coordinate (rad) or independent speed (rad/s) of the model by name, e.g.
+    /// `--set rider_lean=0.05` (repeatable; see `bikedyn models`)
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
+    /// Any other input's constant torque (N·m) by name, e.g. `--input hip_torque=1`
+    /// (repeatable; see `bikedyn models`)
+    #[arg(long = "input", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub input: Vec<String>,
+}
+
+/// `NAME=VALUE` of `--{option}`.
+fn assignment(option: &str, text: &str) -> Result<(String, f64), String> {
+    let expected = "expected NAME=VALUE with a number as the value";
+    let (name, value) = text.split_once('=').ok_or_else(|| format!("--{option} `{text}`: {expected}"))?;
+    let value = value.trim().parse::<f64>().map_err(|_| format!("--{option} `{text}`: {expected}"))?;
+    Ok((name.trim().to_string(), value))
 }
 
 impl StartArgs {
@@ -38,23 +54,45 @@ impl StartArgs {
         Equations::new(design.model, &design.parameters).map_err(|e| format!("{}: {e}", design.parameters.source))
     }
 
-    pub fn start(&self) -> Start {
-        let named = |pairs: [(&str, f64); 2]| {
+    /// The start: the named options, then each `--set` by name.
+    pub fn start(&self, equations: &Equations) -> Result<Start, String> {
+        let named = |pairs: [(&str, f64); 2]| -> Vec<(String, f64)> {
             pairs.into_iter().filter(|(_, v)| *v != 0.0).map(|(n, v)| (n.to_string(), v)).collect()
         };
-        Start {
+        let mut start = Start {
             speed: self.speed,
             coordinates: named([("lean", self.lean), ("steer", self.steer)]),
             speeds: named([("lean_rate", self.lean_rate), ("steer_rate", self.steer_rate)]),
+        };
+        for text in &self.set {
+            let (name, value) = assignment("set", text)?;
+            if equations.coordinate_index(&name).is_some() {
+                start.coordinates.push((name, value));
+            } else if equations.independent_speed_index(&name).is_some() {
+                start.speeds.push((name, value));
+            } else {
+                let n = &equations.model.nonlinear;
+                let coordinates: Vec<&str> = n.coordinates.iter().map(|c| c.name).collect();
+                return Err(format!(
+                    "--set `{text}`: `{name}` is not a coordinate of `{}` ({}) nor an independent speed ({})",
+                    equations.model.name,
+                    coordinates.join(", "),
+                    n.speeds[..n.independent_speeds].join(", ")
+                ));
+            }
         }
+        Ok(start)
     }
 
-    pub fn loads(&self) -> Loads {
-        let constant = [("lean_torque", self.lean_torque), ("steer_torque", self.steer_torque)]
+    pub fn loads(&self) -> Result<Loads, String> {
+        let mut constant: Vec<(String, f64)> = [("lean_torque", self.lean_torque), ("steer_torque", self.steer_torque)]
             .into_iter()
             .filter(|(_, v)| *v != 0.0)
             .map(|(n, v)| (n.to_string(), v))
             .collect();
-        Loads { constant, pulse: None }
+        for text in &self.input {
+            constant.push(assignment("input", text)?);
+        }
+        Ok(Loads { constant, pulse: None })
     }
 }

@@ -61,12 +61,13 @@ fn parse_pulse(text: &str) -> Result<Pulse, String> {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let mut equations = args.start.equations()?;
-    let mut loads = args.start.loads();
+    let mut loads = args.start.loads()?;
     loads.pulse = args.pulse.as_deref().map(parse_pulse).transpose()?;
     let mut settings = Settings::new(args.duration, args.step);
     settings.tolerances = Tolerances { relative: args.rtol, absolute: args.atol };
     settings.fall_lean = args.fall_lean;
-    let trajectory = simulate(&mut equations, &args.start.start(), &loads, &settings).map_err(|e| e.to_string())?;
+    let start = args.start.start(&equations)?;
+    let trajectory = simulate(&mut equations, &start, &loads, &settings).map_err(|e| e.to_string())?;
     if let Some(path) = &args.plot {
         let title = format!("{}: {} m/s", args.start.source.model, args.start.speed);
         plot::time_series(path, &title, &trajectory)?;

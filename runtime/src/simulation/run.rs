@@ -87,7 +87,12 @@ impl Start {
                 return Err(argument(name, "is fixed by the contact constraints and cannot be set"));
             }
             let value = finite(name, *value)?;
-            if !n.coordinates[k].wheel && value.abs() >= std::f64::consts::FRAC_PI_2 && name != "yaw" {
+            // Beyond a right angle a joint angle turns the bicycle over (lean) or its front
+            // wheel back to front (steer); the heading and the wheels' rotations may be anything.
+            if n.coordinates[k].role == generated::Role::Independent
+                && !n.coordinates[k].wheel
+                && value.abs() >= std::f64::consts::FRAC_PI_2
+            {
                 return Err(argument(
                     name,
                     format!("{value} rad is unreachable with the wheels on the ground: |{name}| < π/2 rad expected"),

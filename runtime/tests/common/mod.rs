@@ -46,3 +46,20 @@ pub fn rejected(args: &[&str]) -> String {
 pub fn number(value: &Value, key: &str) -> f64 {
     value[key].as_f64().unwrap_or_else(|| panic!("`{key}` is not a number in {value}"))
 }
+
+pub fn benchmark_toml() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/benchmark.toml")).expect("benchmark.toml")
+}
+
+/// A `rider_lean` parameter file: the rider's upper body split off the benchmark's rear
+/// frame (see tests/tests/rider_lean.rs), on a hip spring of 1000 N m/rad and 50 N m s/rad.
+pub fn rider_lean_toml() -> String {
+    benchmark_toml()
+        .replace("mB = 85.0", "mB = 55.0")
+        .replace("zB = -0.9", "zB = -0.7363636363636363")
+        .replace("IBxx = 9.2", "IBxx = 3.8272727272727274")
+        .replace("IByy = 11.0", "IByy = 5.627272727272727")
+        .replace("IBzz = 2.8", "IBzz = 2.4")
+        .replace("IBxz = 2.4", "IBxz = 2.3")
+        + "mU = 30.0\nxU = 0.3\nzU = -1.2\nIUxx = 1.2\nIUyy = 1.2\nIUzz = 0.4\nIUxz = 0.1\nzP = -0.9\nkP = 1000.0\ncP = 50.0\n"
+}
