@@ -41,7 +41,7 @@ fn simulate_json_has_one_array_per_column_and_a_summary() {
     assert!(t.iter().enumerate().all(|(k, &t)| (t - 0.1 * k as f64).abs() < 1e-12), "{t:?}");
     let summary = &out["summary"];
     assert_eq!(summary["fell_over"], false);
-    assert!(summary["fall_time"].is_null());
+    assert!(summary["fall_time"].is_null() && summary["fall_cause"].is_null());
     for key in ["max_constraint_residual", "energy_drift", "relative_energy_drift", "accepted_steps", "evaluations"] {
         assert!(summary[key].is_number(), "`{key}` missing in {summary}");
     }
@@ -134,6 +134,7 @@ fn a_fall_is_reported_and_stops_the_series() {
     let out = json(&["simulate", "--speed", "3", "--lean-rate", "0.5", "--duration", "10", "--json"]);
     let summary = &out["summary"];
     assert_eq!(summary["fell_over"], true);
+    assert!(summary["fall_cause"] == "lean" || summary["fall_cause"] == "steer", "{summary}");
     let fall = number(summary, "fall_time");
     assert!(fall > 0.5 && fall < 5.0, "{summary}");
     let t = out["t"].as_array().expect("t");
@@ -154,7 +155,7 @@ fn the_plot_is_an_svg_of_lean_and_steer() {
 
 #[test]
 fn bad_input_is_refused_with_the_reason() {
-    let cases: [(&[&str], &str); 9] = [
+    let cases: [(&[&str], &str); 10] = [
         (&["simulate", "--speed", "NaN", "--duration", "1"], "speed: must be a finite number"),
         (&["simulate", "--speed", "inf", "--duration", "1"], "speed: must be a finite number"),
         (&["simulate", "--speed", "5", "--duration", "-1"], "duration: must be ≥ 0 s"),
@@ -167,6 +168,10 @@ fn bad_input_is_refused_with_the_reason() {
             "--pulse `1,2`: expected AMP,START,DURATION",
         ),
         (&["simulate", "--speed", "5", "--duration", "1", "--lean", "1.2"], "beyond the fall limit"),
+        (
+            &["simulate", "--speed", "5", "--duration", "1", "--steer-limit", "2"],
+            "steer limit: must be in (0, π/2) rad",
+        ),
     ];
     for (args, expected) in cases {
         let stderr = failure(args);

@@ -239,3 +239,35 @@ fn bad_requests_get_json_errors_and_the_server_keeps_serving() {
     assert_eq!(get("/api/bicycles").status, 200);
     assert_eq!(post_json("/api/analyse", &json!({}))["source"], "nominal-bicycle.toml");
 }
+
+#[test]
+fn a_push_is_simulated_like_the_command_line() {
+    use bikedyn::simulation::{Equations, Loads, Settings, Start, simulate};
+    let answer = post_json("/api/simulate", &json!({ "bicycle": "Benchmark", "speed": 5.0 }));
+    let t = answer["t"].as_array().expect("t");
+    assert_eq!(t.len(), 501, "10 s every 0.02 s");
+    assert_eq!(answer["summary"]["fell_over"], false);
+
+    let mut equations = Equations::new(whipple(), &bikedyn::params::library::benchmark()).expect("equations");
+    let start = Start { speed: 5.0, coordinates: vec![], speeds: vec![("lean_rate".into(), 0.5)] };
+    let direct = simulate(&mut equations, &start, &Loads::default(), &Settings::new(10.0, 0.02)).expect("runs");
+    let lean: Vec<f64> = answer["lean"].as_array().expect("lean").iter().map(|x| x.as_f64().expect("number")).collect();
+    let expected = direct.column("lean").expect("lean");
+    assert_eq!(lean.len(), expected.len());
+    // Equal up to the last bit that JSON's decimal text may change.
+    assert!(lean.iter().zip(expected).all(|(a, b)| (a - b).abs() <= 1e-15 * b.abs()), "{lean:?}");
+
+    // Slow, the adjustable bicycle falls; a push to the left makes the lean negative.
+    let slow = post_json("/api/simulate", &json!({ "speed": 2.0, "lean_rate": -0.5 }));
+    assert_eq!(slow["summary"]["fell_over"], true);
+    assert!(slow["summary"]["fall_time"].as_f64().expect("a fall time") < 10.0);
+    assert!(slow["lean"][5].as_f64().expect("number") < 0.0);
+
+    let error = |body: &str| post("/api/simulate", body).error(422);
+    let contains = |message: String, part: &str| assert!(message.contains(part), "`{part}` missing from: {message}");
+    contains(error("{\"speed\": 25}"), "speed = 25 m/s is out of range: expected 0 to 20 m/s");
+    contains(error("{\"speed\": 5, \"lean_rate\": 3}"), "lean_rate = 3 rad/s is out of range");
+    contains(error("{\"speed\": 5, \"duration\": 100}"), "duration = 100 s is out of range");
+    contains(error("{\"speed\": 5, \"bicycle\": \"Stratos\"}"), "no bicycle `Stratos` in the library");
+    contains(error("{}"), "missing field `speed`");
+}

@@ -1,5 +1,6 @@
 // The designer page: sliders → POST /api/analyse → plot, headline, speed check and side
-// view; the design form → POST /api/design. The server answers in SI units (m, m/s, deg,
+// view; the checked speed → POST /api/simulate → the motion after a push; the design form →
+// POST /api/design. The server answers in SI units (m, m/s, deg,
 // kg); the page shows mm, km/h and degrees.
 "use strict";
 
@@ -41,6 +42,7 @@ const state = {
   inputs: [],          // from GET /api/bicycles: name, unit, min, max, value (SI)
   original: null,      // side view of the unchanged adjustable bicycle
   current: null,       // last answer of /api/analyse
+  push: null,          // last answer of /api/simulate
   inFlight: false,
   pending: false,
   changedAt: 0,
@@ -187,6 +189,7 @@ async function runAnalysis() {
     const plot = $("plot");
     plot.dataset.updateMs = (performance.now() - changedAt).toFixed(1);
     plot.dataset.request = JSON.stringify(request);
+    runPush();
   } catch (error) {
     showStale(true);
     setStatus(`This shape cannot be analysed: ${error.message}`, true);
@@ -207,7 +210,9 @@ function showMeasuredShape(view) {
 
 /// Greys out the answers while they belong to an earlier shape than the sliders show.
 function showStale(stale) {
-  for (const id of ["range-text", "plot", "side-view", "check-answer"]) $(id).classList.toggle("stale", stale);
+  for (const id of ["range-text", "plot", "side-view", "check-answer", "push-plot", "push-answer"]) {
+    $(id).classList.toggle("stale", stale);
+  }
 }
 
 function setStatus(message, isError = false) {
@@ -222,6 +227,7 @@ function render() {
   renderCheck();
   drawPlot(result);
   drawSideView(result.side_view);
+  if (state.push) drawPush(state.push);
 }
 
 function renderHeadline(stability) {
@@ -279,6 +285,101 @@ function renderCheck() {
   answer.textContent = text;
   answer.classList.add(stable ? "yes" : "no");
   answer.dataset.selfStable = stable;
+}
+
+// ---- push ------------------------------------------------------------------------------
+
+const PUSH = { leanRate: 0.5, duration: 10 };  // rad/s, s
+const SETTLED_LEAN = Math.PI / 180;            // rad: upright again below 1°
+let pushRequests = 0;
+
+/// Simulates a push at the checked speed; only the latest request's answer is shown.
+async function runPush() {
+  const speed = checkSpeed();
+  const answer = $("push-answer");
+  if (speed === null) {
+    answer.textContent = "Type a speed in step 3.";
+    return;
+  }
+  const { max_speed: _, ...bicycle } = analysisRequest();
+  const request = { ...bicycle, speed, lean_rate: PUSH.leanRate, duration: PUSH.duration };
+  const id = ++pushRequests;
+  try {
+    const result = await api("/api/simulate", request);
+    if (id !== pushRequests) return;
+    state.push = result;
+    drawPush(result);
+    renderPush(result, speed);
+    $("push-plot").dataset.request = JSON.stringify(request);
+  } catch (error) {
+    if (id !== pushRequests) return;
+    answer.className = "answer";
+    answer.textContent = `No simulation for this speed: ${error.message}`;
+  }
+}
+
+function renderPush(result, speed) {
+  const answer = $("push-answer");
+  const summary = result.summary;
+  const at = `${kmh(speed)} km/h`;
+  answer.className = "answer";
+  answer.dataset.fellOver = summary.fell_over;
+  if (summary.fell_over) {
+    answer.textContent = `At ${at} it falls over ${summary.fall_time.toFixed(1)} s after the push.`;
+    answer.classList.add("no");
+    return;
+  }
+  const lean = result.lean;
+  let last = lean.length;
+  while (last > 0 && Math.abs(lean[last - 1]) < SETTLED_LEAN) last--;
+  if (last < lean.length) {
+    answer.textContent = `At ${at} it rights itself: ${result.t[last].toFixed(1)} s after the push ` +
+      "it leans less than 1° and stays so.";
+    answer.classList.add("yes");
+  } else {
+    answer.textContent = `At ${at} it has not fallen after ${PUSH.duration} s, but it is still leaning.`;
+  }
+}
+
+function drawPush(result) {
+  const { context: g, width, height } = context2d($("push-plot"));
+  const margin = { left: 56, right: 14, top: 16, bottom: 40 };
+  const degrees = (rad) => (rad * 180) / Math.PI;
+  const top = Math.max(5, ...result.lean.map((v) => Math.abs(degrees(v))), ...result.steer.map((v) => Math.abs(degrees(v))));
+  const x = (t) => margin.left + ((width - margin.left - margin.right) * t) / PUSH.duration;
+  const y = (deg) => margin.top + ((height - margin.top - margin.bottom) * (top - deg)) / (2 * top);
+  const styles = getComputedStyle(document.documentElement);
+  const color = (name) => styles.getPropertyValue(name).trim();
+  g.strokeStyle = "#d6dde4";
+  g.fillStyle = color("--muted");
+  g.lineWidth = 1;
+  g.font = LABEL_FONT;
+  g.textAlign = "center";
+  for (let t = 0; t <= PUSH.duration; t += 2) {
+    line(g, [x(t), margin.top], [x(t), y(-top)]);
+    g.fillText(String(t), x(t), height - margin.bottom + 16);
+  }
+  g.fillText("time after the push (s)", (margin.left + width - margin.right) / 2, height - 6);
+  g.textAlign = "right";
+  const step = top > 40 ? 20 : top > 20 ? 10 : 5;
+  for (let deg = -Math.floor(top / step) * step; deg <= top; deg += step) {
+    line(g, [margin.left, y(deg)], [width - margin.right, y(deg)]);
+    g.fillText(`${deg}°`, margin.left - 6, y(deg) + 4);
+  }
+  g.strokeStyle = color("--ink");
+  line(g, [margin.left, y(0)], [width - margin.right, y(0)]);
+  const series = [["lean", result.lean, color("--decay")], ["steer", result.steer, "#e08a00"]];
+  for (const [name, values, ink] of series) {
+    g.strokeStyle = ink;
+    g.lineWidth = 2;
+    g.beginPath();
+    values.forEach((v, k) => (k ? g.lineTo : g.moveTo).call(g, x(result.t[k]), y(degrees(v))));
+    g.stroke();
+    g.fillStyle = ink;
+    g.textAlign = "right";
+    g.fillText(name, width - margin.right - 8 - (name === "lean" ? 48 : 0), margin.top + 12);
+  }
+  g.lineWidth = 1;
 }
 
 // ---- plot -----------------------------------------------------------------------------
@@ -581,7 +682,9 @@ async function start() {
   $("bicycle").addEventListener("change", onBicycleChange);
   $("reset").addEventListener("click", () => { setSlidersToOriginal(); requestAnalysis(); });
   $("max-speed").addEventListener("change", requestAnalysis);
-  for (const id of ["check-speed", "check-unit"]) $(id).addEventListener("input", render);
+  for (const id of ["check-speed", "check-unit"]) {
+    $(id).addEventListener("input", () => { render(); runPush(); });
+  }
   $("design-form").addEventListener("submit", design);
   window.addEventListener("resize", render);
   onBicycleChange();

@@ -1,6 +1,7 @@
 // Drives the page of `bikedyn serve` in headless Chromium: loads it, moves the trail slider
 // with the mouse and checks that the stable range shown is the one `bikedyn stability`
-// computes for the same geometry; checks the speed check, the "design it for me" form, a
+// computes for the same geometry; checks the speed check and the push simulated at that
+// speed (against `bikedyn simulate`), the "design it for me" form, a
 // shape that cannot be built and a measured bicycle the same way; saves screenshots.
 //
 // Environment: BIKEDYN (the program; default target/release/bikedyn), CHROMIUM (default
@@ -153,6 +154,18 @@ async function main() {
       const expected = cli("stability", "--geometry", geometryFile(scratch, trail), "--check-speed", `${speed}km/h`);
       const shown = await page.$eval("#check-answer", (answer) => answer.dataset.selfStable);
       check(shown === String(expected.self_stable), `at ${speed} km/h the page says self-stable = ${shown}, as the CLI`);
+
+      // The push at that speed: the page's simulation falls or not as `bikedyn simulate`'s.
+      const mps = Number(speed) / KMH_PER_MPS;
+      await page.waitForFunction((mps) => {
+        const request = document.getElementById("push-plot").dataset.request;
+        return request !== undefined && Math.abs(JSON.parse(request).speed - mps) < 1e-12;
+      }, mps);
+      const simulated = cli("simulate", "--geometry", geometryFile(scratch, trail), "--speed", String(mps),
+        "--lean-rate", "0.5", "--duration", "10", "--step", "0.02").summary;
+      const push = await page.$eval("#push-answer", (answer) => ({ fell: answer.dataset.fellOver, text: answer.textContent }));
+      check(push.fell === String(simulated.fell_over),
+        `after a push at ${speed} km/h the page says fell over = ${push.fell}, as the CLI: "${push.text}"`);
     }
 
     // "Design it for me" finds what `bikedyn design` finds from the same geometry.

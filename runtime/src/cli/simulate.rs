@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use serde_json::{Map, Value, json};
 
-use bikedyn::simulation::run::{DEFAULT_FALL_LEAN, DEFAULT_TOLERANCES};
+use bikedyn::simulation::run::{DEFAULT_FALL_LEAN, DEFAULT_STEER_LIMIT, DEFAULT_TOLERANCES};
 use bikedyn::simulation::{Pulse, Settings, Tolerances, Trajectory, simulate};
 
 use super::motion::StartArgs;
@@ -26,6 +26,10 @@ pub struct Args {
     /// |lean| at which the bicycle counts as fallen and the simulation stops (rad)
     #[arg(long, value_name = "RAD", default_value_t = DEFAULT_FALL_LEAN)]
     pub fall_lean: f64,
+    /// |steer| at which the front wheel counts as turned across the bicycle, which then
+    /// jack-knifes, and the simulation stops (rad)
+    #[arg(long, value_name = "RAD", default_value_t = DEFAULT_STEER_LIMIT)]
+    pub steer_limit: f64,
     /// Relative error tolerance of each integration step
     #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.relative)]
     pub rtol: f64,
@@ -34,6 +38,7 @@ pub struct Args {
     pub atol: f64,
     /// Print JSON: one array per column ("t", "x", "y", "yaw", "lean", "pitch", "steer",
     /// "lean_rate", "steer_rate", "speed", "energy"), "units", and a "summary" object
+    /// ("fell_over", "fall_cause", "fall_time", "max_constraint_residual", "energy_drift", …)
     #[arg(long, conflicts_with = "csv")]
     pub json: bool,
     /// Print CSV: a header of the columns, one row per sample, the summary as `#` lines at the end
@@ -66,6 +71,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let mut settings = Settings::new(args.duration, args.step);
     settings.tolerances = Tolerances { relative: args.rtol, absolute: args.atol };
     settings.fall_lean = args.fall_lean;
+    settings.steer_limit = args.steer_limit;
     let start = args.start.start(&equations)?;
     let trajectory = simulate(&mut equations, &start, &loads, &settings).map_err(|e| e.to_string())?;
     if let Some(path) = &args.plot {
@@ -85,9 +91,16 @@ pub fn run(args: &Args) -> Result<(), String> {
 
 fn summary_lines(t: &Trajectory) -> Vec<String> {
     let s = &t.summary;
-    let mut lines = vec![match s.fall_time {
-        Some(at) => format!("fell over: yes, |lean| reached {:.4} rad at t = {at:.6} s", s.fall_lean),
-        None => format!("fell over: no (|lean| stayed below {:.4} rad)", s.fall_lean),
+    let mut lines = vec![match (s.fall_time, s.fall_cause) {
+        (Some(at), Some("steer")) => format!(
+            "fell over: yes, |steer| reached {:.4} rad at t = {at:.6} s: the front wheel turned across the bicycle",
+            s.steer_limit
+        ),
+        (Some(at), _) => format!("fell over: yes, |lean| reached {:.4} rad at t = {at:.6} s", s.fall_lean),
+        (None, _) => format!(
+            "fell over: no (|lean| stayed below {:.4} rad and |steer| below {:.4} rad)",
+            s.fall_lean, s.steer_limit
+        ),
     }];
     lines.push(format!("end time: {} s", s.end_time));
     lines.push(format!("max constraint residual: {:.3e} m", s.max_constraint_residual));

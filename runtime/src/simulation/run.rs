@@ -11,6 +11,11 @@ use super::integrator::{IntegrationError, Outcome, Statistics, Tolerances, integ
 /// The lean beyond which the bicycle counts as fallen, by default (rad).
 pub const DEFAULT_FALL_LEAN: f64 = std::f64::consts::FRAC_PI_3;
 
+/// The steer beyond which the front wheel is turned across the bicycle, which then
+/// jack-knifes and falls, by default (rad). The equations themselves turn singular at a
+/// right angle of steer as the bicycle stops.
+pub const DEFAULT_STEER_LIMIT: f64 = 1.4;
+
 /// Tolerances that keep the energy of a 10 s free motion to 1e-9 of its kinetic energy.
 pub const DEFAULT_TOLERANCES: Tolerances = Tolerances { relative: 1e-10, absolute: 1e-12 };
 
@@ -227,11 +232,19 @@ pub struct Settings {
     pub tolerances: Tolerances,
     /// |lean| beyond which the bicycle has fallen (rad).
     pub fall_lean: f64,
+    /// |steer| beyond which the front wheel is across the bicycle and it has fallen (rad).
+    pub steer_limit: f64,
 }
 
 impl Settings {
     pub fn new(duration: f64, step: f64) -> Self {
-        Self { duration, step, tolerances: DEFAULT_TOLERANCES, fall_lean: DEFAULT_FALL_LEAN }
+        Self {
+            duration,
+            step,
+            tolerances: DEFAULT_TOLERANCES,
+            fall_lean: DEFAULT_FALL_LEAN,
+            steer_limit: DEFAULT_STEER_LIMIT,
+        }
     }
 
     fn output_times(&self) -> Result<Vec<f64>, SimulationError> {
@@ -247,9 +260,11 @@ impl Settings {
         if samples > 1e7 {
             return Err(argument("step", format!("{samples} samples; at most 10 000 000 (use a longer step)")));
         }
-        let fall = finite("fall lean", self.fall_lean)?;
-        if fall <= 0.0 || fall >= std::f64::consts::FRAC_PI_2 {
-            return Err(argument("fall lean", "must be in (0, π/2) rad"));
+        for (name, limit) in [("fall lean", self.fall_lean), ("steer limit", self.steer_limit)] {
+            let limit = finite(name, limit)?;
+            if limit <= 0.0 || limit >= std::f64::consts::FRAC_PI_2 {
+                return Err(argument(name, format!("must be in (0, π/2) rad, got {limit}")));
+            }
         }
         Ok((0..=samples as usize).map(|k| k as f64 * step).collect())
     }
@@ -267,10 +282,14 @@ pub struct Column {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     pub fell_over: bool,
+    /// What made it fall: `"lean"` (|lean| reached the fall lean) or `"steer"` (|steer|
+    /// reached the steer limit: the front wheel turned across the bicycle).
+    pub fall_cause: Option<&'static str>,
     /// When |lean| reached the fall limit (s).
     pub fall_time: Option<f64>,
-    /// The fall limit (rad).
+    /// The fall limits (rad).
     pub fall_lean: f64,
+    pub steer_limit: f64,
     /// The last time simulated (s).
     pub end_time: f64,
     /// Largest contact height over the samples (m).
@@ -343,14 +362,14 @@ pub fn simulate(
     let schedule = InputSchedule::new(loads, equations)?;
     let n = &equations.model.nonlinear;
     let (nq, ni) = (n.coordinates.len(), n.independent_speeds);
-    let lean = equations.coordinate_index("lean");
-    if let Some(k) = lean
-        && state.coordinates[k].abs() >= settings.fall_lean
-    {
-        return Err(argument(
-            "lean",
-            format!("the start is already beyond the fall limit of {} rad", settings.fall_lean),
-        ));
+    let limits: Vec<(usize, f64, &'static str)> = [("lean", settings.fall_lean), ("steer", settings.steer_limit)]
+        .into_iter()
+        .filter_map(|(name, limit)| equations.coordinate_index(name).map(|k| (k, limit, name)))
+        .collect();
+    for &(k, limit, name) in &limits {
+        if state.coordinates[k].abs() >= limit {
+            return Err(argument(name, format!("the start is already beyond the fall limit of {limit} rad")));
+        }
     }
     let speed_of: Vec<usize> = n.coordinates.iter().map(|c| c.speed).collect();
     let layout = layout(equations);
@@ -366,8 +385,10 @@ pub fn simulate(
 
     let mut summary = Summary {
         fell_over: false,
+        fall_cause: None,
         fall_time: None,
         fall_lean: settings.fall_lean,
+        steer_limit: settings.steer_limit,
         end_time: 0.0,
         max_constraint_residual: 0.0,
         energy_drift: 0.0,
@@ -402,7 +423,9 @@ pub fn simulate(
             dy[2 + nq..].copy_from_slice(&rates.accelerations[..ni]);
             Ok(())
         };
-        let mut fall_event = |_t: f64, y: &[f64]| lean.map_or(-1.0, |k| y[2 + k].abs() - settings.fall_lean);
+        // Positive once any limit is passed.
+        let beyond = |y: &[f64]| limits.iter().map(|&(k, limit, _)| y[2 + k].abs() - limit).fold(-1.0, f64::max);
+        let mut fall_event = |_t: f64, y: &[f64]| beyond(y);
         let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
         let mut record = |t: f64, y: &[f64]| samples.push((t, y.to_vec()));
         let solution = integrate(&mut rhs, t0, &y, &segment, settings.tolerances, Some(&mut fall_event), &mut record)
@@ -419,7 +442,10 @@ pub fn simulate(
         statistics.rejected_steps += solution.statistics.rejected_steps;
         statistics.evaluations += solution.statistics.evaluations;
         if let Outcome::Event { t } = solution.outcome {
-            samples.pop();
+            let (_, at_fall) = samples.pop().expect("the event state is output");
+            let reached =
+                limits.iter().max_by(|a, b| (at_fall[2 + a.0].abs() - a.1).total_cmp(&(at_fall[2 + b.0].abs() - b.1)));
+            summary.fall_cause = reached.map(|&(_, _, name)| name);
             summary.fell_over = true;
             summary.fall_time = Some(t);
             summary.end_time = t;

@@ -16,6 +16,7 @@ use crate::analysis::DEFAULT_MAX_SPEED;
 use crate::design::{self, DesignInput, Target};
 use crate::geometry::{Geometry, GeometryError};
 use crate::params::library;
+use crate::simulation::{self, Equations, Loads, Settings, Start};
 
 /// Speeds in an eigenvalue sweep, evenly spaced from 0 to the maximum speed.
 pub const SWEEP_POINTS: usize = 201;
@@ -110,14 +111,7 @@ pub(super) async fn analyse(
             "max_speed = {max_speed} m/s is out of range: expected more than 0 and at most {DEFAULT_MAX_SPEED} m/s"
         )));
     }
-    let (parameters, geometry) = match (&request.bicycle, &request.geometry) {
-        (Some(_), Some(_)) => return Err(ApiError::invalid("give either a bicycle or geometry changes, not both")),
-        (Some(name), None) => (library::bicycle(name).map_err(|error| ApiError::invalid(error.to_string()))?, None),
-        (None, changes) => {
-            let geometry = changed_geometry(&state.nominal, changes.as_ref().unwrap_or(&BTreeMap::new()))?;
-            (geometry.benchmark_parameters().map_err(geometry_error)?, Some(geometry))
-        }
-    };
+    let (parameters, geometry) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
     let polynomial = design::characteristic_polynomial(state.model, &parameters).map_err(ApiError::invalid)?;
     let stability = polynomial.stability(DEFAULT_MAX_SPEED).map_err(|error| ApiError::invalid(error.to_string()))?;
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
@@ -134,6 +128,23 @@ pub(super) async fn analyse(
         "side_view": side_view(&parameters, geometry.as_ref())?,
         "warnings": warnings,
     })))
+}
+
+/// The parameters of a library bicycle or of the nominal geometry with changes, and that
+/// geometry.
+fn chosen_bicycle(
+    state: &AppState,
+    bicycle: Option<&str>,
+    changes: Option<&BTreeMap<String, f64>>,
+) -> Result<(ParameterSet, Option<Geometry>), ApiError> {
+    match (bicycle, changes) {
+        (Some(_), Some(_)) => Err(ApiError::invalid("give either a bicycle or geometry changes, not both")),
+        (Some(name), None) => Ok((library::bicycle(name).map_err(|error| ApiError::invalid(error.to_string()))?, None)),
+        (None, changes) => {
+            let geometry = changed_geometry(&state.nominal, changes.unwrap_or(&BTreeMap::new()))?;
+            Ok((geometry.benchmark_parameters().map_err(geometry_error)?, Some(geometry)))
+        }
+    }
 }
 
 /// What the page needs to draw the bicycle from the side, in a frame with x forward and z
@@ -194,4 +205,71 @@ pub(super) async fn design(
         .map_err(|error| ApiError::internal(format!("the design failed: {error}")))?
         .map_err(|error| ApiError::invalid(error.to_string()))?;
     Ok(Json(json!({ "target": target, "outcome": outcome })))
+}
+
+/// The push of `POST /api/simulate`: a lean rate (rad/s) from upright, at most this.
+const MAX_PUSH: f64 = 2.0;
+/// Longest simulation a request may ask for (s).
+const MAX_DURATION: f64 = 30.0;
+/// Fastest speed a request may simulate (m/s).
+const MAX_SIMULATED_SPEED: f64 = 20.0;
+/// Output interval of the page's simulations (s).
+const SIMULATION_STEP: f64 = 0.02;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SimulateRequest {
+    bicycle: Option<String>,
+    geometry: Option<BTreeMap<String, f64>>,
+    speed: f64,
+    #[serde(default = "default_push")]
+    lean_rate: f64,
+    #[serde(default = "default_duration")]
+    duration: f64,
+}
+
+fn default_push() -> f64 {
+    0.5
+}
+
+fn default_duration() -> f64 {
+    10.0
+}
+
+/// `POST /api/simulate`: the nonlinear motion after a push.
+pub(super) async fn simulate(
+    State(state): State<Arc<AppState>>,
+    request: Result<Json<SimulateRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(request) = request?;
+    let in_range = |name: &str, value: f64, low: f64, high: f64, unit: &str| {
+        if (low..=high).contains(&value) {
+            Ok(())
+        } else {
+            Err(ApiError::invalid(format!("{name} = {value} {unit} is out of range: expected {low} to {high} {unit}")))
+        }
+    };
+    in_range("speed", request.speed, 0.0, MAX_SIMULATED_SPEED, "m/s")?;
+    in_range("lean_rate", request.lean_rate, -MAX_PUSH, MAX_PUSH, "rad/s")?;
+    in_range("duration", request.duration, 0.0, MAX_DURATION, "s")?;
+    let (parameters, _) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
+    crate::params::validate(&parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
+    let start =
+        Start { speed: request.speed, coordinates: vec![], speeds: vec![("lean_rate".into(), request.lean_rate)] };
+    let settings = Settings::new(request.duration, SIMULATION_STEP);
+    let model = state.model;
+    let trajectory = tokio::task::spawn_blocking(move || {
+        let mut equations = Equations::new(model, &parameters).map_err(|error| error.to_string())?;
+        simulation::simulate(&mut equations, &start, &Loads::default(), &settings).map_err(|error| error.to_string())
+    })
+    .await
+    .map_err(|error| ApiError::internal(format!("the simulation failed: {error}")))?
+    .map_err(ApiError::invalid)?;
+    let column = |name: &str| json!(trajectory.column(name).unwrap_or_default());
+    Ok(Json(json!({
+        "t": column("t"),
+        "lean": column("lean"),
+        "steer": column("steer"),
+        "summary": trajectory.summary,
+    })))
 }

@@ -1,7 +1,7 @@
 //! The designer's web page and its JSON API, served by `bikedyn serve`.
 //!
 //! One page (HTML, script and style compiled into the program, no external resources) and
-//! three JSON routes; speeds in m/s, lengths in m, angles in degrees, masses in kg:
+//! four JSON routes; speeds in m/s, lengths in m, angles in degrees (the simulation's in rad), masses in kg:
 //!
 //! - `GET /api/bicycles`: the usable library bicycles and the adjustable geometry's inputs
 //!   with their values and bounds.
@@ -13,6 +13,10 @@
 //! - `POST /api/design` `{"geometry": {…}, "weave_below": V1, "capsize_above": V2,
 //!   "vary": [INPUT, …]}` (`capsize_above`, `vary` optional): the inverse design of
 //!   [`crate::design`] from that geometry.
+//! - `POST /api/simulate` `{"bicycle": NAME}` or `{"geometry": {…}}`, `"speed"` (m/s, 0 to
+//!   20), optional `"lean_rate"` (the push, rad/s, default 0.5, at most 2 either way) and
+//!   `"duration"` (s, default 10, at most 30): the nonlinear motion from upright after the
+//!   push, `{"t", "lean", "steer", "summary"}` sampled every 0.02 s (angles in rad).
 //!
 //! Every error of a request is a 4xx response `{"error": MESSAGE}`: malformed JSON (400), a
 //! body over [`BODY_LIMIT`] bytes (413), a body that is not `application/json` (415), an
@@ -62,6 +66,7 @@ pub fn router() -> Result<Router, String> {
         .route("/api/bicycles", get(api::bicycles))
         .route("/api/analyse", axum::routing::post(api::analyse))
         .route("/api/design", axum::routing::post(api::design))
+        .route("/api/simulate", axum::routing::post(api::simulate))
         .fallback(|| async { ApiError::not_found("no such page or API route") })
         .method_not_allowed_fallback(|| async { ApiError::method_not_allowed() })
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
