@@ -1,7 +1,8 @@
 //! The designer's web page and its JSON API, served by `bikedyn serve`.
 //!
 //! One page (HTML, script and style compiled into the program, no external resources) and
-//! four JSON routes; speeds in m/s, lengths in m, angles in degrees (the simulation's in rad), masses in kg:
+//! four JSON routes; speeds in m/s, lengths in m, angles in degrees (the simulation's in
+//! rad), masses in kg:
 //!
 //! - `GET /api/bicycles`: the usable library bicycles and the adjustable geometry's inputs
 //!   with their values and bounds.
