@@ -77,6 +77,73 @@ pub fn derive(model: &Model) -> Result<Derived, GenerateError> {
     Ok(Derived { symbols, canonical, nonlinear })
 }
 
+/// Checks the staged nonlinear equations of [`nonlinear`] against Kane's equations of
+/// [`kane::Dynamics`] multiplied out, as identities in every symbol: M = −∂G/∂u̇ and
+/// f = G at u̇ = 0 for the generalized forces G; A = ∂c/∂u for the contact velocities c; the
+/// rate term b = ċ at u̇ = 0 up to ω_heading × c (zero where the constraints hold); the root
+/// contact velocity. The inverse roots stay symbols on both sides. For the generator's tests.
+pub fn verify_nonlinear(model: &Model) -> Result<(), String> {
+    use std::collections::{HashMap, HashSet};
+
+    use algebra::{add, apply, cross, int, substitute};
+    use symbolica::atom::{Atom, AtomCore};
+
+    let symbols = symbols::Symbols::new(model);
+    let algebra = Algebra::new(symbols.all_trig());
+    let kin = kinematics::Kinematics::new(model, &symbols, &algebra).map_err(|e| e.to_string())?;
+    let calculus = calculus::Calculus::new(model, &symbols, &algebra, &kin.inverse_roots);
+    let dynamics = kane::Dynamics::new(model, &symbols, &algebra, &kin, &calculus);
+    let form =
+        nonlinear::nonlinear(model, &symbols, &algebra, &kin, &calculus, &dynamics).map_err(|e| e.to_string())?;
+
+    let roots: HashSet<algebra::Symbol> = kin.inverse_roots.iter().map(|r| r.symbol).collect();
+    let mut values = HashMap::new();
+    for (s, value) in form.definitions.iter().filter(|(s, _)| !roots.contains(s)) {
+        let expanded = algebra.reduce(&substitute(value, &values));
+        values.insert(*s, expanded);
+    }
+    let expand = |e: &Atom| algebra.reduce(&substitute(e, &values));
+    let at_rest: HashMap<algebra::Symbol, Atom> = symbols.acceleration.values().map(|&a| (a, int(0))).collect();
+    let identity = |what: String, difference: Atom| {
+        let difference = algebra.reduce(&difference);
+        if difference.is_zero() {
+            Ok(())
+        } else {
+            Err(format!("{what}: the staged and the multiplied-out forms differ by {} terms", difference.nterms()))
+        }
+    };
+    let speeds = &dynamics.speeds;
+    for (r, force) in dynamics.generalized_forces.iter().enumerate() {
+        for (s, name) in speeds.iter().enumerate() {
+            let direct = -force.derivative(symbols.acceleration[name]);
+            identity(format!("M[{r}][{s}]"), expand(&form.mass_matrix[r][s]) - direct)?;
+        }
+        identity(format!("f[{r}]"), expand(&form.forcing[r]) - substitute(force, &at_rest))?;
+    }
+    let working_rate = kin.angular_velocity[kin.working_frame].as_ref().expect("working frame");
+    for (k, contact) in dynamics.velocity_constraints.chunks(3).enumerate() {
+        let c: [Atom; 3] = [contact[0].clone(), contact[1].clone(), contact[2].clone()];
+        let turning = cross(working_rate, &c);
+        for j in 0..3 {
+            let row = 3 * k + j;
+            for (s, name) in speeds.iter().enumerate() {
+                let direct = c[j].derivative(symbols.speed[name]);
+                identity(format!("A[{row}][{s}]"), expand(&form.constraint_matrix[row][s]) - direct)?;
+            }
+            let direct = substitute(&calculus.d_dt(&c[j]), &at_rest) + &turning[j];
+            identity(format!("b[{row}]"), expand(&form.constraint_bias[row]) - direct)?;
+        }
+    }
+    let root = model.wheels.iter().position(|w| w.contact == model_spec::ir::Contact::Root).expect("validated");
+    let arm = &kin.wheel_contact[root].centre_to_contact;
+    let arm_rate = add(&calculus.d_dt_vector(arm), &cross(working_rate, arm));
+    let direct = apply(&kin.heading, &add(&kin.velocity[model.wheels[root].centre], &arm_rate));
+    for j in 0..3 {
+        identity(format!("contact velocity[{j}]"), expand(&form.contact_velocity[j]) - &direct[j])?;
+    }
+    Ok(())
+}
+
 /// A generated file: where it goes (relative to the generated crate) and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct GeneratedFile {

@@ -16,11 +16,12 @@ type Outcome = Result<(), String>;
 type Case = (&'static str, fn() -> Outcome);
 
 fn main() -> ExitCode {
-    let cases: [Case; 4] = [
+    let cases: [Case; 5] = [
         ("generated/ is what model-spec/ gives", checked_in_code_is_fresh),
         ("rolling disc: canonical form equals the hand derivation", rolling_disc_matches_hand_derivation),
         ("a spec the generator cannot linearise is refused with the reason", unbalanced_steady_motion_is_refused),
         ("a body added to the Whipple spec equals merging it into the rear frame", added_body_equals_merged_rear_frame),
+        ("staged nonlinear equations equal Kane's equations multiplied out", staged_nonlinear_equations_are_exact),
     ];
     let mut failed = 0;
     for (name, case) in cases {
@@ -251,6 +252,18 @@ fn added_body_equals_merged_rear_frame() -> Outcome {
                 }
             }
         }
+    }
+    Ok(())
+}
+
+/// The emitted nonlinear equations are staged through named intermediates (partial
+/// velocities, chained point accelerations, the contact arm's rate); multiplied back out they
+/// are Kane's equations as derived directly, for both models.
+fn staged_nonlinear_equations_are_exact() -> Outcome {
+    let (spec_dir, _) = codegen::workspace_dirs();
+    for name in ["whipple", "rider_lean"] {
+        let model = model_spec::load(&spec_dir.join(format!("{name}.toml"))).map_err(|e| e.to_string())?;
+        codegen::verify_nonlinear(&model).map_err(|e| format!("{name}: {e}"))?;
     }
     Ok(())
 }
