@@ -138,8 +138,8 @@ pub fn verify_nonlinear(model: &Model) -> Result<(), String> {
     let arm = &kin.wheel_contact[root].centre_to_contact;
     let arm_rate = add(&calculus.d_dt_vector(arm), &cross(working_rate, arm));
     let direct = apply(&kin.heading, &add(&kin.velocity[model.wheels[root].centre], &arm_rate));
-    for j in 0..3 {
-        identity(format!("contact velocity[{j}]"), expand(&form.contact_velocity[j]) - &direct[j])?;
+    for (j, (staged, direct)) in form.contact_velocity.iter().zip(&direct).enumerate() {
+        identity(format!("contact velocity[{j}]"), expand(staged) - direct)?;
     }
     Ok(())
 }
