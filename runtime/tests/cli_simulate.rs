@@ -129,6 +129,46 @@ fn other_models_take_their_own_coordinates_and_inputs_by_name() {
     std::fs::remove_file(&path).ok();
 }
 
+/// The "t" column of a `simulate --json` run.
+fn times(args: &[&str]) -> Vec<f64> {
+    let out = json(args);
+    out["t"].as_array().expect("t").iter().map(|x| x.as_f64().expect("number")).collect()
+}
+
+#[test]
+fn the_series_ends_at_the_duration_whatever_the_step() {
+    let base = ["simulate", "--speed", "5", "--lean-rate", "0.5", "--json", "--duration"];
+    let with = |extra: &[&str]| times(&[base.as_slice(), extra].concat());
+    let t = with(&["1", "--step", "0.3"]);
+    assert_eq!(t.len(), 5, "{t:?}");
+    assert_eq!(t.last(), Some(&1.0));
+    assert_eq!(with(&["1", "--step", "10"]), [0.0, 1.0]);
+    assert_eq!(with(&["0", "--step", "0.1"]), [0.0]);
+    // A pulse edge on the end, and pulses too short to resolve, change nothing of the grid.
+    assert_eq!(with(&["0.7", "--step", "0.1", "--pulse", "1,0.3,0.4"]).len(), 8);
+    assert_eq!(with(&["1", "--pulse", "1,0.5,1e-16"]).len(), 101);
+    let late = json(&["simulate", "--speed", "5", "--duration", "1", "--pulse", "1,2,1", "--json"]);
+    assert_eq!(late["summary"]["inputs_applied"], false, "a pulse after the end does not act");
+}
+
+#[test]
+fn standing_still_gives_no_nan() {
+    let out = json(&["simulate", "--speed", "0", "--duration", "1", "--json"]);
+    assert!(out["summary"]["relative_energy_drift"].is_null(), "no kinetic energy to compare with");
+    let text = success(&["simulate", "--speed", "0", "--lean", "0.1", "--duration", "3", "--csv"]);
+    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+    assert!(text.contains("fell over: yes"), "standing still it falls");
+}
+
+#[test]
+fn set_gives_a_speed_its_value() {
+    let eom = json(&["eom", "--speed", "5", "--set", "rear_wheel_rate=-10", "--json"]);
+    assert_eq!(number(&eom, "rear_wheel_rate"), -10.0);
+    assert!((number(&eom, "speed") - 3.0).abs() < 1e-12, "{eom}");
+    let eom = json(&["eom", "--speed", "5", "--lean-rate", "1", "--set", "lean_rate=2", "--json"]);
+    assert_eq!(number(&eom, "lean_rate"), 2.0);
+}
+
 #[test]
 fn a_fall_is_reported_and_stops_the_series() {
     let out = json(&["simulate", "--speed", "3", "--lean-rate", "0.5", "--duration", "10", "--json"]);
@@ -138,7 +178,8 @@ fn a_fall_is_reported_and_stops_the_series() {
     let fall = number(summary, "fall_time");
     assert!(fall > 0.5 && fall < 5.0, "{summary}");
     let t = out["t"].as_array().expect("t");
-    assert!(t.last().and_then(Value::as_f64).expect("samples") <= fall);
+    assert_eq!(t.last().and_then(Value::as_f64), Some(fall), "the fall is the last sample");
+    assert_eq!(number(summary, "end_time"), fall);
     let text = success(&["simulate", "--speed", "3", "--lean-rate", "0.5", "--duration", "10"]);
     assert!(text.contains("fell over: yes"), "{text}");
 }
@@ -161,7 +202,10 @@ fn bad_input_is_refused_with_the_reason() {
         (&["simulate", "--speed", "5", "--duration", "-1"], "duration: must be ≥ 0 s"),
         (&["simulate", "--speed", "5", "--duration", "1", "--step", "0"], "step: must be > 0 s"),
         (&["simulate", "--speed", "5", "--duration", "1", "--step", "-0.1"], "step: must be > 0 s"),
-        (&["simulate", "--speed", "5", "--duration", "1", "--lean", "2"], "lean: 2 rad is unreachable"),
+        (
+            &["simulate", "--speed", "5", "--duration", "1", "--lean", "2"],
+            "lean: 2 rad is unreachable: beyond a right angle",
+        ),
         (&["eom", "--speed", "5", "--lean", "-1.6"], "lean: -1.6 rad is unreachable"),
         (
             &["simulate", "--speed", "5", "--duration", "1", "--pulse", "1,2"],

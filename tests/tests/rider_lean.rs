@@ -183,11 +183,9 @@ fn the_nonlinear_hip_conserves_energy_without_damping_and_dissipates_it_with() {
     let lower = combine(body_b(&library::benchmark()), upper_array(&UPPER, 1.0), -1.0);
     let free = simulate("rider_lean", &extended(lower, upper_array(&UPPER, 1.0), 1000.0, 0.0), 5.0);
     let s = &free.summary;
-    eprintln!(
-        "undamped hip: |ΔE|/KE0 = {:.2e}, contact height ≤ {:.1e} m",
-        s.relative_energy_drift, s.max_constraint_residual
-    );
-    assert!(s.relative_energy_drift <= 1e-9, "{:.3e}", s.relative_energy_drift);
+    let drift = s.relative_energy_drift.expect("it moves");
+    eprintln!("undamped hip: |ΔE|/KE0 = {:.2e}, contact height ≤ {:.1e} m", drift, s.max_constraint_residual);
+    assert!(drift <= 1e-9, "{drift:.3e}");
     let hip = free.column("rider_lean").expect("the hip angle is a column");
     assert!(hip.iter().fold(0.0_f64, |m, x| m.max(x.abs())) > 1e-4, "the hip moves");
 

@@ -28,11 +28,12 @@ fn column<'a>(t: &'a Trajectory, name: &str) -> &'a [f64] {
 fn energy_is_conserved_and_the_wheels_stay_on_the_ground() {
     let t = run(5.0, 0.5, 10.0, 0.01);
     let s = &t.summary;
+    let drift = s.relative_energy_drift.expect("it moves");
     eprintln!(
         "5 m/s, lean rate 0.5 rad/s, 10 s at rtol {:e}, atol {:e}: |ΔE|/KE0 = {:.2e}, max contact height {:.2e} m, {} steps ({} rejected), {} evaluations",
         s.tolerances.relative,
         s.tolerances.absolute,
-        s.relative_energy_drift,
+        drift,
         s.max_constraint_residual,
         s.statistics.accepted_steps,
         s.statistics.rejected_steps,
@@ -40,7 +41,7 @@ fn energy_is_conserved_and_the_wheels_stay_on_the_ground() {
     );
     assert!(!s.fell_over);
     assert_eq!(column(&t, "t").len(), 1001);
-    assert!(s.relative_energy_drift <= 1e-9, "relative energy drift {:.3e}", s.relative_energy_drift);
+    assert!(drift <= 1e-9, "relative energy drift {drift:.3e}");
     assert!(s.max_constraint_residual <= 1e-10, "contact residual {:.3e} m", s.max_constraint_residual);
     // The energy really moves between kinetic and potential: the check is not vacuous.
     let lean = column(&t, "lean");
@@ -87,9 +88,18 @@ fn the_bicycle_falls_well_below_the_weave_speed() {
     assert!(s.fell_over);
     let fall = s.fall_time.expect("a fall time");
     assert!(fall < 5.0, "fell at {fall} s");
-    // The series stops at the fall, and never shows a lean beyond the limit.
-    assert!(column(&t, "t").last().expect("samples") <= &fall);
-    assert!(column(&t, "lean").iter().all(|x| x.abs() < s.fall_lean && x.is_finite()));
+    // The series ends with the fall, and never shows a lean or steer beyond its limit.
+    assert_eq!(column(&t, "t").last(), Some(&fall));
+    assert_eq!(s.end_time, fall);
+    assert!(column(&t, "lean").iter().all(|x| x.abs() <= s.fall_lean * (1.0 + 1e-9) && x.is_finite()));
+    assert!(column(&t, "steer").iter().all(|x| x.abs() <= s.steer_limit * (1.0 + 1e-9) && x.is_finite()));
+    let (lean, steer) = (column(&t, "lean").last().expect("a sample"), column(&t, "steer").last().expect("a sample"));
+    let at_limit = match s.fall_cause {
+        Some("lean") => (lean.abs() - s.fall_lean).abs(),
+        Some("steer") => (steer.abs() - s.steer_limit).abs(),
+        other => panic!("fall cause {other:?}"),
+    };
+    assert!(at_limit <= 1e-9, "the last sample is {at_limit:.3e} rad from the limit");
 }
 
 #[test]

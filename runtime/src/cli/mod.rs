@@ -62,8 +62,9 @@ pub enum Command {
     /// Simulate the nonlinear motion: a time series sampled every --step seconds
     ///
     /// From steady running at --speed with the given lean, steer and rates, under constant
-    /// torques and an optional steer torque pulse. Stops, and says so, when |lean| reaches
-    /// --fall-lean. Angles in rad, rates in rad/s, torques in N·m, times in s.
+    /// torques and an optional steer torque pulse, up to --duration (the last sample). Stops,
+    /// and says so, when |lean| reaches --fall-lean or |steer| --steer-limit; that fall is
+    /// the last sample. Angles in rad, rates in rad/s, torques in N·m, times in s.
     Simulate(simulate::Args),
 }
 

@@ -24,17 +24,17 @@ pub struct Args {
     #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
     pub step: f64,
     /// |lean| at which the bicycle counts as fallen and the simulation stops (rad)
-    #[arg(long, value_name = "RAD", default_value_t = DEFAULT_FALL_LEAN)]
+    #[arg(long, value_name = "RAD", default_value_t = DEFAULT_FALL_LEAN, allow_hyphen_values = true)]
     pub fall_lean: f64,
     /// |steer| at which the front wheel counts as turned across the bicycle, which then
     /// jack-knifes, and the simulation stops (rad)
-    #[arg(long, value_name = "RAD", default_value_t = DEFAULT_STEER_LIMIT)]
+    #[arg(long, value_name = "RAD", default_value_t = DEFAULT_STEER_LIMIT, allow_hyphen_values = true)]
     pub steer_limit: f64,
     /// Relative error tolerance of each integration step
-    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.relative)]
+    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.relative, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute error tolerance of each integration step
-    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.absolute)]
+    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.absolute, allow_hyphen_values = true)]
     pub atol: f64,
     /// Print JSON: one array per column ("t", "x", "y", "yaw", "lean", "pitch", "steer",
     /// "lean_rate", "steer_rate", "speed", "energy"), "units", and a "summary" object
@@ -105,10 +105,11 @@ fn summary_lines(t: &Trajectory) -> Vec<String> {
     lines.push(format!("end time: {} s", s.end_time));
     lines.push(format!("max constraint residual: {:.3e} m", s.max_constraint_residual));
     let work = if s.inputs_applied { " (the inputs do work)" } else { "" };
-    lines.push(format!(
-        "energy drift: {:.3e} J, {:.3e} of the initial kinetic energy{work}",
-        s.energy_drift, s.relative_energy_drift
-    ));
+    let relative = match s.relative_energy_drift {
+        Some(r) => format!(", {r:.3e} of the initial kinetic energy"),
+        None => ", the initial kinetic energy is zero".to_string(),
+    };
+    lines.push(format!("energy drift: {:.3e} J{relative}{work}", s.energy_drift));
     lines.push(format!("tolerances: relative {:e}, absolute {:e}", s.tolerances.relative, s.tolerances.absolute));
     lines.push(format!(
         "steps: {} accepted, {} rejected, {} evaluations (Dormand–Prince 5(4))",
@@ -125,12 +126,17 @@ fn to_json(t: &Trajectory) -> Value {
     Value::Object(map)
 }
 
+/// The shortest text that reads back as `x`, with an exponent where plain digits would be long.
+fn number(x: f64) -> String {
+    if x != 0.0 && !(1e-5..1e16).contains(&x.abs()) { format!("{x:e}") } else { x.to_string() }
+}
+
 fn print_csv(t: &Trajectory) {
     let names: Vec<&str> = t.columns.iter().map(|c| c.name.as_str()).collect();
     println!("{}", names.join(","));
     let rows = t.columns.first().map_or(0, |c| c.values.len());
     for i in 0..rows {
-        let cells: Vec<String> = t.columns.iter().map(|c| c.values[i].to_string()).collect();
+        let cells: Vec<String> = t.columns.iter().map(|c| number(c.values[i])).collect();
         println!("{}", cells.join(","));
     }
     let units: Vec<String> = t.columns.iter().map(|c| format!("{} {}", c.name, c.unit)).collect();

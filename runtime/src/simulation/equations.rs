@@ -48,7 +48,7 @@ impl fmt::Display for EquationsError {
             EquationsError::Unsupported { model, reason } => write!(f, "model `{model}`: {reason}"),
             EquationsError::NoContact { reason } => write!(f, "no contact configuration: {reason}"),
             EquationsError::Singular { what } => write!(f, "the {what} is singular in this configuration"),
-            EquationsError::NonFinite { what } => write!(f, "the {what} is not finite in this configuration"),
+            EquationsError::NonFinite { what } => write!(f, "the {what} became non-finite in this configuration"),
         }
     }
 }

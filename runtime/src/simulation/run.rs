@@ -58,8 +58,8 @@ fn finite(name: &str, value: f64) -> Result<f64, SimulationError> {
 }
 
 /// A starting motion: steady straight running at `speed` (m/s), with the named coordinates
-/// (rad) and independent speeds (rad/s) changed from it. The dependent coordinates follow
-/// from the contact constraints.
+/// (rad) and independent speeds (rad/s) set to the values given (the last value of a name
+/// given twice). The dependent coordinates follow from the contact constraints.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Start {
     pub speed: f64,
@@ -92,15 +92,16 @@ impl Start {
                 return Err(argument(name, "is fixed by the contact constraints and cannot be set"));
             }
             let value = finite(name, *value)?;
-            // Beyond a right angle a joint angle turns the bicycle over (lean) or its front
-            // wheel back to front (steer); the heading and the wheels' rotations may be anything.
+            // Beyond a right angle a joint angle lays the bicycle on the ground (lean), turns
+            // its front wheel back to front (steer) or folds the rider; the heading and the
+            // wheels' rotations may be anything.
             if n.coordinates[k].role == generated::Role::Independent
                 && !n.coordinates[k].wheel
                 && value.abs() >= std::f64::consts::FRAC_PI_2
             {
                 return Err(argument(
                     name,
-                    format!("{value} rad is unreachable with the wheels on the ground: |{name}| < π/2 rad expected"),
+                    format!("{value} rad is unreachable: beyond a right angle (|{name}| < π/2 rad expected)"),
                 ));
             }
             q[k] = value;
@@ -115,7 +116,7 @@ impl Start {
                     format!("not an independent speed of `{}` (they are: {})", equations.model.name, known.join(", ")),
                 )
             })?;
-            u[k] += finite(name, *value)?;
+            u[k] = finite(name, *value)?;
         }
         Ok(State { coordinates: q, speeds: u })
     }
@@ -236,6 +237,9 @@ pub struct Settings {
     pub steer_limit: f64,
 }
 
+/// Most samples one simulation may return.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 impl Settings {
     pub fn new(duration: f64, step: f64) -> Self {
         Self {
@@ -247,7 +251,8 @@ impl Settings {
         }
     }
 
-    fn output_times(&self) -> Result<Vec<f64>, SimulationError> {
+    /// Every setting in its domain, or the first that is not.
+    pub fn validate(&self) -> Result<(), SimulationError> {
         let duration = finite("duration", self.duration)?;
         let step = finite("step", self.step)?;
         if duration < 0.0 {
@@ -256,9 +261,9 @@ impl Settings {
         if step <= 0.0 {
             return Err(argument("step", format!("must be > 0 s, got {step}")));
         }
-        let samples = (duration / step * (1.0 + 1e-12)).floor();
-        if samples > 1e7 {
-            return Err(argument("step", format!("{samples} samples; at most 10 000 000 (use a longer step)")));
+        let samples = duration / step;
+        if samples >= MAX_SAMPLES as f64 {
+            return Err(argument("step", format!("{samples:.3e} samples; at most {MAX_SAMPLES} (use a longer step)")));
         }
         for (name, limit) in [("fall lean", self.fall_lean), ("steer limit", self.steer_limit)] {
             let limit = finite(name, limit)?;
@@ -266,7 +271,31 @@ impl Settings {
                 return Err(argument(name, format!("must be in (0, π/2) rad, got {limit}")));
             }
         }
-        Ok((0..=samples as usize).map(|k| k as f64 * step).collect())
+        let Tolerances { relative, absolute } = self.tolerances;
+        for (name, tolerance) in [("relative tolerance", relative), ("absolute tolerance", absolute)] {
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(argument(name, format!("must be a number above 0, got {tolerance}")));
+            }
+        }
+        if relative < 1e-14 {
+            return Err(argument("relative tolerance", format!("{relative} is below what f64 can honour (≥ 1e-14)")));
+        }
+        Ok(())
+    }
+
+    /// 0, step, 2·step, … up to the duration, and the duration itself when it is off that grid.
+    fn output_times(&self) -> Vec<f64> {
+        let (duration, step) = (self.duration, self.step);
+        // A grid point within rounding of the duration is the duration.
+        let whole = (duration / step * (1.0 + 1e-12)).floor() as usize;
+        let mut times: Vec<f64> = (0..=whole).map(|k| (k as f64 * step).min(duration)).collect();
+        let last = *times.last().expect("t = 0");
+        if duration - last > 1e-12 * duration.max(step) {
+            times.push(duration);
+        } else if let Some(end) = times.last_mut() {
+            *end = duration;
+        }
+        times
     }
 }
 
@@ -285,20 +314,21 @@ pub struct Summary {
     /// What made it fall: `"lean"` (|lean| reached the fall lean) or `"steer"` (|steer|
     /// reached the steer limit: the front wheel turned across the bicycle).
     pub fall_cause: Option<&'static str>,
-    /// When |lean| reached the fall limit (s).
+    /// When |lean| or |steer| reached its limit (s).
     pub fall_time: Option<f64>,
     /// The fall limits (rad).
     pub fall_lean: f64,
     pub steer_limit: f64,
-    /// The last time simulated (s).
+    /// The last time simulated (s): the duration, or the fall's time.
     pub end_time: f64,
     /// Largest contact height over the samples (m).
     pub max_constraint_residual: f64,
     /// Largest |E(t) − E(0)| over the samples (J).
     pub energy_drift: f64,
-    /// The same relative to the initial kinetic energy.
-    pub relative_energy_drift: f64,
-    /// Work done by the inputs makes E change; the drift measures conservation only without them.
+    /// The same relative to the initial kinetic energy (none when that is zero).
+    pub relative_energy_drift: Option<f64>,
+    /// Whether any input acted. E is kinetic energy plus the potential of gravity and the
+    /// joint springs, so the drift measures conservation only without inputs or joint dampers.
     pub inputs_applied: bool,
     pub tolerances: Tolerances,
     #[serde(flatten)]
@@ -350,14 +380,22 @@ fn layout(equations: &Equations) -> Vec<(String, &'static str, Source)> {
     out
 }
 
-/// Simulates from `start` under `loads`, sampling every `settings.step` seconds.
+/// Times within rounding of each other or of the ends count as one.
+fn distinct(a: f64, b: f64) -> bool {
+    (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Simulates from `start` under `loads`, sampling every `settings.step` seconds up to
+/// `settings.duration`; a fall ends the series with one more sample, at the fall.
 pub fn simulate(
     equations: &mut Equations,
     start: &Start,
     loads: &Loads,
     settings: &Settings,
 ) -> Result<Trajectory, SimulationError> {
-    let times = settings.output_times()?;
+    settings.validate()?;
+    let times = settings.output_times();
+    let end = *times.last().expect("at least t = 0");
     let state = start.state(equations)?;
     let schedule = InputSchedule::new(loads, equations)?;
     let n = &equations.model.nonlinear;
@@ -377,42 +415,39 @@ pub fn simulate(
         layout.iter().map(|(name, unit, _)| Column { name: name.clone(), unit, values: Vec::new() }).collect();
 
     // y = (contact x, contact y, q, u_i).
+    let width = 2 + nq + ni;
     let mut y: Vec<f64> =
         [0.0, 0.0].into_iter().chain(state.coordinates.iter().copied()).chain(state.speeds.iter().copied()).collect();
     let mut inputs = vec![0.0; n.inputs.len()];
     let no_inputs = vec![0.0; n.inputs.len()];
-    let inputs_applied = schedule.constant.iter().any(|&x| x != 0.0) || schedule.pulse.is_some_and(|p| p.1 != 0.0);
 
-    let mut summary = Summary {
-        fell_over: false,
-        fall_cause: None,
-        fall_time: None,
-        fall_lean: settings.fall_lean,
-        steer_limit: settings.steer_limit,
-        end_time: 0.0,
-        max_constraint_residual: 0.0,
-        energy_drift: 0.0,
-        relative_energy_drift: 0.0,
-        inputs_applied,
-        tolerances: settings.tolerances,
-        statistics: Statistics::default(),
-    };
-    let mut initial_energy = None;
-    let mut failure: Option<SimulationError> = None;
-
-    // Integrate piecewise between the inputs' jumps, so that no step straddles one.
-    let end = *times.last().expect("at least t = 0");
-    let mut breaks: Vec<f64> = schedule.switches().into_iter().filter(|&t| t > 0.0 && t < end).collect();
-    breaks.push(end);
-    let mut t0 = 0.0;
-    let mut next_sample = 0;
-    for &t1 in &breaks {
-        schedule.at(t0, &mut inputs);
-        let mut segment: Vec<f64> = times[next_sample..].iter().copied().take_while(|&t| t <= t1).collect();
-        if segment.last() != Some(&t1) {
-            segment.push(t1);
+    // Integrate piecewise between the inputs' jumps, so that no step straddles one. Jumps
+    // within rounding of another or of an end merge; each piece's inputs are those at its
+    // middle, so a pulse shorter than rounding has no piece of its own and no effect.
+    let mut breaks: Vec<f64> = vec![0.0];
+    for t in schedule.switches() {
+        if t > 0.0 && t < end && breaks.iter().all(|&b| distinct(b, t)) && distinct(t, end) {
+            breaks.push(t);
         }
-        let mut end_state = y.clone();
+    }
+    breaks.sort_by(f64::total_cmp);
+    breaks.push(end);
+    let mut inputs_applied = false;
+
+    let mut statistics = Statistics::default();
+    let mut fall: Option<(f64, &'static str)> = None;
+    // Samples as one flat buffer of states, `width` values each.
+    let mut sampled: Vec<f64> = Vec::with_capacity(times.len() * width);
+    let mut sample_times: Vec<f64> = Vec::with_capacity(times.len());
+    let mut next_sample = 0;
+    for piece in breaks.windows(2) {
+        let (t0, t1) = (piece[0], piece[1]);
+        schedule.at(0.5 * (t0 + t1), &mut inputs);
+        inputs_applied |= inputs.iter().any(|&x| x != 0.0);
+        let mut outputs: Vec<f64> = times[next_sample..].iter().copied().take_while(|&t| t <= t1).collect();
+        if outputs.last() != Some(&t1) {
+            outputs.push(t1);
+        }
         let mut rhs = |_t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), EquationsError> {
             let rates = equations.rates(&y[2..2 + nq], &y[2 + nq..], &inputs)?;
             dy[0] = rates.contact_velocity[0];
@@ -426,62 +461,71 @@ pub fn simulate(
         // Positive once any limit is passed.
         let beyond = |y: &[f64]| limits.iter().map(|&(k, limit, _)| y[2 + k].abs() - limit).fold(-1.0, f64::max);
         let mut fall_event = |_t: f64, y: &[f64]| beyond(y);
-        let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
-        let mut record = |t: f64, y: &[f64]| samples.push((t, y.to_vec()));
-        let solution = integrate(&mut rhs, t0, &y, &segment, settings.tolerances, Some(&mut fall_event), &mut record)
-            .map_err(SimulationError::Integration);
-        let solution = match solution {
-            Ok(s) => s,
-            Err(e) => {
-                failure = Some(e);
-                break;
+        let mut piece_end = y.clone();
+        let mut record = |t: f64, state: &[f64]| {
+            if next_sample < times.len() && t == times[next_sample] {
+                next_sample += 1;
+                sample_times.push(t);
+                sampled.extend_from_slice(state);
             }
+            piece_end.copy_from_slice(state);
         };
-        let statistics = &mut summary.statistics;
+        let solution = integrate(&mut rhs, t0, &y, &outputs, settings.tolerances, Some(&mut fall_event), &mut record)
+            .map_err(SimulationError::Integration)?;
         statistics.accepted_steps += solution.statistics.accepted_steps;
         statistics.rejected_steps += solution.statistics.rejected_steps;
         statistics.evaluations += solution.statistics.evaluations;
         if let Outcome::Event { t } = solution.outcome {
-            let (_, at_fall) = samples.pop().expect("the event state is output");
-            let reached =
-                limits.iter().max_by(|a, b| (at_fall[2 + a.0].abs() - a.1).total_cmp(&(at_fall[2 + b.0].abs() - b.1)));
-            summary.fall_cause = reached.map(|&(_, _, name)| name);
-            summary.fell_over = true;
-            summary.fall_time = Some(t);
-            summary.end_time = t;
-        }
-        for (t, state) in &samples {
-            if next_sample < times.len() && *t == times[next_sample] {
-                next_sample += 1;
-                let (q, u) = (&state[2..2 + nq], &state[2 + nq..]);
-                let kinetic = equations.rates(q, u, &no_inputs)?.kinetic_energy;
-                let energy = kinetic + equations.potential_energy(q);
-                let (e0, k0) = *initial_energy.get_or_insert((energy, kinetic));
-                summary.energy_drift = summary.energy_drift.max((energy - e0).abs());
-                summary.relative_energy_drift = summary.energy_drift / k0;
-                summary.max_constraint_residual = summary.max_constraint_residual.max(equations.contact_residual(q));
-                for (column, (_, _, source)) in columns.iter_mut().zip(&layout) {
-                    column.values.push(match source {
-                        Source::Time => *t,
-                        Source::Contact(i) => state[*i],
-                        Source::Coordinate(k) => q[*k],
-                        Source::Speed(k) => u[*k],
-                        Source::ForwardSpeed => equations.forward_speed(u),
-                        Source::Energy => energy,
-                    });
-                }
-                summary.end_time = *t;
+            // The last state recorded is the one at the fall.
+            let cause = limits
+                .iter()
+                .max_by(|a, b| (piece_end[2 + a.0].abs() - a.1).total_cmp(&(piece_end[2 + b.0].abs() - b.1)))
+                .map_or("lean", |&(_, _, name)| name);
+            fall = Some((t, cause));
+            if sample_times.last() != Some(&t) {
+                sample_times.push(t);
+                sampled.extend_from_slice(&piece_end);
             }
-            end_state.clone_from(state);
-        }
-        if summary.fell_over {
             break;
         }
-        y = end_state;
-        t0 = t1;
+        y = piece_end;
     }
-    if let Some(e) = failure {
-        return Err(e);
+
+    let mut summary = Summary {
+        fell_over: fall.is_some(),
+        fall_cause: fall.map(|(_, cause)| cause),
+        fall_time: fall.map(|(t, _)| t),
+        fall_lean: settings.fall_lean,
+        steer_limit: settings.steer_limit,
+        end_time: *sample_times.last().expect("t = 0 is always sampled"),
+        max_constraint_residual: 0.0,
+        energy_drift: 0.0,
+        relative_energy_drift: None,
+        inputs_applied,
+        tolerances: settings.tolerances,
+        statistics,
+    };
+    let mut initial = None;
+    for (t, state) in sample_times.iter().zip(sampled.chunks(width)) {
+        let (q, u) = (&state[2..2 + nq], &state[2 + nq..]);
+        let kinetic = equations.rates(q, u, &no_inputs)?.kinetic_energy;
+        let energy = kinetic + equations.potential_energy(q);
+        let (e0, k0) = *initial.get_or_insert((energy, kinetic));
+        summary.energy_drift = summary.energy_drift.max((energy - e0).abs());
+        summary.max_constraint_residual = summary.max_constraint_residual.max(equations.contact_residual(q));
+        if k0 > 0.0 {
+            summary.relative_energy_drift = Some(summary.energy_drift / k0);
+        }
+        for (column, (_, _, source)) in columns.iter_mut().zip(&layout) {
+            column.values.push(match source {
+                Source::Time => *t,
+                Source::Contact(i) => state[*i],
+                Source::Coordinate(k) => q[*k],
+                Source::Speed(k) => u[*k],
+                Source::ForwardSpeed => equations.forward_speed(u),
+                Source::Energy => energy,
+            });
+        }
     }
     Ok(Trajectory { columns, summary })
 }
