@@ -554,12 +554,13 @@ mod tests {
         (0..=count).map(|i| start + (end - start) * i as f64 / count as f64).collect()
     }
 
-    /// Integrates an infallible system without events, returning every output.
-    fn solve(
+    /// Integrates an infallible system, with an event or without, returning every output.
+    fn solve_with(
         mut rhs: impl FnMut(f64, &[f64], &mut [f64]),
         y0: &[f64],
         output_times: &[f64],
         tolerances: Tolerances,
+        event: Option<&mut EventFunction<'_>>,
     ) -> (Vec<(f64, Vec<f64>)>, Solution) {
         let mut outputs = Vec::new();
         let solution = integrate::<Infallible>(
@@ -571,11 +572,21 @@ mod tests {
             y0,
             output_times,
             tolerances,
-            None,
+            event,
             &mut |t, y| outputs.push((t, y.to_vec())),
         )
         .unwrap_or_else(|error| panic!("integration failed: {error}"));
         (outputs, solution)
+    }
+
+    /// Integrates an infallible system without events.
+    fn solve(
+        rhs: impl FnMut(f64, &[f64], &mut [f64]),
+        y0: &[f64],
+        output_times: &[f64],
+        tolerances: Tolerances,
+    ) -> (Vec<(f64, Vec<f64>)>, Solution) {
+        solve_with(rhs, y0, output_times, tolerances, None)
     }
 
     fn decay(_: f64, y: &[f64], dy: &mut [f64]) {
@@ -692,26 +703,12 @@ mod tests {
 
     /// Integrates with an event, returning the solution and the outputs.
     fn solve_until_event(
-        mut rhs: impl FnMut(f64, &[f64], &mut [f64]),
+        rhs: impl FnMut(f64, &[f64], &mut [f64]),
         y0: &[f64],
         output_times: &[f64],
         mut event: impl FnMut(f64, &[f64]) -> f64,
     ) -> (Vec<(f64, Vec<f64>)>, Solution) {
-        let mut outputs = Vec::new();
-        let solution = integrate::<Infallible>(
-            &mut |t, y, dy| {
-                rhs(t, y, dy);
-                Ok(())
-            },
-            0.0,
-            y0,
-            output_times,
-            tolerances(1e-10, 1e-12),
-            Some(&mut event),
-            &mut |t, y| outputs.push((t, y.to_vec())),
-        )
-        .unwrap_or_else(|error| panic!("integration failed: {error}"));
-        (outputs, solution)
+        solve_with(rhs, y0, output_times, tolerances(1e-10, 1e-12), Some(&mut event))
     }
 
     #[test]
