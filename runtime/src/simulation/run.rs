@@ -172,7 +172,7 @@ impl InputSchedule {
         Ok(Self { constant, pulse })
     }
 
-    /// Inputs on the interval starting at `t` (the pulse is on over [start, end)).
+    /// Inputs at time `t` (the pulse is on over [start, end)).
     fn at(&self, t: f64, inputs: &mut [f64]) {
         inputs.copy_from_slice(&self.constant);
         if let Some((k, amplitude, start, end)) = self.pulse
