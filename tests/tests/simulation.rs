@@ -116,3 +116,51 @@ fn steady_straight_running_is_an_exact_solution() {
     let x = column(&t, "x").last().expect("samples");
     assert!((x - speed * 10.0).abs() <= 1e-9, "x(10 s) = {x}");
 }
+
+#[test]
+fn random_bicycles_from_random_starts_keep_energy_and_contact() {
+    use bikedyn::ParameterSet;
+    use bikedyn_tests::appendix_a::BenchmarkParameters;
+    use bikedyn_tests::random_parameters::draws;
+    use rand::rngs::Xoshiro256PlusPlus;
+    use rand::{RngExt, SeedableRng};
+
+    let base = BenchmarkParameters::meijaard2007().expect("benchmark parameters");
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(0x5111_2008);
+    let (mut worst_drift, mut worst_contact, mut falls) = (0.0_f64, 0.0_f64, 0);
+    for (k, p) in draws(&base, 30, 0xb1c_4c1e).expect("valid base").iter().enumerate() {
+        let mut set = ParameterSet::new(format!("random set {k}"));
+        for (name, value) in p.to_pairs() {
+            set.set(name, value);
+        }
+        let start = Start {
+            speed: rng.random_range(0.5..8.0),
+            coordinates: vec![
+                ("lean".into(), rng.random_range(-0.3..0.3)),
+                ("steer".into(), rng.random_range(-0.3..0.3)),
+            ],
+            speeds: vec![
+                ("lean_rate".into(), rng.random_range(-0.5..0.5)),
+                ("steer_rate".into(), rng.random_range(-0.5..0.5)),
+            ],
+        };
+        let mut eq = Equations::new(models::find("whipple").expect("generated"), &set).expect("equations");
+        let t = simulate(&mut eq, &start, &Loads::default(), &Settings::new(4.0, 0.01))
+            .unwrap_or_else(|e| panic!("random set {k} from {start:?}: {e}"));
+        let s = &t.summary;
+        let drift = s.relative_energy_drift.expect("it moves");
+        assert!(drift <= 1e-8, "random set {k} from {start:?}: relative energy drift {drift:.3e}");
+        assert!(
+            s.max_constraint_residual <= 1e-10,
+            "random set {k}: contact height {:.3e} m",
+            s.max_constraint_residual
+        );
+        assert!(t.columns.iter().all(|c| c.values.iter().all(|x| x.is_finite())), "random set {k}: a non-finite value");
+        worst_drift = worst_drift.max(drift);
+        worst_contact = worst_contact.max(s.max_constraint_residual);
+        falls += usize::from(s.fell_over);
+    }
+    eprintln!(
+        "30 random bicycles and starts: {falls} fell; worst |ΔE|/KE0 {worst_drift:.2e}, contact height {worst_contact:.2e} m"
+    );
+}
