@@ -196,7 +196,7 @@ fn the_plot_is_an_svg_of_lean_and_steer() {
 
 #[test]
 fn bad_input_is_refused_with_the_reason() {
-    let cases: [(&[&str], &str); 10] = [
+    let cases: [(&[&str], &str); 13] = [
         (&["simulate", "--speed", "NaN", "--duration", "1"], "speed: must be a finite number"),
         (&["simulate", "--speed", "inf", "--duration", "1"], "speed: must be a finite number"),
         (&["simulate", "--speed", "5", "--duration", "-1"], "duration: must be ≥ 0 s"),
@@ -216,6 +216,15 @@ fn bad_input_is_refused_with_the_reason() {
             &["simulate", "--speed", "5", "--duration", "1", "--steer-limit", "2"],
             "steer limit: must be in (0, π/2) rad",
         ),
+        (
+            &["simulate", "--speed", "5", "--duration", "1", "--rtol", "0"],
+            "relative tolerance: must be a number above 0",
+        ),
+        (
+            &["simulate", "--speed", "5", "--duration", "1", "--atol", "-1"],
+            "absolute tolerance: must be a number above 0",
+        ),
+        (&["simulate", "--speed", "5", "--duration", "1", "--step", "1e-7"], "step: 1.000e7 samples; at most 1000000"),
     ];
     for (args, expected) in cases {
         let stderr = failure(args);
