@@ -5,10 +5,11 @@
 //! M_rs = Σ_b m v_r·v_s + ω_r·(I ω_s) and f_r = Σ_b v_r·m (g − a⁰) − ω_r·Ḣ⁰ + Q_r,
 //! where v_r, ω_r are the partial velocities, a⁰ and Ḣ⁰ the acceleration and angular
 //! momentum rate with u̇ = 0, and Q_r the inputs and joint springs. The partial velocities,
-//! the inertia-weighted partial angular velocities, a⁰ and Ḣ⁰ are named intermediates
-//! ("definitions"), so that the products in M and f stay short sums of named factors instead
-//! of being multiplied out. The constraints (A(q) u = 0, its rate A u̇ + b = 0, the contact
-//! heights) are eliminated at run time: a few small linear solves.
+//! the inertia-weighted partial angular velocities, the point accelerations (chained from
+//! point to point), Ḣ⁰ and the contact arms and their rates are named intermediates
+//! ("definitions"), so that the products in M, f and b stay short sums of named factors
+//! instead of being multiplied out. The constraints (A(q) u = 0, its rate A u̇ + b = 0, the
+//! contact heights) are eliminated at run time: a few small linear solves.
 
 use model_spec::ir::{Contact, Model, Role};
 use symbolica::atom::{Atom, AtomCore, AtomView};
