@@ -263,10 +263,17 @@ pub fn model_module(
     let inputs = model.inputs.len();
     let name = &model.name;
     let description = &model.description;
+    let optional = |value: Option<f64>| match value {
+        Some(v) => quote!(Some(#v)),
+        None => quote!(None),
+    };
     let params = model.parameters.iter().map(|x| {
         let (n, u, m) = (&x.name, &x.unit, &x.meaning);
-        quote!(Parameter { name: #n, unit: #u, meaning: #m })
+        let (above, below) = (optional(x.above), optional(x.below));
+        quote!(Parameter { name: #n, unit: #u, meaning: #m, above: #above, below: #below })
     });
+    let declared = description_items(model);
+    let typed = typed_parameters(model, n);
     let canonical_coordinates = model.linearisation.coordinates.iter().map(|&c| model.coordinates[c].name.as_str());
     let coordinates = model.coordinates.iter().enumerate().map(|(k, x)| {
         let (n, m) = (&x.name, &x.meaning);
@@ -303,11 +310,16 @@ pub fn model_module(
     ]);
     let tokens = quote! {
         #head
-        use crate::{Canonical, Contact, Coordinate, Dynamics, Input, Nonlinear, Parameter, Role};
+        use crate::{
+            Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter, Nonlinear, Parameter,
+            ParameterSource, Role, Roles, Wheel,
+        };
 
         pub const NAME: &str = #name;
         pub const DESCRIPTION: &str = #description;
         /// Parameters in the order the evaluators take them (`p`).
+        // Declared bounds are the spec's decimals, e.g. π/2 as 1.5707963267948966.
+        #[allow(clippy::approx_constant)]
         pub const PARAMETERS: [Parameter; #p] = [#(#params),*];
         /// The canonical coordinates q, in matrix order.
         pub const CANONICAL_COORDINATES: [&str; #n] = [#(#canonical_coordinates),*];
@@ -317,6 +329,8 @@ pub fn model_module(
         pub const SPEEDS: [&str; #u] = [#(#speeds),*];
         /// The inputs (`inputs`).
         pub const INPUTS: [Input; #inputs] = [#(#input_entries),*];
+        #declared
+        #typed
 
         /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
         #[allow(non_snake_case, clippy::all)]
@@ -405,6 +419,11 @@ pub fn model_module(
             name: NAME,
             description: DESCRIPTION,
             parameters: &PARAMETERS,
+            gravity: GRAVITY,
+            bodies: &BODIES,
+            wheels: &WHEELS,
+            joint_springs: &JOINT_SPRINGS,
+            roles: ROLES,
             coordinates: &CANONICAL_COORDINATES,
             canonical_into,
             nonlinear: Nonlinear {
@@ -425,7 +444,8 @@ pub fn model_module(
     format(tokens).map_err(fail)
 }
 
-/// The crate root: shared types, the model modules and the registry.
+/// The crate root: the shared description types (hand-written, in `bikedyn-model-description`),
+/// the model modules and the registry.
 pub fn library(models: &[&Model], spec_hash: &str) -> Result<String, String> {
     let modules: Vec<Ident> = models.iter().map(|m| ident(&m.name)).collect();
     let head = header(&[
@@ -438,142 +458,7 @@ pub fn library(models: &[&Model], spec_hash: &str) -> Result<String, String> {
     let tokens = quote! {
         #head
 
-        /// A model parameter as declared in its spec.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub struct Parameter {
-            pub name: &'static str,
-            pub unit: &'static str,
-            pub meaning: &'static str,
-        }
-
-        /// The canonical form M q̈ + (v C1 + C0) q̇ + (g K0 + v² K2 + Ks) q = T of a model
-        /// with N canonical coordinates.
-        #[derive(Debug, Clone, Copy, PartialEq)]
-        pub struct Canonical<const N: usize> {
-            pub m: [[f64; N]; N],
-            pub c0: [[f64; N]; N],
-            pub c1: [[f64; N]; N],
-            pub k0: [[f64; N]; N],
-            pub k2: [[f64; N]; N],
-            pub ks: [[f64; N]; N],
-        }
-
-        impl<const N: usize> Canonical<N> {
-            /// Writes M, C0, C1, K0, K2, Ks, each row-major, into the first 6·N² entries of `out`.
-            pub fn write_row_major(&self, out: &mut [f64]) {
-                let blocks = [&self.m, &self.c0, &self.c1, &self.k0, &self.k2, &self.ks];
-                for (slot, value) in out.iter_mut().zip(blocks.into_iter().flatten().flatten()) {
-                    *slot = *value;
-                }
-            }
-        }
-
-        /// How a coordinate is determined.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Role {
-            /// Free: part of the state.
-            Independent,
-            /// Fixed by the holonomic contact constraints.
-            Dependent,
-            /// Absent from the equations of motion (position, heading, wheel angles).
-            Ignorable,
-        }
-
-        /// A coordinate as declared in its spec.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub struct Coordinate {
-            pub name: &'static str,
-            pub meaning: &'static str,
-            pub role: Role,
-            /// Index of its rate among the speeds: q̇ = u[speed].
-            pub speed: usize,
-            /// A wheel's rotation relative to its carrier.
-            pub wheel: bool,
-        }
-
-        /// An input (a generalized force on one coordinate).
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub struct Input {
-            pub name: &'static str,
-            pub unit: &'static str,
-            pub meaning: &'static str,
-            pub coordinate: &'static str,
-        }
-
-        /// The unconstrained equations M u̇ = f for all U speeds, the rate A u̇ + b = 0 of the
-        /// C velocity constraints, and the root wheel's contact velocity in ground axes.
-        #[derive(Debug, Clone, Copy, PartialEq)]
-        pub struct Dynamics<const U: usize, const C: usize> {
-            pub mass_matrix: [[f64; U]; U],
-            pub forcing: [f64; U],
-            pub constraint_bias: [f64; C],
-            pub contact_velocity: [f64; 3],
-        }
-
-        impl<const U: usize, const C: usize> Dynamics<U, C> {
-            /// Writes M (row-major), f, b and the contact velocity into the first U² + U + C + 3 entries of `out`.
-            pub fn write_into(&self, out: &mut [f64]) {
-                let values = self.mass_matrix.iter().flatten().chain(&self.forcing).chain(&self.constraint_bias).chain(&self.contact_velocity);
-                for (slot, value) in out.iter_mut().zip(values) {
-                    *slot = *value;
-                }
-            }
-        }
-
-        /// The H constrained wheels' contact heights (zero in contact) and their Jacobian in the Q coordinates.
-        #[derive(Debug, Clone, Copy, PartialEq)]
-        pub struct Contact<const H: usize, const Q: usize> {
-            pub residual: [f64; H],
-            pub jacobian: [[f64; Q]; H],
-        }
-
-        impl<const H: usize, const Q: usize> Contact<H, Q> {
-            /// Writes the residual and the Jacobian (row-major) into the first H + H·Q entries of `out`.
-            pub fn write_into(&self, out: &mut [f64]) {
-                for (slot, value) in out.iter_mut().zip(self.residual.iter().chain(self.jacobian.iter().flatten())) {
-                    *slot = *value;
-                }
-            }
-        }
-
-        /// A model's nonlinear evaluators on slices: `p` parameters, `q` coordinates, `u` speeds
-        /// and `inputs`, each in declaration order.
-        #[derive(Debug, Clone, Copy)]
-        #[allow(clippy::type_complexity)]
-        pub struct Nonlinear {
-            pub coordinates: &'static [Coordinate],
-            /// Independent speeds first, then the dependent ones.
-            pub speeds: &'static [&'static str],
-            pub independent_speeds: usize,
-            pub inputs: &'static [Input],
-            /// Number of velocity constraints (rows of A).
-            pub constraints: usize,
-            /// Number of holonomic contact constraints.
-            pub holonomic: usize,
-            /// Writes A (constraints × speeds, row-major).
-            pub velocity_constraints_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
-            /// Writes M, f, b and the contact velocity as [`Dynamics::write_into`].
-            pub dynamics_into: fn(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]),
-            /// Writes the contact heights and their Jacobian as [`Contact::write_into`].
-            pub contact_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
-            pub potential_energy: fn(p: &[f64], q: &[f64]) -> f64,
-            /// Writes the independent speeds of the steady motion at a forward speed.
-            pub steady_speeds_into: fn(p: &[f64], v: f64, out: &mut [f64]),
-        }
-
-        /// A generated model.
-        #[derive(Debug, Clone, Copy)]
-        pub struct Model {
-            pub name: &'static str,
-            pub description: &'static str,
-            pub parameters: &'static [Parameter],
-            /// The canonical coordinates, in matrix order.
-            pub coordinates: &'static [&'static str],
-            /// Writes M, C0, C1, K0, K2, Ks (each n×n, row-major) into `out` (6·n² values),
-            /// from `p` in `parameters` order.
-            pub canonical_into: fn(p: &[f64], out: &mut [f64]),
-            pub nonlinear: Nonlinear,
-        }
+        pub use model_description::*;
 
         #(pub mod #modules;)*
 
@@ -581,6 +466,117 @@ pub fn library(models: &[&Model], spec_hash: &str) -> Result<String, String> {
         pub static MODELS: &[Model] = &[#(#modules::MODEL),*];
     };
     format(tokens)
+}
+
+/// The model's gravity, bodies, wheels, joint springs and roles as constants.
+fn description_items(model: &Model) -> TokenStream {
+    let gravity = &model.gravity;
+    let bodies = model.bodies.iter().map(|b| {
+        let (name, meaning, mass) = (&b.name, &b.meaning, &b.mass);
+        let point = &model.points[b.mass_centre];
+        let centre = &point.name;
+        let mut centre_parameters: Vec<&String> = point.offset.iter().flat_map(|e| &e.names).collect();
+        let mut seen = BTreeSet::new();
+        centre_parameters.retain(|n| seen.insert(*n));
+        let entry = |i: usize, j: usize| match &b.inertia[i][j] {
+            Some(p) => quote!(Some(#p)),
+            None => quote!(None),
+        };
+        let moment = |i: usize| b.inertia[i][i].as_deref().unwrap_or_default().to_string();
+        let (xx, yy, zz) = (moment(0), moment(1), moment(2));
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        quote!(Body {
+            name: #name,
+            meaning: #meaning,
+            mass: #mass,
+            mass_centre: #centre,
+            mass_centre_parameters: &[#(#centre_parameters),*],
+            inertia: crate::Inertia { xx: #xx, yy: #yy, zz: #zz, xy: #xy, xz: #xz, yz: #yz },
+        })
+    });
+    let wheels = model.wheels.iter().map(|w| {
+        let (name, meaning, radius, mass) = (&w.name, &w.meaning, &w.radius, &w.mass);
+        let (axial, diametral) = (&w.axial_inertia, &w.diametral_inertia);
+        let contact = match w.contact {
+            model_spec::ir::Contact::Root => quote!(crate::WheelContact::Root),
+            model_spec::ir::Contact::Constrained => quote!(crate::WheelContact::Constrained),
+        };
+        quote!(Wheel {
+            name: #name,
+            meaning: #meaning,
+            radius: #radius,
+            mass: #mass,
+            axial_inertia: #axial,
+            diametral_inertia: #diametral,
+            contact: #contact,
+        })
+    });
+    let springs = model.joint_springs.iter().map(|s| {
+        let (coordinate, stiffness, damping) = (&model.coordinates[s.coordinate].name, &s.stiffness, &s.damping);
+        quote!(JointSpring { coordinate: #coordinate, stiffness: #stiffness, damping: #damping })
+    });
+    let role = |index: Option<usize>| match index {
+        Some(k) => {
+            let name = &model.coordinates[k].name;
+            quote!(Some(#name))
+        }
+        None => quote!(None),
+    };
+    let (lean, steer) = (role(model.roles.lean), role(model.roles.steer));
+    let (nb, nw, ns) = (model.bodies.len(), model.wheels.len(), model.joint_springs.len());
+    quote! {
+        /// The parameter holding the gravitational acceleration.
+        pub const GRAVITY: &str = #gravity;
+        /// The rigid bodies other than the wheels.
+        pub const BODIES: [Body; #nb] = [#(#bodies),*];
+        /// The rolling wheels.
+        pub const WHEELS: [Wheel; #nw] = [#(#wheels),*];
+        /// The torsional springs and dampers on joints.
+        pub const JOINT_SPRINGS: [JointSpring; #ns] = [#(#springs),*];
+        /// The canonical coordinates the analyses give a meaning.
+        pub const ROLES: Roles = Roles { lean: #lean, steer: #steer };
+    }
+}
+
+/// `Parameters`: the model's parameters as a struct of named fields, beside the slice API.
+fn typed_parameters(model: &Model, n: usize) -> TokenStream {
+    let p = model.parameters.len();
+    let fields: Vec<Ident> = model.parameters.iter().map(|x| ident(&x.name)).collect();
+    let names: Vec<&String> = model.parameters.iter().map(|x| &x.name).collect();
+    let docs = model.parameters.iter().map(|x| format!(" {} ({})", x.meaning, x.unit));
+    let indices = 0..p;
+    quote! {
+        /// The parameters by name, in SI units; [`Parameters::to_array`] gives the `p` the
+        /// evaluators take.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #[allow(non_snake_case)]
+        pub struct Parameters {
+            #(#[doc = #docs] pub #fields: f64,)*
+        }
+
+        impl Parameters {
+            /// From values in [`PARAMETERS`] order.
+            pub fn from_array(p: &[f64; #p]) -> Self {
+                Parameters { #(#fields: p[#indices],)* }
+            }
+
+            /// The values in [`PARAMETERS`] order.
+            pub fn to_array(&self) -> [f64; #p] {
+                [#(self.#fields),*]
+            }
+
+            /// From any source of named values; the first parameter it lacks is the error.
+            pub fn from_set(set: &impl ParameterSource) -> Result<Self, MissingParameter> {
+                let get = |name: &'static str| set.parameter(name).ok_or(MissingParameter { model: NAME, name });
+                Ok(Parameters { #(#fields: get(#names)?,)* })
+            }
+
+            /// The canonical matrices for these parameters.
+            pub fn canonical(&self) -> Canonical<#n> {
+                canonical(&self.to_array())
+            }
+        }
+    }
 }
 
 /// Number of terms of each canonical entry, for reports.

@@ -2,201 +2,277 @@
 //!
 //! Regenerate with `cargo run -p bikedyn-codegen --release`.
 //!
-//! spec-sha256: 9bdf4ac4a64d96df4805f07d6ffb483a65b5c692264d482f3dba2777131dd3fc
+//! spec-sha256: 532ca7e1a1644846d2670e861245a21c148e4c8a471ffb30d7546f6409ecf63c
 //!
 //! canonical form: 120 additions, 192 multiplications, 4 divisions, 0 square roots, 2 trigonometric calls
 //!
 //! velocity constraints: 114 additions, 235 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
-//! mass matrix, forcing, constraint rate, contact velocity: 971 additions, 1644 multiplications, 2 divisions, 1 square roots, 12 trigonometric calls
+//! mass matrix, forcing, constraint rate, contact velocity: 974 additions, 1650 multiplications, 2 divisions, 1 square roots, 12 trigonometric calls
 //!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 45 additions, 70 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
-use crate::{Canonical, Contact, Coordinate, Dynamics, Input, Nonlinear, Parameter, Role};
+use crate::{
+    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
+    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+};
 pub const NAME: &str = "rider_lean";
 pub const DESCRIPTION: &str = "Whipple bicycle whose rider's upper body leans about a hip roll axis, held by a torsional spring and damper";
 /// Parameters in the order the evaluators take them (`p`).
+#[allow(clippy::approx_constant)]
 pub const PARAMETERS: [Parameter; 36usize] = [
     Parameter {
         name: "w",
         unit: "m",
         meaning: "wheelbase",
+        above: Some(0f64),
+        below: None,
     },
     Parameter {
         name: "c",
         unit: "m",
         meaning: "trail",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "lam",
         unit: "rad",
         meaning: "steer axis tilt from vertical",
+        above: Some(-1.5707963267948966f64),
+        below: Some(1.5707963267948966f64),
     },
     Parameter {
         name: "g",
         unit: "m/s^2",
         meaning: "gravitational acceleration",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "rR",
         unit: "m",
         meaning: "rear wheel radius",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mR",
         unit: "kg",
         meaning: "rear wheel mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IRxx",
         unit: "kg m^2",
         meaning: "rear wheel diametral moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IRyy",
         unit: "kg m^2",
         meaning: "rear wheel axial moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "xB",
         unit: "m",
         meaning: "rear frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zB",
         unit: "m",
         meaning: "rear frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mB",
         unit: "kg",
         meaning: "rear frame and rider lower body mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBxx",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IByy",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBzz",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBxz",
         unit: "kg m^2",
         meaning: "rear frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "xH",
         unit: "m",
         meaning: "front frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zH",
         unit: "m",
         meaning: "front frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mH",
         unit: "kg",
         meaning: "front frame (fork and handlebar) mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHxx",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHyy",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHzz",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHxz",
         unit: "kg m^2",
         meaning: "front frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "rF",
         unit: "m",
         meaning: "front wheel radius",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mF",
         unit: "kg",
         meaning: "front wheel mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IFxx",
         unit: "kg m^2",
         meaning: "front wheel diametral moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IFyy",
         unit: "kg m^2",
         meaning: "front wheel axial moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mU",
         unit: "kg",
         meaning: "rider upper body mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "xU",
         unit: "m",
         meaning: "upper body mass centre, forward of the rear contact",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zU",
         unit: "m",
         meaning: "upper body mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IUxx",
         unit: "kg m^2",
         meaning: "upper body moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IUyy",
         unit: "kg m^2",
         meaning: "upper body moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IUzz",
         unit: "kg m^2",
         meaning: "upper body moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IUxz",
         unit: "kg m^2",
         meaning: "upper body inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zP",
         unit: "m",
         meaning: "hip roll axis height, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "kP",
         unit: "N m/rad",
         meaning: "hip roll stiffness",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "cP",
         unit: "N m s/rad",
         meaning: "hip roll damping",
+        above: None,
+        below: None,
     },
 ];
 /// The canonical coordinates q, in matrix order.
@@ -284,6 +360,305 @@ pub const INPUTS: [Input; 3usize] = [
         coordinate: "rider_lean",
     },
 ];
+/// The parameter holding the gravitational acceleration.
+pub const GRAVITY: &str = "g";
+/// The rigid bodies other than the wheels.
+pub const BODIES: [Body; 3usize] = [
+    Body {
+        name: "upper_body",
+        meaning: "rider upper body",
+        mass: "mU",
+        mass_centre: "upper_body_mass_centre",
+        mass_centre_parameters: &["zU", "zP"],
+        inertia: crate::Inertia {
+            xx: "IUxx",
+            yy: "IUyy",
+            zz: "IUzz",
+            xy: None,
+            xz: Some("IUxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "rear_frame",
+        meaning: "rear frame",
+        mass: "mB",
+        mass_centre: "rear_frame_mass_centre",
+        mass_centre_parameters: &["xB", "zB", "rR"],
+        inertia: crate::Inertia {
+            xx: "IBxx",
+            yy: "IByy",
+            zz: "IBzz",
+            xy: None,
+            xz: Some("IBxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "front_frame",
+        meaning: "front frame",
+        mass: "mH",
+        mass_centre: "front_frame_mass_centre",
+        mass_centre_parameters: &["xH", "w", "c", "zH"],
+        inertia: crate::Inertia {
+            xx: "IHxx",
+            yy: "IHyy",
+            zz: "IHzz",
+            xy: None,
+            xz: Some("IHxz"),
+            yz: None,
+        },
+    },
+];
+/// The rolling wheels.
+pub const WHEELS: [Wheel; 2usize] = [
+    Wheel {
+        name: "rear_wheel",
+        meaning: "rear wheel",
+        radius: "rR",
+        mass: "mR",
+        axial_inertia: "IRyy",
+        diametral_inertia: "IRxx",
+        contact: crate::WheelContact::Root,
+    },
+    Wheel {
+        name: "front_wheel",
+        meaning: "front wheel",
+        radius: "rF",
+        mass: "mF",
+        axial_inertia: "IFyy",
+        diametral_inertia: "IFxx",
+        contact: crate::WheelContact::Constrained,
+    },
+];
+/// The torsional springs and dampers on joints.
+pub const JOINT_SPRINGS: [JointSpring; 1usize] = [
+    JointSpring {
+        coordinate: "rider_lean",
+        stiffness: "kP",
+        damping: "cP",
+    },
+];
+/// The canonical coordinates the analyses give a meaning.
+pub const ROLES: Roles = Roles {
+    lean: Some("lean"),
+    steer: Some("steer"),
+};
+/// The parameters by name, in SI units; [`Parameters::to_array`] gives the `p` the
+/// evaluators take.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(non_snake_case)]
+pub struct Parameters {
+    /// wheelbase (m)
+    pub w: f64,
+    /// trail (m)
+    pub c: f64,
+    /// steer axis tilt from vertical (rad)
+    pub lam: f64,
+    /// gravitational acceleration (m/s^2)
+    pub g: f64,
+    /// rear wheel radius (m)
+    pub rR: f64,
+    /// rear wheel mass (kg)
+    pub mR: f64,
+    /// rear wheel diametral moment of inertia (kg m^2)
+    pub IRxx: f64,
+    /// rear wheel axial moment of inertia (kg m^2)
+    pub IRyy: f64,
+    /// rear frame mass centre, forward of the rear contact (m)
+    pub xB: f64,
+    /// rear frame mass centre, below the ground (negative: above) (m)
+    pub zB: f64,
+    /// rear frame and rider lower body mass (kg)
+    pub mB: f64,
+    /// rear frame moment of inertia about x at its mass centre (kg m^2)
+    pub IBxx: f64,
+    /// rear frame moment of inertia about y at its mass centre (kg m^2)
+    pub IByy: f64,
+    /// rear frame moment of inertia about z at its mass centre (kg m^2)
+    pub IBzz: f64,
+    /// rear frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IBxz: f64,
+    /// front frame mass centre, forward of the rear contact (m)
+    pub xH: f64,
+    /// front frame mass centre, below the ground (negative: above) (m)
+    pub zH: f64,
+    /// front frame (fork and handlebar) mass (kg)
+    pub mH: f64,
+    /// front frame moment of inertia about x at its mass centre (kg m^2)
+    pub IHxx: f64,
+    /// front frame moment of inertia about y at its mass centre (kg m^2)
+    pub IHyy: f64,
+    /// front frame moment of inertia about z at its mass centre (kg m^2)
+    pub IHzz: f64,
+    /// front frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IHxz: f64,
+    /// front wheel radius (m)
+    pub rF: f64,
+    /// front wheel mass (kg)
+    pub mF: f64,
+    /// front wheel diametral moment of inertia (kg m^2)
+    pub IFxx: f64,
+    /// front wheel axial moment of inertia (kg m^2)
+    pub IFyy: f64,
+    /// rider upper body mass (kg)
+    pub mU: f64,
+    /// upper body mass centre, forward of the rear contact (m)
+    pub xU: f64,
+    /// upper body mass centre, below the ground (negative: above) (m)
+    pub zU: f64,
+    /// upper body moment of inertia about x at its mass centre (kg m^2)
+    pub IUxx: f64,
+    /// upper body moment of inertia about y at its mass centre (kg m^2)
+    pub IUyy: f64,
+    /// upper body moment of inertia about z at its mass centre (kg m^2)
+    pub IUzz: f64,
+    /// upper body inertia tensor entry xz at its mass centre (kg m^2)
+    pub IUxz: f64,
+    /// hip roll axis height, below the ground (negative: above) (m)
+    pub zP: f64,
+    /// hip roll stiffness (N m/rad)
+    pub kP: f64,
+    /// hip roll damping (N m s/rad)
+    pub cP: f64,
+}
+impl Parameters {
+    /// From values in [`PARAMETERS`] order.
+    pub fn from_array(p: &[f64; 36usize]) -> Self {
+        Parameters {
+            w: p[0usize],
+            c: p[1usize],
+            lam: p[2usize],
+            g: p[3usize],
+            rR: p[4usize],
+            mR: p[5usize],
+            IRxx: p[6usize],
+            IRyy: p[7usize],
+            xB: p[8usize],
+            zB: p[9usize],
+            mB: p[10usize],
+            IBxx: p[11usize],
+            IByy: p[12usize],
+            IBzz: p[13usize],
+            IBxz: p[14usize],
+            xH: p[15usize],
+            zH: p[16usize],
+            mH: p[17usize],
+            IHxx: p[18usize],
+            IHyy: p[19usize],
+            IHzz: p[20usize],
+            IHxz: p[21usize],
+            rF: p[22usize],
+            mF: p[23usize],
+            IFxx: p[24usize],
+            IFyy: p[25usize],
+            mU: p[26usize],
+            xU: p[27usize],
+            zU: p[28usize],
+            IUxx: p[29usize],
+            IUyy: p[30usize],
+            IUzz: p[31usize],
+            IUxz: p[32usize],
+            zP: p[33usize],
+            kP: p[34usize],
+            cP: p[35usize],
+        }
+    }
+    /// The values in [`PARAMETERS`] order.
+    pub fn to_array(&self) -> [f64; 36usize] {
+        [
+            self.w,
+            self.c,
+            self.lam,
+            self.g,
+            self.rR,
+            self.mR,
+            self.IRxx,
+            self.IRyy,
+            self.xB,
+            self.zB,
+            self.mB,
+            self.IBxx,
+            self.IByy,
+            self.IBzz,
+            self.IBxz,
+            self.xH,
+            self.zH,
+            self.mH,
+            self.IHxx,
+            self.IHyy,
+            self.IHzz,
+            self.IHxz,
+            self.rF,
+            self.mF,
+            self.IFxx,
+            self.IFyy,
+            self.mU,
+            self.xU,
+            self.zU,
+            self.IUxx,
+            self.IUyy,
+            self.IUzz,
+            self.IUxz,
+            self.zP,
+            self.kP,
+            self.cP,
+        ]
+    }
+    /// From any source of named values; the first parameter it lacks is the error.
+    pub fn from_set(set: &impl ParameterSource) -> Result<Self, MissingParameter> {
+        let get = |name: &'static str| {
+            set
+                .parameter(name)
+                .ok_or(MissingParameter {
+                    model: NAME,
+                    name,
+                })
+        };
+        Ok(Parameters {
+            w: get("w")?,
+            c: get("c")?,
+            lam: get("lam")?,
+            g: get("g")?,
+            rR: get("rR")?,
+            mR: get("mR")?,
+            IRxx: get("IRxx")?,
+            IRyy: get("IRyy")?,
+            xB: get("xB")?,
+            zB: get("zB")?,
+            mB: get("mB")?,
+            IBxx: get("IBxx")?,
+            IByy: get("IByy")?,
+            IBzz: get("IBzz")?,
+            IBxz: get("IBxz")?,
+            xH: get("xH")?,
+            zH: get("zH")?,
+            mH: get("mH")?,
+            IHxx: get("IHxx")?,
+            IHyy: get("IHyy")?,
+            IHzz: get("IHzz")?,
+            IHxz: get("IHxz")?,
+            rF: get("rF")?,
+            mF: get("mF")?,
+            IFxx: get("IFxx")?,
+            IFyy: get("IFyy")?,
+            mU: get("mU")?,
+            xU: get("xU")?,
+            zU: get("zU")?,
+            IUxx: get("IUxx")?,
+            IUyy: get("IUyy")?,
+            IUzz: get("IUzz")?,
+            IUxz: get("IUxz")?,
+            zP: get("zP")?,
+            kP: get("kP")?,
+            cP: get("cP")?,
+        })
+    }
+    /// The canonical matrices for these parameters.
+    pub fn canonical(&self) -> Canonical<3usize> {
+        canonical(&self.to_array())
+    }
+}
 /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
 #[allow(non_snake_case, clippy::all)]
 pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
@@ -632,31 +1007,31 @@ pub fn dynamics(
     let t42 = cos_lean * sin_lam * sin_steer * rF;
     let t43 = -cos_lean * cos_lam * sin_steer * c;
     let t44 = sin_lean * t40 + t42 + t43;
-    let t45 = sin_pitch * xU;
-    let t46 = t45
-        + cos_pitch * (-cos_rider_lean * zU + t11 + zP * (-1.0 + cos_rider_lean)) + rR;
-    let t47 = sin_lean * sin_rider_lean * zU - sin_lean * sin_rider_lean * zP
-        + cos_lean * t46;
-    let t48 = sin_lean * t46 - cos_lean * sin_rider_lean * zU
-        + cos_lean * sin_rider_lean * zP;
-    let t49 = sin_pitch * sin_rider_lean;
-    let t50 = IUyy * t49;
-    let t51 = cos_pitch * IUxz + IUzz * t3;
-    let t52 = cos_pitch
+    let t45 = cos_pitch * IUxz + IUzz * t3;
+    let t46 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t47 = sin_steer * t46;
+    let t48 = IFyy * t47;
+    let t49 = cos_pitch
         + cos_lam * (sin_pitch * sin_lam * t38 + cos_pitch * cos_lam * t35);
-    let t53 = sin_pitch * cos_steer;
-    let t54 = sin_pitch * cos_lam * t38;
-    let t55 = cos_pitch * sin_lam;
-    let t56 = -cos_pitch * sin_lam * cos_steer;
-    let t57 = t53 + cos_lam * (t54 + t55 + t56);
-    let t58 = IHxx * t52 + IHxz * t57;
-    let t59 = sin_pitch * sin_lam - cos_pitch * cos_lam;
-    let t60 = sin_steer * t59;
-    let t61 = IHyy * t60;
-    let t62 = IHzz * t57 + IHxz * t52;
-    let t63 = IFxx * t52;
-    let t64 = IFyy * t60;
-    let t65 = IFxx * t57;
+    let t50 = sin_pitch * cos_steer;
+    let t51 = sin_pitch * cos_lam * t38;
+    let t52 = cos_pitch * sin_lam;
+    let t53 = -cos_pitch * sin_lam * cos_steer;
+    let t54 = t50 + cos_lam * (t51 + t52 + t53);
+    let t55 = IHxx * t49 + IHxz * t54;
+    let t56 = IHyy * t47;
+    let t57 = IHzz * t54 + IHxz * t49;
+    let t58 = IFxx * t49;
+    let t59 = IFxx * t54;
+    let t60 = sin_pitch * xU;
+    let t61 = t60
+        + cos_pitch * (t11 - cos_rider_lean * zU + zP * (-1.0 + cos_rider_lean)) + rR;
+    let t62 = sin_lean * sin_rider_lean * zU - sin_lean * sin_rider_lean * zP
+        + cos_lean * t61;
+    let t63 = sin_lean * t61 - cos_lean * sin_rider_lean * zU
+        + cos_lean * sin_rider_lean * zP;
+    let t64 = sin_pitch * sin_rider_lean;
+    let t65 = IUyy * t64;
     let t66 = w + c + t23;
     let t67 = sin_pitch * t66;
     let t68 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
@@ -690,10 +1065,10 @@ pub fn dynamics(
                         + sin_steer
                             * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
     let t76 = mF * (t41 * t73 + t44 * t75);
-    let t77 = sin_lam * IHxx + cos_lam * IHxz;
-    let t78 = sin_lam * IHxz + cos_lam * IHzz;
-    let t79 = sin_lam * IFxx;
-    let t80 = cos_lam * IFxx;
+    let t77 = sin_lam * IFxx;
+    let t78 = cos_lam * IFxx;
+    let t79 = sin_lam * IHxx + cos_lam * IHxz;
+    let t80 = sin_lam * IHxz + cos_lam * IHzz;
     let t81 = -zP;
     let t82 = zU + t81;
     let t83 = -zU + zP;
@@ -701,7 +1076,7 @@ pub fn dynamics(
         + cos_lean * cos_rider_lean * t83;
     let t85 = sin_lean * cos_rider_lean * t83
         + cos_lean * cos_pitch * sin_rider_lean * t83;
-    let t86 = mU * (t47 * t84 + t48 * t85);
+    let t86 = mU * (t62 * t84 + t63 * t85);
     let t87 = cos_lean * cos_pitch;
     let t88 = -cos_lean * sin_pitch;
     let t89 = IBzz * t87 + IBxz * t88;
@@ -731,29 +1106,29 @@ pub fn dynamics(
             + cos_lam * (sin_pitch * t108 + cos_pitch * t37));
     let t110 = sin_pitch * t106 + cos_pitch * w + t109;
     let t111 = mF * t41 * t110;
-    let t112 = cos_rider_lean * t82 + rR + zP;
+    let t112 = rR + cos_rider_lean * t82 + zP;
     let t113 = cos_pitch * xU;
     let t114 = sin_pitch * t112 + t113;
-    let t115 = mU * t47 * t114;
-    let t116 = sin_lean * cos_rider_lean + cos_lean * cos_pitch * sin_rider_lean;
-    let t117 = IUyy * t116;
-    let t118 = IUzz * t92 + IUxz * t88;
-    let t119 = -sin_pitch;
-    let t120 = sin_lean * cos_lam * sin_steer
-        + cos_lean * (t119 + cos_lam * (t54 + cos_pitch * sin_lam * t38));
-    let t121 = -sin_lean * sin_lam * sin_steer
+    let t115 = t62 * t114 * mU;
+    let t116 = -sin_pitch;
+    let t117 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t116 + cos_lam * (t51 + cos_pitch * sin_lam * t38));
+    let t118 = IFxx * t117;
+    let t119 = sin_lean * cos_steer;
+    let t120 = sin_pitch * cos_lam + t52;
+    let t121 = t119 + cos_lean * sin_steer * t120;
+    let t122 = IFyy * t121;
+    let t123 = -sin_lean * sin_lam * sin_steer
         + cos_lean
             * (cos_pitch * cos_steer
-                + cos_lam * (cos_pitch * cos_lam * t38 + sin_lam * (t119 + t53)));
-    let t122 = IHxx * t120 + IHxz * t121;
-    let t123 = sin_lean * cos_steer;
-    let t124 = sin_pitch * cos_lam + t55;
-    let t125 = t123 + cos_lean * sin_steer * t124;
-    let t126 = IHyy * t125;
-    let t127 = IHzz * t121 + IHxz * t120;
-    let t128 = IFxx * t120;
-    let t129 = IFyy * t125;
-    let t130 = IFxx * t121;
+                + cos_lam * (cos_pitch * cos_lam * t38 + sin_lam * (t116 + t50)));
+    let t124 = IFxx * t123;
+    let t125 = IHxx * t117 + IHxz * t123;
+    let t126 = IHyy * t121;
+    let t127 = IHzz * t123 + IHxz * t117;
+    let t128 = sin_lean * cos_rider_lean + cos_lean * cos_pitch * sin_rider_lean;
+    let t129 = IUyy * t128;
+    let t130 = IUzz * t92 + IUxz * t88;
     let t131 = -sin_rider_lean;
     let t132 = IUxz * t131;
     let t133 = sin_lean * t98;
@@ -779,20 +1154,20 @@ pub fn dynamics(
                     + cos_pitch * t142
                     + cos_lam * (sin_pitch * (t105 + rF) + cos_pitch * t143)));
     let t145 = mF * (t41 * t141 + t44 * t144);
-    let t146 = sin_lean * t114;
-    let t147 = cos_lean
-        * (sin_pitch * (cos_rider_lean * t83 + t11 + t81) - cos_pitch * xU);
-    let t148 = mU * (t47 * t146 + t48 * t147);
-    let t149 = cos_rider_lean * IUyy;
-    let t150 = IUzz * t131;
-    let t151 = cos_lam * sin_steer;
-    let t152 = -sin_lam * sin_steer;
-    let t153 = IHxx * t151 + IHxz * t152;
-    let t154 = cos_steer * IHyy;
-    let t155 = IHzz * t152 + IHxz * t151;
-    let t156 = IFxx * t151;
-    let t157 = cos_steer * IFyy;
-    let t158 = IFxx * t152;
+    let t146 = cos_lam * sin_steer;
+    let t147 = IFxx * t146;
+    let t148 = cos_steer * IFyy;
+    let t149 = -sin_lam * sin_steer;
+    let t150 = IFxx * t149;
+    let t151 = IHxx * t146 + IHxz * t149;
+    let t152 = cos_steer * IHyy;
+    let t153 = IHzz * t149 + IHxz * t146;
+    let t154 = sin_lean * t114;
+    let t155 = cos_lean
+        * (sin_pitch * (t11 + cos_rider_lean * t83 + t81) - cos_pitch * xU);
+    let t156 = mU * (t62 * t154 + t63 * t155);
+    let t157 = cos_rider_lean * IUyy;
+    let t158 = IUzz * t131;
     let t159 = sin_steer
         * (-sin_pitch * zH
             + cos_lam
@@ -803,7 +1178,7 @@ pub fn dynamics(
             + cos_lam
                 * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
                     + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
-    let t161 = mH * t159 * t11 + mF * t160 * t11;
+    let t161 = mH * t159 * t11 + mF * t11 * t160;
     let t162 = -sin_pitch * xH;
     let t163 = cos_pitch * t100;
     let t164 = cos_lam * (sin_pitch * t138 + cos_pitch * t19);
@@ -824,7 +1199,7 @@ pub fn dynamics(
             + cos_lam * (t170 + cos_pitch * sin_lam * t143 + cos_lam * (t171 + t172))
             + t11) - cos_lean * sin_lam * sin_steer * rF
         + cos_lean * cos_lam * sin_steer * c;
-    let t174 = mF * (t160 * t173 + t73 * t110);
+    let t174 = mF * (t73 * t110 + t173 * t160);
     let t175 = t162 + t163 + cos_lam * (sin_pitch * t137 + cos_pitch * t101 + t164)
         + t11;
     let t176 = mH * (t159 * t175 + t68 * t136 + t70 * t139);
@@ -834,14 +1209,14 @@ pub fn dynamics(
         + t11;
     let t178 = mF * (t160 * t177 + t73 * t141 + t75 * t144);
     let t179 = sin_pitch * sin_rider_lean * t83;
-    let t180 = mU * t179 * t11;
+    let t180 = t179 * t11 * mU;
     let t181 = -sin_pitch * xU;
     let t182 = sin_lean
-        * (t181 + cos_pitch * (cos_rider_lean * zU + rR + zP * (1.0 - cos_rider_lean))
+        * (t181 + cos_pitch * (rR + cos_rider_lean * zU + zP * (1.0 - cos_rider_lean))
             + t11) + cos_lean * sin_rider_lean * zU - cos_lean * sin_rider_lean * zP;
-    let t183 = mU * (t179 * t182 + t84 * t114);
+    let t183 = mU * (t179 * t182 + t114 * t84);
     let t184 = t181 + cos_pitch * t112 + t11;
-    let t185 = mU * (t179 * t184 + t84 * t146 + t85 * t147);
+    let t185 = mU * (t179 * t184 + t84 * t154 + t85 * t155);
     let t186 = -sin_lean * rR;
     let t187 = mR * t11 * t186;
     let t188 = -sin_pitch * xB;
@@ -851,16 +1226,16 @@ pub fn dynamics(
     let t192 = mB * t11 * t191;
     let t193 = mH * t11 * t166;
     let t194 = mF * t11 * t173;
-    let t195 = mU * t11 * t182;
+    let t195 = t11 * t182 * mU;
     let t196 = sin_lean * IRyy;
     let t197 = mR * t11 * t11 + IRyy + mB * t11 * t190 + mH * t11 * t175
-        + mF * t11 * t177 + mU * t11 * t184;
+        + mF * t11 * t177 + t11 * mU * t184;
     let t198 = sin_lean * IByy;
     let t199 = mR * t186 * t11;
     let t200 = mB * (t191 * t190 + t98 * t133);
     let t201 = mH * (t166 * t175 + t103 * t136);
-    let t202 = mF * (t173 * t177 + t110 * t141);
-    let t203 = mU * (t182 * t184 + t114 * t146);
+    let t202 = mF * (t110 * t141 + t173 * t177);
+    let t203 = mU * (t182 * t184 + t114 * t154);
     let t204 = -sin_lean * yaw_rate;
     let t205 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
         + cos_pitch * lean_rate * (t204 + pitch_rate);
@@ -882,123 +1257,121 @@ pub fn dynamics(
     let t220 = IRxx * t211;
     let t221 = IRxx * t205 + t211 * t219 - t212 * t220;
     let t222 = -cos_lean * sin_pitch * pitch_rate;
-    let t223 = cos_pitch * lean_rate * pitch_rate - rider_lean_rate * pitch_rate
-        + yaw_rate
-            * (-sin_lean * cos_pitch * lean_rate - sin_lean * rider_lean_rate + t222);
-    let t224 = -sin_pitch * sin_rider_lean * lean_rate * rider_lean_rate
-        + cos_rider_lean * t223
+    let t223 = -sin_lean * cos_pitch * lean_rate - sin_lean * rider_lean_rate + t222;
+    let t224 = -pitch_rate * rider_lean_rate;
+    let t225 = cos_pitch * lean_rate * pitch_rate + t224;
+    let t226 = -sin_pitch * lean_rate * sin_rider_lean * rider_lean_rate
         + yaw_rate
             * (-cos_lean * cos_pitch * sin_rider_lean * rider_lean_rate
-                - cos_lean * sin_rider_lean * lean_rate);
-    let t225 = sin_rider_lean * t216 + cos_rider_lean * t212;
-    let t226 = t204 + t207;
-    let t227 = sin_rider_lean * t226 + cos_rider_lean * t216;
+                - cos_lean * lean_rate * sin_rider_lean + cos_rider_lean * t223)
+        + cos_rider_lean * t225;
+    let t227 = sin_pitch * lean_rate * sin_rider_lean + yaw_rate * t128
+        + pitch_rate * cos_rider_lean;
     let t228 = t209 + t210 + rider_lean_rate;
-    let t229 = IUzz * t227 + IUxz * t228;
-    let t230 = IUyy * t225;
-    let t231 = IUxx * t208 + IUxz * t224 + t225 * t229 - t227 * t230;
-    let t232 = -t231;
-    let t233 = IBzz * t216 + IBxz * t211;
-    let t234 = IBxx * t208 + IBxz * t205 + t212 * t233 - t216 * t213;
-    let t235 = IRxx * t216;
-    let t236 = IRxx * t208 + t212 * t235 - t216 * t219;
-    let t237 = sin_lean * (t45 + cos_pitch * (t11 + t81));
-    let t238 = rR + zP;
-    let t239 = sin_pitch * t238 + t113;
-    let t240 = cos_lean * pitch_rate;
-    let t241 = lean_rate * t237 - t239 * t240;
-    let t242 = lean_rate * lean_rate;
-    let t243 = t204 - rear_wheel_rate + t207;
-    let t244 = rR * (-sin_lean * t242 + yaw_rate * t243);
-    let t245 = cos_lean * lean_rate * pitch_rate;
-    let t246 = cos_lean * (t181 + cos_pitch * t238);
-    let t247 = -cos_lean * yaw_rate * pitch_rate;
-    let t248 = sin_lean * pitch_rate;
-    let t249 = t248 + yaw_rate;
-    let t250 = -t237 * t249 + t246 * t240;
-    let t251 = sin_pitch * cos_rider_lean * t82;
-    let t252 = lean_rate * pitch_rate;
-    let t253 = sin_lean * sin_pitch * lean_rate * rider_lean_rate
-        + cos_lean * (-cos_pitch * rider_lean_rate * pitch_rate + t252);
-    let t254 = sin_lean * sin_rider_lean * t83
+    let t229 = sin_pitch * lean_rate * cos_rider_lean + yaw_rate * t92
+        - pitch_rate * sin_rider_lean;
+    let t230 = t228 * IUxz + t229 * IUzz;
+    let t231 = t227 * IUyy;
+    let t232 = t208 * IUxx + t226 * IUxz + t227 * t230 - t229 * t231;
+    let t233 = -t232;
+    let t234 = IBzz * t216 + IBxz * t211;
+    let t235 = IBxx * t208 + IBxz * t205 + t212 * t234 - t216 * t213;
+    let t236 = IRxx * t216;
+    let t237 = IRxx * t208 + t212 * t236 - t216 * t219;
+    let t238 = sin_lean * (t60 + cos_pitch * (t11 + t81));
+    let t239 = rR + zP;
+    let t240 = sin_pitch * t239 + t113;
+    let t241 = cos_lean * pitch_rate;
+    let t242 = lean_rate * t238 - t240 * t241;
+    let t243 = lean_rate * lean_rate;
+    let t244 = t204 - rear_wheel_rate + t207;
+    let t245 = rR * (-sin_lean * t243 + yaw_rate * t244);
+    let t246 = cos_lean * lean_rate * pitch_rate;
+    let t247 = cos_lean * (t181 + cos_pitch * t239);
+    let t248 = -cos_lean * yaw_rate * pitch_rate;
+    let t249 = sin_lean * pitch_rate;
+    let t250 = t249 + yaw_rate;
+    let t251 = -t238 * t250 + t247 * t241;
+    let t252 = sin_pitch * cos_rider_lean * t82;
+    let t253 = lean_rate * pitch_rate;
+    let t254 = sin_lean * sin_pitch * lean_rate * rider_lean_rate
+        + cos_lean * (-cos_pitch * pitch_rate * rider_lean_rate + t253);
+    let t255 = sin_lean * sin_rider_lean * t83
         + cos_lean * cos_pitch * cos_rider_lean * t82;
-    let t255 = t247 + sin_pitch * rider_lean_rate * t226;
-    let t256 = cos_pitch * rider_lean_rate + lean_rate;
-    let t257 = sin_lean * sin_pitch * rider_lean_rate + t240;
+    let t256 = t248 + sin_pitch * (-sin_lean * yaw_rate * rider_lean_rate + t224);
+    let t257 = t249 - cos_lean * sin_pitch * rider_lean_rate + yaw_rate;
     let t258 = sin_lean * cos_pitch * cos_rider_lean * t83
         + cos_lean * sin_rider_lean * t83;
-    let t259 = -t251 * t257 + t258 * t256;
-    let t260 = t248 - cos_lean * sin_pitch * rider_lean_rate + yaw_rate;
-    let t261 = -t258 * t260 + t254 * t257;
-    let t262 = -mU
-        * (-lean_rate * t241 + t244 + t239 * t245 - t246 * t247 + t249 * t250
-            + t251 * t253 - t254 * t255 - t256 * t259 + t260 * t261);
-    let t263 = -lean_rate * t246 + t239 * t249;
-    let t264 = cos_lean * rR * t242;
-    let t265 = -sin_lean * pitch_rate;
-    let t266 = lean_rate * (t265 + yaw_rate);
-    let t267 = lean_rate * (t265 + cos_lean * sin_pitch * rider_lean_rate + yaw_rate)
+    let t259 = sin_lean * sin_pitch * rider_lean_rate + t241;
+    let t260 = -t258 * t257 + t255 * t259;
+    let t261 = cos_pitch * rider_lean_rate + lean_rate;
+    let t262 = -t252 * t259 + t258 * t261;
+    let t263 = -(-lean_rate * t242 + t245 + t240 * t246 - t247 * t248 + t250 * t251
+        + t252 * t254 - t255 * t256 + t257 * t260 - t262 * t261) * mU;
+    let t264 = -lean_rate * t247 + t240 * t250;
+    let t265 = cos_lean * rR * t243;
+    let t266 = -sin_lean * pitch_rate;
+    let t267 = lean_rate * (t266 + yaw_rate);
+    let t268 = lean_rate * (t266 + cos_lean * sin_pitch * rider_lean_rate + yaw_rate)
         + rider_lean_rate * (sin_lean * cos_pitch * pitch_rate + cos_pitch * yaw_rate);
-    let t268 = t251 * t260 - t254 * t256;
-    let t269 = mU
+    let t269 = t252 * t257 - t255 * t261;
+    let t270 = mU
         * (g
-            - (lean_rate * t263 + t264 - t239 * t266 + t237 * t247 - t240 * t250
-                - t251 * t267 + t258 * t255 + t256 * t268 - t257 * t261));
-    let t270 = IUxx * t228 + IUxz * t227;
-    let t271 = IUyy
-        * (sin_pitch * cos_rider_lean * lean_rate * rider_lean_rate
-            + sin_rider_lean * t223
-            + yaw_rate
-                * (cos_lean * cos_pitch * cos_rider_lean * rider_lean_rate
-                    + cos_lean * cos_rider_lean * lean_rate)) - t228 * t229
-        + t227 * t270;
-    let t272 = IUzz * t224 + IUxz * t208 + t228 * t230 - t225 * t270;
-    let t273 = sin_lean * (t10 + t13);
-    let t274 = lean_rate * t273 - t98 * t240;
-    let t275 = cos_lean * (t188 + t189);
-    let t276 = -t273 * t249 + t275 * t240;
-    let t277 = -mB * (-lean_rate * t274 + t244 + t98 * t245 - t275 * t247 + t249 * t276);
-    let t278 = -lean_rate * t275 + t98 * t249;
-    let t279 = mB
-        * (g - (lean_rate * t278 + t264 - t98 * t266 + t273 * t247 - t240 * t276));
-    let t280 = w + c;
-    let t281 = sin_lean * (sin_pitch * t280 - cos_pitch * rR);
-    let t282 = sin_pitch * rR + cos_pitch * t280;
-    let t283 = lean_rate * t281 - t282 * t240;
-    let t284 = cos_lean * (sin_pitch * (t20 + t21) + cos_pitch * rR);
-    let t285 = -t281 * t249 + t284 * t240;
-    let t286 = -lean_rate * t283 + t244 + t282 * t245 - t284 * t247 + t249 * t285;
-    let t287 = sin_pitch * cos_steer * zH + cos_pitch * t22 + t102;
-    let t288 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
-    let t289 = t245
-        + steer_rate * (sin_lean * lean_rate * t59 + cos_lean * pitch_rate * t288);
-    let t290 = -sin_lean * sin_lam * sin_steer * zH
+            - (lean_rate * t264 + t265 - t240 * t267 + t238 * t248 - t241 * t251
+                - t252 * t268 + t258 * t256 - t259 * t260 + t269 * t261));
+    let t271 = t228 * IUxx + t229 * IUxz;
+    let t272 = (sin_pitch * lean_rate * cos_rider_lean * rider_lean_rate
+        + yaw_rate
+            * (cos_lean * cos_pitch * cos_rider_lean * rider_lean_rate
+                + cos_lean * lean_rate * cos_rider_lean + sin_rider_lean * t223)
+        + sin_rider_lean * t225) * IUyy - t228 * t230 + t229 * t271;
+    let t273 = t208 * IUxz + t226 * IUzz + t228 * t231 - t227 * t271;
+    let t274 = sin_lean * (t10 + t13);
+    let t275 = lean_rate * t274 - t98 * t241;
+    let t276 = cos_lean * (t188 + t189);
+    let t277 = -t274 * t250 + t276 * t241;
+    let t278 = -mB * (-lean_rate * t275 + t245 + t98 * t246 - t276 * t248 + t250 * t277);
+    let t279 = -lean_rate * t276 + t98 * t250;
+    let t280 = mB
+        * (g - (lean_rate * t279 + t265 - t98 * t267 + t274 * t248 - t241 * t277));
+    let t281 = w + c;
+    let t282 = sin_lean * (sin_pitch * t281 - cos_pitch * rR);
+    let t283 = sin_pitch * rR + cos_pitch * t281;
+    let t284 = lean_rate * t282 - t283 * t241;
+    let t285 = cos_lean * (sin_pitch * (t20 + t21) + cos_pitch * rR);
+    let t286 = -t282 * t250 + t285 * t241;
+    let t287 = -lean_rate * t284 + t245 + t283 * t246 - t285 * t248 + t250 * t286;
+    let t288 = sin_pitch * cos_steer * zH + cos_pitch * t22 + t102;
+    let t289 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t290 = t246
+        + steer_rate * (sin_lean * lean_rate * t46 + cos_lean * pitch_rate * t289);
+    let t291 = -sin_lean * sin_lam * sin_steer * zH
         + cos_lean * (t67 + cos_pitch * cos_steer * zH + t165)
         + cos_lam
             * (-sin_lean * sin_steer * w - sin_lean * sin_steer * c
                 + sin_lean * sin_steer * xH);
-    let t291 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
-    let t292 = t247 + steer_rate * (sin_lean * yaw_rate * t291 + pitch_rate * t291);
-    let t293 = lean_rate + steer_rate * t124;
-    let t294 = sin_lean * steer_rate * t59 + t240;
-    let t295 = sin_lean * (t69 - cos_pitch * cos_steer * zH + t27) + t30 + t31;
-    let t296 = -t287 * t294 + t295 * t293;
-    let t297 = t248 + cos_lean * steer_rate * t291 + yaw_rate;
-    let t298 = -t295 * t297 + t290 * t294;
-    let t299 = -mH * (t286 + t287 * t289 - t290 * t292 - t293 * t296 + t297 * t298);
-    let t300 = -lean_rate * t284 + t282 * t249;
-    let t301 = lean_rate * t300 + t264 - t282 * t266 + t281 * t247 - t240 * t285;
-    let t302 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
-    let t303 = sin_lean * t302;
-    let t304 = t266
+    let t292 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t293 = t248 + steer_rate * (sin_lean * yaw_rate * t292 + pitch_rate * t292);
+    let t294 = lean_rate + steer_rate * t120;
+    let t295 = sin_lean * steer_rate * t46 + t241;
+    let t296 = sin_lean * (t69 - cos_pitch * cos_steer * zH + t27) + t30 + t31;
+    let t297 = -t288 * t295 + t296 * t294;
+    let t298 = t249 + cos_lean * steer_rate * t292 + yaw_rate;
+    let t299 = -t296 * t298 + t291 * t295;
+    let t300 = -mH * (t287 + t288 * t290 - t291 * t293 - t294 * t297 + t298 * t299);
+    let t301 = -lean_rate * t285 + t283 * t250;
+    let t302 = lean_rate * t301 + t265 - t283 * t267 + t282 * t248 - t241 * t286;
+    let t303 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t304 = sin_lean * t303;
+    let t305 = t267
         + steer_rate
-            * (t303 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+            * (t304 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
                 + lean_rate
                     * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
-    let t305 = t287 * t297 - t290 * t293;
-    let t306 = mH * (g - (t301 - t287 * t304 + t295 * t292 + t293 * t305 - t294 * t298));
-    let t307 = -sin_lean + t123;
-    let t308 = -sin_pitch * lean_rate * pitch_rate
+    let t306 = t288 * t298 - t291 * t294;
+    let t307 = mH * (g - (t302 - t288 * t305 + t296 * t293 + t294 * t306 - t295 * t299));
+    let t308 = -sin_lean + t119;
+    let t309 = -sin_pitch * lean_rate * pitch_rate
         + cos_lam
             * (cos_lam
                 * (lean_rate
@@ -1006,7 +1379,7 @@ pub fn dynamics(
                     + yaw_rate
                         * (cos_lean * sin_pitch * sin_steer * steer_rate
                             + cos_lean * cos_pitch * pitch_rate * t38
-                            + sin_pitch * lean_rate * t307))
+                            + sin_pitch * lean_rate * t308))
                 + cos_steer * steer_rate * pitch_rate
                 + lean_rate
                     * (sin_pitch * sin_lam * sin_steer * steer_rate
@@ -1016,10 +1389,10 @@ pub fn dynamics(
                         + cos_lean * sin_pitch * sin_lam * pitch_rate * t35
                         + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
                         + lean_rate
-                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t307)))
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t308)))
         + yaw_rate
             * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
-    let t309 = -sin_lam * cos_steer * steer_rate * pitch_rate
+    let t310 = -sin_lam * cos_steer * steer_rate * pitch_rate
         + cos_lam
             * (cos_lam
                 * (lean_rate
@@ -1028,7 +1401,7 @@ pub fn dynamics(
                     + yaw_rate
                         * (cos_lean * sin_pitch * cos_steer * pitch_rate + t222
                             + cos_lean * cos_pitch * sin_steer * steer_rate
-                            + cos_pitch * lean_rate * t307))
+                            + cos_pitch * lean_rate * t308))
                 + lean_rate
                     * (cos_pitch * sin_lam * sin_steer * steer_rate
                         + sin_lam
@@ -1049,13 +1422,13 @@ pub fn dynamics(
                 + lean_rate
                     * (-sin_lean * cos_pitch * cos_steer
                         - cos_lean * sin_lam * sin_steer));
-    let t310 = sin_lean * cos_steer * yaw_rate;
-    let t311 = sin_steer
-        * (cos_lean * yaw_rate * t124 + sin_pitch * sin_lam * lean_rate
+    let t311 = sin_lean * cos_steer * yaw_rate;
+    let t312 = sin_steer
+        * (cos_lean * yaw_rate * t120 + sin_pitch * sin_lam * lean_rate
             - cos_pitch * cos_lam * lean_rate);
-    let t312 = cos_steer * pitch_rate;
-    let t313 = t310 + t311 + t312;
-    let t314 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+    let t313 = cos_steer * pitch_rate;
+    let t314 = t311 + t312 + t313;
+    let t315 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
         + cos_lam
             * (sin_lam
                 * (t209 + t210
@@ -1066,8 +1439,8 @@ pub fn dynamics(
                         + cos_steer
                             * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
                 + steer_rate) + cos_steer * t216;
-    let t315 = sin_lam * steer_rate;
-    let t316 = t209 + t210 + t315
+    let t316 = sin_lam * steer_rate;
+    let t317 = t209 + t210 + t316
         + cos_lam
             * (sin_pitch * sin_lam * lean_rate * t38
                 + cos_lam
@@ -1075,116 +1448,115 @@ pub fn dynamics(
                         + cos_pitch * lean_rate * t35) + sin_steer * pitch_rate
                 + yaw_rate
                     * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t38));
-    let t317 = IHzz * t314 + IHxz * t316;
-    let t318 = IHyy * t313;
-    let t319 = IHxx * t308 + IHxz * t309 + t313 * t317 - t314 * t318;
-    let t320 = -sin_pitch * sin_lam * pitch_rate;
-    let t321 = cos_pitch * cos_lam * pitch_rate;
-    let t322 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
-    let t323 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
-    let t324 = sin_steer
-        * (lean_rate * t302 - steer_rate * pitch_rate
+    let t318 = IHzz * t315 + IHxz * t317;
+    let t319 = IHyy * t314;
+    let t320 = IHxx * t309 + IHxz * t310 + t314 * t318 - t315 * t319;
+    let t321 = -sin_pitch * sin_lam * pitch_rate;
+    let t322 = cos_pitch * cos_lam * pitch_rate;
+    let t323 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t324 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t325 = sin_steer
+        * (lean_rate * t303 - steer_rate * pitch_rate
             + yaw_rate
-                * (-sin_lean * steer_rate + cos_lean * (t320 + t321)
+                * (-sin_lean * steer_rate + cos_lean * (t321 + t322)
                     + lean_rate
                         * (-sin_lean * sin_pitch * cos_lam
                             - sin_lean * cos_pitch * sin_lam)))
-        + lean_rate * steer_rate * t322
-        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t323);
-    let t325 = IHxx * t316 + IHxz * t314;
-    let t326 = IHyy * t324 - t316 * t317 + t314 * t325;
-    let t327 = IHzz * t309 + IHxz * t308 + t316 * t318 - t313 * t325;
-    let t328 = -sin_pitch * cos_steer * rF - cos_pitch * c + t109;
-    let t329 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + lean_rate * steer_rate * t323
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t324);
+    let t326 = IHxx * t317 + IHxz * t315;
+    let t327 = IHyy * t325 - t317 * t318 + t315 * t326;
+    let t328 = IHzz * t310 + IHxz * t309 + t317 * t319 - t314 * t326;
+    let t329 = -sin_pitch * cos_steer * rF - cos_pitch * c + t109;
+    let t330 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
         + cos_lean
             * (t72 - cos_pitch * cos_steer * rF
                 + cos_lam
                     * (t170 + cos_pitch * sin_lam * c * t35
                         + cos_lam * (sin_pitch * c * t35 + t172)));
-    let t330 = sin_lean
+    let t331 = sin_lean
         * (t74 + cos_pitch * cos_steer * rF
             + cos_lam
                 * (t36 + cos_pitch * sin_lam * c * t38
                     + cos_lam * (sin_pitch * c * t38 + t39))) + t42 + t43;
-    let t331 = -t328 * t294 + t330 * t293;
-    let t332 = -t330 * t297 + t329 * t294;
-    let t333 = t286 + t328 * t289 - t329 * t292 - t293 * t331 + t297 * t332;
-    let t334 = -mF * t333;
-    let t335 = t328 * t297 - t329 * t293;
-    let t336 = t301 - t328 * t304 + t330 * t292 + t293 * t335 - t294 * t332;
-    let t337 = mF * (g - t336);
-    let t338 = IFxx * t314;
-    let t339 = IFyy * (t310 + t311 + t312 + front_wheel_rate);
-    let t340 = IFxx * t308 + t313 * t338 - t314 * t339;
-    let t341 = IFxx * t316;
-    let t342 = IFyy * t324 - t316 * t338 + t314 * t341;
-    let t343 = IFxx * t309 + t316 * t339 - t313 * t341;
-    let t344 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
-    let t345 = t344 - t281 * t245 + t284 * t266 + t240 * t283 - t249 * t300;
-    let t346 = -mH * (t345 - t295 * t289 + t290 * t304 + t294 * t296 - t297 * t305);
-    let t347 = t345 - t330 * t289 + t329 * t304 + t294 * t331 - t297 * t335;
-    let t348 = -mF * t347;
-    let t349 = -mU
-        * (t344 - t237 * t245 + t246 * t266 + t240 * t241 - t249 * t263 - t258 * t253
-            + t254 * t267 + t257 * t259 - t260 * t268);
-    let t350 = -mB * (t344 - t273 * t245 + t275 * t266 + t240 * t274 - t249 * t278);
-    let t351 = -mR * t344;
-    let t352 = cos_lean * lean_rate * yaw_rate;
-    let t353 = -(IRyy * t352 - t211 * t235 + t216 * t220);
-    let t354 = -(IByy * t352 - t211 * t233 + t216 * t217);
-    let t355 = -t342;
-    let t356 = cos_lam * cos_lam;
-    let t357 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t356));
-    let t358 = -t356;
-    let t359 = cos_steer * cos_steer;
-    let t360 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t356));
-    let t361 = 1.0
+    let t332 = -t329 * t295 + t331 * t294;
+    let t333 = -t331 * t298 + t330 * t295;
+    let t334 = t287 + t329 * t290 - t330 * t293 - t294 * t332 + t298 * t333;
+    let t335 = -mF * t334;
+    let t336 = t329 * t298 - t330 * t294;
+    let t337 = t302 - t329 * t305 + t331 * t293 + t294 * t336 - t295 * t333;
+    let t338 = mF * (g - t337);
+    let t339 = IFxx * t315;
+    let t340 = IFyy * (t311 + t312 + t313 + front_wheel_rate);
+    let t341 = IFxx * t309 + t314 * t339 - t315 * t340;
+    let t342 = IFxx * t317;
+    let t343 = IFyy * t325 - t317 * t339 + t315 * t342;
+    let t344 = IFxx * t310 + t317 * t340 - t314 * t342;
+    let t345 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t346 = t345 - t282 * t246 + t285 * t267 + t241 * t284 - t250 * t301;
+    let t347 = -mH * (t346 - t296 * t290 + t291 * t305 + t295 * t297 - t298 * t306);
+    let t348 = t346 - t331 * t290 + t330 * t305 + t295 * t332 - t298 * t336;
+    let t349 = -mF * t348;
+    let t350 = -(t345 - t238 * t246 + t247 * t267 + t241 * t242 - t250 * t264
+        - t258 * t254 + t255 * t268 + t259 * t262 - t257 * t269) * mU;
+    let t351 = -mB * (t345 - t274 * t246 + t276 * t267 + t241 * t275 - t250 * t279);
+    let t352 = -mR * t345;
+    let t353 = cos_lean * lean_rate * yaw_rate;
+    let t354 = -(IRyy * t353 - t211 * t236 + t216 * t220);
+    let t355 = -(IByy * t353 - t211 * t234 + t216 * t217);
+    let t356 = -t343;
+    let t357 = cos_lam * cos_lam;
+    let t358 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t357));
+    let t359 = -t357;
+    let t360 = cos_steer * cos_steer;
+    let t361 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t357));
+    let t362 = 1.0
         + cos_lean
-            * (cos_lean * (t357 + t358 + t359 * (1.0 + t360 + t356))
+            * (cos_lean * (t358 + t359 + t360 * (1.0 + t361 + t357))
                 + cos_steer
                     * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t359;
-    let t362 = 1.0 / t361.sqrt();
-    let t363 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
-    let t364 = sin_lean * cos_steer * front_wheel_rate + t248
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t360;
+    let t363 = 1.0 / t362.sqrt();
+    let t364 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t365 = sin_lean * cos_steer * front_wheel_rate + t249
         + cos_lean
             * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
-                + front_wheel_rate * t363) + yaw_rate;
-    let t365 = sin_lean * sin_steer * t288 + cos_lean * cos_steer;
-    let t366 = -cos_lean * pitch_rate * t60 + lean_rate * t365
-        + steer_rate * (sin_lean * t60 * t291 + t365 * t124);
-    let t367 = t364 * t365 * t366;
-    let t368 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
-    let t369 = sin_lean
+                + front_wheel_rate * t364) + yaw_rate;
+    let t366 = sin_lean * sin_steer * t289 + cos_lean * cos_steer;
+    let t367 = -cos_lean * pitch_rate * t47 + lean_rate * t366
+        + steer_rate * (sin_lean * t47 * t292 + t366 * t120);
+    let t368 = t365 * t366 * t367;
+    let t369 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t370 = sin_lean
         * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
-            + front_wheel_rate * t368) + cos_lean * cos_steer * front_wheel_rate + t240;
-    let t370 = -lean_rate * t125 + steer_rate * (cos_lean * t60 * t291 + t125 * t288)
-        + t60 * t249;
-    let t371 = t362 * t362;
-    let t372 = rF * t362
+            + front_wheel_rate * t369) + cos_lean * cos_steer * front_wheel_rate + t241;
+    let t371 = -lean_rate * t121 + steer_rate * (cos_lean * t47 * t292 + t121 * t289)
+        + t47 * t250;
+    let t372 = t363 * t363;
+    let t373 = rF * t363
         * (cos_lean
-            * (sin_lean * (t360 + t356 + t359 * (-1.0 + t357 + t358))
+            * (sin_lean * (t361 + t357 + t360 * (-1.0 + t358 + t359))
                 + cos_lean * cos_steer
                     * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t363);
-    let t373 = sin_lean * lean_rate * steer_rate * t59
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t364);
+    let t374 = sin_lean * lean_rate * steer_rate * t46
         + cos_lean
-            * (t252
+            * (t253
                 + steer_rate
                     * (-sin_pitch * cos_lam * pitch_rate
                         - cos_pitch * sin_lam * pitch_rate)
                 + front_wheel_rate
                     * (-sin_pitch * sin_lam * sin_steer * pitch_rate
                         + cos_pitch * cos_lam * sin_steer * pitch_rate
-                        + cos_steer * lean_rate + steer_rate * t323))
+                        + cos_steer * lean_rate + steer_rate * t324))
         + front_wheel_rate
-            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t368);
-    let t374 = rF * t362 * t361;
-    let t375 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t369);
+    let t375 = rF * t363 * t362;
+    let t376 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
         + steer_rate
-            * (t303 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+            * (t304 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
                 + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
         + front_wheel_rate
             * (sin_lean
@@ -1198,80 +1570,80 @@ pub fn dynamics(
                     * (-cos_lean * sin_lam * sin_steer * lean_rate
                         - cos_lam * sin_steer * yaw_rate)
                 + steer_rate
-                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t56)
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t53)
                         - cos_lean * sin_steer));
-    let t376 = -t364 * t60 * t366;
-    let t377 = sin_pitch
+    let t377 = -t365 * t47 * t367;
+    let t378 = sin_pitch
         * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
-        + cos_pitch * (t315 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
-    let t378 = cos_lean * pitch_rate * t125
-        + steer_rate * (sin_lean * t125 * t59 + cos_lean * t365 * t59)
-        + t365 * (t265 - yaw_rate);
-    let t379 = rF * t362
+        + cos_pitch * (t316 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t379 = cos_lean * pitch_rate * t121
+        + steer_rate * (sin_lean * t121 * t46 + cos_lean * t366 * t46)
+        + t366 * (t266 - yaw_rate);
+    let t380 = rF * t363
         * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
             + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
             + cos_lean
                 * (cos_pitch
-                    * (t119 + sin_pitch * t359
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t359)
-                        + t356 * (2.0 * sin_pitch - 2.0 * sin_pitch * t359))
-                    + cos_lam * (-sin_lam + sin_lam * t359)));
-    let t380 = t247
+                    * (t116 + sin_pitch * t360
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t360)
+                        + t357 * (2.0 * sin_pitch - 2.0 * sin_pitch * t360))
+                    + cos_lam * (-sin_lam + sin_lam * t360)));
+    let t381 = t248
         + steer_rate
-            * (t320 + t321
+            * (t321 + t322
                 + yaw_rate
                     * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
         + front_wheel_rate
             * (sin_pitch * cos_lam * sin_steer * pitch_rate
-                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t322
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t323
                 + yaw_rate
                     * (sin_lean * sin_pitch * cos_lam * sin_steer
                         + sin_lean * cos_pitch * sin_lam * sin_steer
                         - cos_lean * cos_steer));
-    let t381 = -t377 * t365 + t369 * t60;
-    let t382 = 1.0 / cos_lean;
-    let t383 = -sin_lean * lean_rate;
-    let t384 = cos_lean * lean_rate;
-    let t385 = t382 * t382;
-    let t386 = cos_lean * cos_lean;
-    let t387 = -cos_lean * yaw_rate;
+    let t382 = -t378 * t366 + t370 * t47;
+    let t383 = 1.0 / cos_lean;
+    let t384 = -sin_lean * lean_rate;
+    let t385 = cos_lean * lean_rate;
+    let t386 = t383 * t383;
+    let t387 = cos_lean * cos_lean;
+    let t388 = -cos_lean * yaw_rate;
     Dynamics {
         mass_matrix: [
             [
                 sin_pitch * (t0 + t1) + cos_pitch * (t5 + t6 + t7)
                     + mR * (t8 * t8 + t9 * t9) + mB * (t15 * t15 + t16 * t16)
                     + mH * (t29 * t29 + t32 * t32) + mF * (t41 * t41 + t44 * t44)
-                    + mU * (t47 * t47 + t48 * t48) + t49 * t50 + t3 * t51 + t52 * t58
-                    + t60 * t61 + t57 * t62 + t52 * t63 + t60 * t64 + t57 * t65,
-                t71 + t76 + t52 * t77 + t57 * t78 + t52 * t79 + t57 * t80,
+                    + t45 * t3 + t47 * t48 + t49 * t55 + t47 * t56 + t54 * t57
+                    + t58 * t49 + t59 * t54 + mU * (t62 * t62 + t63 * t63) + t64 * t65,
+                t71 + t76 + t49 * t77 + t54 * t78 + t49 * t79 + t54 * t80,
                 t2 + t86 + t4,
                 0.0,
                 sin_pitch * (t89 + t90) + cos_pitch * (t94 + t95 + t96) + t99 + t104
-                    + t111 + t115 + t49 * t117 + t3 * t118 + t52 * t122 + t60 * t126
-                    + t57 * t127 + t52 * t128 + t60 * t129 + t57 * t130,
-                cos_pitch * t132 + t135 + t140 + t145 + t148 + t49 * t149 + t3 * t150
-                    + t52 * t153 + t60 * t154 + t57 * t155 + t52 * t156 + t60 * t157
-                    + t57 * t158,
-                t64,
+                    + t111 + t115 + t49 * t118 + t47 * t122 + t54 * t124 + t49 * t125
+                    + t47 * t126 + t54 * t127 + t64 * t129 + t3 * t130,
+                cos_pitch * t132 + t135 + t140 + t145 + t49 * t147 + t47 * t148
+                    + t54 * t150 + t49 * t151 + t47 * t152 + t54 * t153 + t156
+                    + t64 * t157 + t3 * t158,
+                t48,
             ],
             [
-                sin_lam * (t58 + t63) + cos_lam * (t62 + t65) + t71 + t76,
+                sin_lam * (t55 + t58) + cos_lam * (t57 + t59) + t71 + t76,
                 sin_lam * (t77 + t79) + cos_lam * (t78 + t80)
                     + mH * (t159 * t159 + t68 * t68 + t70 * t70)
                     + mF * (t160 * t160 + t73 * t73 + t75 * t75),
                 0.0,
                 t161,
-                sin_lam * (t122 + t128) + cos_lam * (t127 + t130) + t167 + t174,
-                sin_lam * (t153 + t156) + cos_lam * (t155 + t158) + t176 + t178,
+                sin_lam * (t118 + t125) + cos_lam * (t124 + t127) + t167 + t174,
+                sin_lam * (t151 + t147) + cos_lam * (t153 + t150) + t176 + t178,
                 0.0,
             ],
             [
-                t86 + t5,
+                t5 + t86,
                 0.0,
                 mU * (t179 * t179 + t84 * t84 + t85 * t85) + IUxx,
                 t180,
-                t183 + t94,
-                t185 + t132,
+                t94 + t183,
+                t132 + t185,
                 0.0,
             ],
             [
@@ -1279,103 +1651,103 @@ pub fn dynamics(
                 t161,
                 t180,
                 mR * (t11 * t11) + IRyy + mB * (t11 * t11) + mH * (t11 * t11)
-                    + mF * (t11 * t11) + mU * (t11 * t11),
+                    + mF * (t11 * t11) + (t11 * t11) * mU,
                 t187 + t192 + t193 + t194 + t195 + t196,
                 t197,
                 0.0,
             ],
             [
-                t99 + t104 + t111 + t115 + t5 * t88 + t50 * t116 + t51 * t92 + t6 * t88
-                    + t0 * t87 + t58 * t120 + t61 * t125 + t62 * t121 + t7 * t88
-                    + t1 * t87 + t63 * t120 + t64 * t125 + t65 * t121,
-                t167 + t174 + t77 * t120 + t78 * t121 + t79 * t120 + t80 * t121,
+                t99 + t104 + t111 + t115 + t5 * t88 + t45 * t92 + t6 * t88 + t0 * t87
+                    + t48 * t121 + t55 * t117 + t56 * t121 + t57 * t123 + t7 * t88
+                    + t1 * t87 + t58 * t117 + t59 * t123 + t65 * t128,
+                t167 + t174 + t77 * t117 + t78 * t123 + t79 * t117 + t80 * t123,
                 t183 + t91 + t93,
                 t196 + t187 + t192 + t193 + t194 + t195,
                 sin_lean * (t198 + t196) + mR * (t186 * t186)
                     + mB * (t191 * t191 + t98 * t98) + mH * (t166 * t166 + t103 * t103)
-                    + mF * (t173 * t173 + t110 * t110) + mU * (t182 * t182 + t114 * t114)
-                    + t88 * t94 + t116 * t117 + t92 * t118 + t88 * t95 + t87 * t89
-                    + t120 * t122 + t125 * t126 + t121 * t127 + t88 * t96 + t87 * t90
-                    + t120 * t128 + t125 * t129 + t121 * t130,
-                sin_lean * (IRyy + IByy) + t199 + t200 + t201 + t202 + t203 + t88 * t132
-                    + t116 * t149 + t92 * t150 + t120 * t153 + t125 * t154 + t121 * t155
-                    + t120 * t156 + t125 * t157 + t121 * t158,
-                t129,
+                    + mF * (t110 * t110 + t173 * t173) + t88 * t94 + t128 * t129
+                    + t92 * t130 + t88 * t95 + t87 * t89 + t88 * t96 + t87 * t90
+                    + t117 * t118 + t121 * t122 + t123 * t124 + t117 * t125 + t123 * t127
+                    + t126 * t121 + mU * (t182 * t182 + t114 * t114),
+                sin_lean * (IRyy + IByy) + t199 + t200 + t201 + t202 + t88 * t132
+                    + t128 * t157 + t92 * t158 + t121 * t152 + t117 * t147 + t121 * t148
+                    + t123 * t150 + t117 * t151 + t123 * t153 + t203,
+                t122,
             ],
             [
-                cos_steer * (t61 + t64) + cos_rider_lean * t50 + t135 + t140 + t145
-                    + t148 + t51 * t131 + t58 * t151 + t62 * t152 + t63 * t151
-                    + t65 * t152,
-                t176 + t178 + t77 * t151 + t78 * t152 + t79 * t151 + t80 * t152,
+                cos_steer * (t48 + t56) + t135 + t140 + t145 + t45 * t131 + t55 * t146
+                    + t57 * t149 + t58 * t146 + t59 * t149 + cos_rider_lean * t65 + t156,
+                t176 + t178 + t77 * t146 + t78 * t149 + t79 * t146 + t80 * t149,
                 t185 + t132,
                 t197,
-                cos_steer * (t126 + t129) + cos_rider_lean * t117 + t199 + t200 + t201
-                    + t202 + t203 + t118 * t131 + t198 + t122 * t151 + t127 * t152 + t196
-                    + t128 * t151 + t130 * t152,
-                cos_steer * (t154 + t157) + cos_rider_lean * t149 + mR * (t11 * t11)
-                    + IRyy + mB * (t190 * t190 + t133 * t133 + t134 * t134) + IByy
+                cos_steer * (t122 + t126) + t199 + t200 + t201 + t202 + t130 * t131
+                    + t198 + t196 + t118 * t146 + t124 * t149 + t125 * t146 + t127 * t149
+                    + cos_rider_lean * t129 + t203,
+                cos_steer * (t152 + t148) + mR * (t11 * t11) + IRyy
+                    + mB * (t190 * t190 + t133 * t133 + t134 * t134) + IByy
                     + mH * (t175 * t175 + t136 * t136 + t139 * t139)
-                    + mF * (t177 * t177 + t141 * t141 + t144 * t144)
-                    + mU * (t184 * t184 + t146 * t146 + t147 * t147) + t131 * t150
-                    + t151 * t153 + t152 * t155 + t151 * t156 + t152 * t158,
-                t157,
+                    + mF * (t177 * t177 + t141 * t141 + t144 * t144) + t131 * t158
+                    + t146 * t151 + t149 * t153 + t146 * t147 + t149 * t150
+                    + cos_rider_lean * t157
+                    + mU * (t184 * t184 + t154 * t154 + t155 * t155),
+                t148,
             ],
-            [t64, 0.0, 0.0, 0.0, t129, t157, IFyy],
+            [t48, 0.0, 0.0, 0.0, t122, t148, IFyy],
         ],
         forcing: [
-            sin_pitch * (-t218 - t221) + cos_pitch * (t232 - t234 - t236) + lean_torque
-                + t47 * t262 + t48 * t269 - t49 * t271 - t3 * t272 + t15 * t277
-                + t16 * t279 + t29 * t299 + t32 * t306 - t52 * t319 - t60 * t326
-                - t57 * t327 + t8 * (-mR * t244) + t9 * (mR * (g - t264)) + t41 * t334
-                + t44 * t337 - t52 * t340 - t60 * t342 - t57 * t343,
-            sin_lam * (-t319 - t340) + cos_lam * (-t327 - t343) + steer_torque
-                + t159 * t346 + t68 * t299 + t70 * t306 + t160 * t348 + t73 * t334
-                + t75 * t337,
-            -kP * rider_lean - cP * rider_lean_rate + hip_torque + t179 * t349
-                + t84 * t262 + t85 * t269 + t232,
-            t11 * t349 + t11 * t350 + t11 * t346 + t11 * t351 + t353 + t11 * t348,
-            sin_lean * (t354 + t353) + t182 * t349 + t114 * t262 - t88 * t231
-                - t116 * t271 - t92 * t272 + t191 * t350 + t98 * t277 - t88 * t234
-                - t87 * t218 + t166 * t346 + t103 * t299 - t120 * t319 - t125 * t326
-                - t121 * t327 + t186 * t351 - t88 * t236 - t87 * t221 + t173 * t348
-                + t110 * t334 - t120 * t340 - t125 * t342 - t121 * t343,
-            cos_steer * (-t326 + t355) - cos_rider_lean * t271 + t184 * t349
-                + t146 * t262 + t147 * t269 - t131 * t272 + t190 * t350 + t133 * t277
-                + t134 * t279 + t354 + t175 * t346 + t136 * t299 + t139 * t306
-                - t151 * t319 - t152 * t327 + t11 * t351 + t353 + t177 * t348
-                + t141 * t334 + t144 * t337 - t151 * t340 - t152 * t343,
-            t355,
+            sin_pitch * (-t218 - t221) + cos_pitch * (t233 - t235 - t237) + lean_torque
+                + t62 * t263 + t63 * t270 - t272 * t64 - t273 * t3 + t15 * t278
+                + t16 * t280 + t29 * t300 + t32 * t307 - t49 * t320 - t47 * t327
+                - t54 * t328 + t8 * (-mR * t245) + t9 * (mR * (g - t265)) + t41 * t335
+                + t44 * t338 - t341 * t49 - t343 * t47 - t344 * t54,
+            sin_lam * (-t320 - t341) + cos_lam * (-t328 - t344) + steer_torque
+                + t159 * t347 + t68 * t300 + t70 * t307 + t349 * t160 + t335 * t73
+                + t338 * t75,
+            t179 * t350 + t263 * t84 + t270 * t85 + t233 - kP * rider_lean
+                - cP * rider_lean_rate + hip_torque,
+            t11 * t350 + t11 * t351 + t11 * t347 + t11 * t352 + t354 + t11 * t349,
+            sin_lean * (t355 + t354) + t182 * t350 + t114 * t263 - t232 * t88
+                - t272 * t128 - t273 * t92 + t191 * t351 + t98 * t278 - t88 * t235
+                - t87 * t218 + t166 * t347 + t103 * t300 - t117 * t320 - t123 * t328
+                - t327 * t121 + t186 * t352 - t237 * t88 - t221 * t87 + t173 * t349
+                + t335 * t110 - t341 * t117 - t343 * t121 - t344 * t123,
+            cos_steer * (-t327 + t356) + t350 * t184 + t263 * t154 + t270 * t155
+                - t272 * cos_rider_lean - t273 * t131 + t351 * t190 + t278 * t133
+                + t280 * t134 + t355 + t347 * t175 + t300 * t136 + t307 * t139
+                - t320 * t146 - t328 * t149 + t352 * t11 + t354 + t349 * t177
+                + t335 * t141 + t338 * t144 - t341 * t146 - t344 * t149,
+            t356,
         ],
         constraint_bias: [
-            rF * t362
-                * (t367 + t125 * (-2.0 * t369 * t366 + t364 * t370)
-                    + t371 * t125 * (t369 * t366 + t125 * (-t369 * t125 * t366 + t367)))
-                + t347 - t372 * t373 + t374 * t375,
-            rF * t362
-                * (t376 + t125 * (2.0 * t377 * t366 - t364 * t378)
-                    + t371 * t125 * (-t377 * t366 + t125 * (t377 * t125 * t366 + t376)))
-                + t333 + t379 * t373 - t374 * t380,
-            rF * t362
-                * (t125 * (-t377 * t370 + t369 * t378) + t366 * t381
-                    + t371 * (t125 * t125) * t366 * t381) + t336 - t379 * t375
-                + t372 * t380,
+            rF * t363
+                * (t368 + t121 * (-2.0 * t370 * t367 + t365 * t371)
+                    + t372 * t121 * (t370 * t367 + t121 * (-t370 * t121 * t367 + t368)))
+                + t348 - t373 * t374 + t375 * t376,
+            rF * t363
+                * (t377 + t121 * (2.0 * t378 * t367 - t365 * t379)
+                    + t372 * t121 * (-t378 * t367 + t121 * (t378 * t121 * t367 + t377)))
+                + t334 + t380 * t374 - t375 * t381,
+            rF * t363
+                * (t121 * (-t378 * t371 + t370 * t379) + t367 * t382
+                    + t372 * (t121 * t121) * t367 * t382) + t337 - t380 * t376
+                + t373 * t381,
         ],
         contact_velocity: [
             rR
                 * (sin_yaw
                     * (-cos_lean * lean_rate
-                        + t382
-                            * (sin_lean * t383 + cos_lean * t384
-                                + cos_lean * t385 * (t384 - t386 * t384)))
-                    - cos_yaw * sin_lean * t387 * t382 + cos_yaw * t243),
+                        + t383
+                            * (sin_lean * t384 + cos_lean * t385
+                                + cos_lean * t386 * (t385 - t387 * t385)))
+                    - cos_yaw * sin_lean * t388 * t383 + cos_yaw * t244),
             rR
-                * (-sin_yaw * sin_lean * t387 * t382 + sin_yaw * t243
+                * (-sin_yaw * sin_lean * t388 * t383 + sin_yaw * t244
                     + cos_yaw
-                        * (t384
-                            + t382
-                                * (-sin_lean * t383 - cos_lean * t384
-                                    + cos_lean * t385 * (-t384 + t386 * t384)))),
-            sin_lean * rR * (lean_rate + t384 * t382 * (-2.0 + t386 * t385)),
+                        * (t385
+                            + t383
+                                * (-sin_lean * t384 - cos_lean * t385
+                                    + cos_lean * t386 * (-t385 + t387 * t385)))),
+            sin_lean * rR * (lean_rate + t385 * t383 * (-2.0 + t387 * t386)),
         ],
     }
 }
@@ -1892,6 +2264,11 @@ pub const MODEL: crate::Model = crate::Model {
     name: NAME,
     description: DESCRIPTION,
     parameters: &PARAMETERS,
+    gravity: GRAVITY,
+    bodies: &BODIES,
+    wheels: &WHEELS,
+    joint_springs: &JOINT_SPRINGS,
+    roles: ROLES,
     coordinates: &CANONICAL_COORDINATES,
     canonical_into,
     nonlinear: Nonlinear {

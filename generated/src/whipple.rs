@@ -2,7 +2,7 @@
 //!
 //! Regenerate with `cargo run -p bikedyn-codegen --release`.
 //!
-//! spec-sha256: 38bebe2ccdfd09766971edf17e618b081d6fccf2bcc023977e6e4265c9e15fb1
+//! spec-sha256: ca8c37293e42bd880a16ad186490fb61275112cfbabf4cbced10d56460024e3e
 //!
 //! canonical form: 97 additions, 163 multiplications, 4 divisions, 0 square roots, 2 trigonometric calls
 //!
@@ -13,140 +13,196 @@
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 36 additions, 59 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
-use crate::{Canonical, Contact, Coordinate, Dynamics, Input, Nonlinear, Parameter, Role};
+use crate::{
+    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
+    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+};
 pub const NAME: &str = "whipple";
 pub const DESCRIPTION: &str = "Whipple bicycle (Meijaard et al. 2007 benchmark): rear wheel, rear frame with rigid rider, front frame, front wheel";
 /// Parameters in the order the evaluators take them (`p`).
+#[allow(clippy::approx_constant)]
 pub const PARAMETERS: [Parameter; 26usize] = [
     Parameter {
         name: "w",
         unit: "m",
         meaning: "wheelbase",
+        above: Some(0f64),
+        below: None,
     },
     Parameter {
         name: "c",
         unit: "m",
         meaning: "trail",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "lam",
         unit: "rad",
         meaning: "steer axis tilt from vertical",
+        above: Some(-1.5707963267948966f64),
+        below: Some(1.5707963267948966f64),
     },
     Parameter {
         name: "g",
         unit: "m/s^2",
         meaning: "gravitational acceleration",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "rR",
         unit: "m",
         meaning: "rear wheel radius",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mR",
         unit: "kg",
         meaning: "rear wheel mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IRxx",
         unit: "kg m^2",
         meaning: "rear wheel diametral moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IRyy",
         unit: "kg m^2",
         meaning: "rear wheel axial moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "xB",
         unit: "m",
         meaning: "rear frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zB",
         unit: "m",
         meaning: "rear frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mB",
         unit: "kg",
         meaning: "rear frame and rider mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBxx",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IByy",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBzz",
         unit: "kg m^2",
         meaning: "rear frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IBxz",
         unit: "kg m^2",
         meaning: "rear frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "xH",
         unit: "m",
         meaning: "front frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "zH",
         unit: "m",
         meaning: "front frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mH",
         unit: "kg",
         meaning: "front frame (fork and handlebar) mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHxx",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHyy",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHzz",
         unit: "kg m^2",
         meaning: "front frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IHxz",
         unit: "kg m^2",
         meaning: "front frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "rF",
         unit: "m",
         meaning: "front wheel radius",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "mF",
         unit: "kg",
         meaning: "front wheel mass",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IFxx",
         unit: "kg m^2",
         meaning: "front wheel diametral moment of inertia",
+        above: None,
+        below: None,
     },
     Parameter {
         name: "IFyy",
         unit: "kg m^2",
         meaning: "front wheel axial moment of inertia",
+        above: None,
+        below: None,
     },
 ];
 /// The canonical coordinates q, in matrix order.
@@ -220,6 +276,234 @@ pub const INPUTS: [Input; 2usize] = [
         coordinate: "steer",
     },
 ];
+/// The parameter holding the gravitational acceleration.
+pub const GRAVITY: &str = "g";
+/// The rigid bodies other than the wheels.
+pub const BODIES: [Body; 2usize] = [
+    Body {
+        name: "rear_frame",
+        meaning: "rear frame",
+        mass: "mB",
+        mass_centre: "rear_frame_mass_centre",
+        mass_centre_parameters: &["xB", "zB", "rR"],
+        inertia: crate::Inertia {
+            xx: "IBxx",
+            yy: "IByy",
+            zz: "IBzz",
+            xy: None,
+            xz: Some("IBxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "front_frame",
+        meaning: "front frame",
+        mass: "mH",
+        mass_centre: "front_frame_mass_centre",
+        mass_centre_parameters: &["xH", "w", "c", "zH"],
+        inertia: crate::Inertia {
+            xx: "IHxx",
+            yy: "IHyy",
+            zz: "IHzz",
+            xy: None,
+            xz: Some("IHxz"),
+            yz: None,
+        },
+    },
+];
+/// The rolling wheels.
+pub const WHEELS: [Wheel; 2usize] = [
+    Wheel {
+        name: "rear_wheel",
+        meaning: "rear wheel",
+        radius: "rR",
+        mass: "mR",
+        axial_inertia: "IRyy",
+        diametral_inertia: "IRxx",
+        contact: crate::WheelContact::Root,
+    },
+    Wheel {
+        name: "front_wheel",
+        meaning: "front wheel",
+        radius: "rF",
+        mass: "mF",
+        axial_inertia: "IFyy",
+        diametral_inertia: "IFxx",
+        contact: crate::WheelContact::Constrained,
+    },
+];
+/// The torsional springs and dampers on joints.
+pub const JOINT_SPRINGS: [JointSpring; 0usize] = [];
+/// The canonical coordinates the analyses give a meaning.
+pub const ROLES: Roles = Roles {
+    lean: Some("lean"),
+    steer: Some("steer"),
+};
+/// The parameters by name, in SI units; [`Parameters::to_array`] gives the `p` the
+/// evaluators take.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(non_snake_case)]
+pub struct Parameters {
+    /// wheelbase (m)
+    pub w: f64,
+    /// trail (m)
+    pub c: f64,
+    /// steer axis tilt from vertical (rad)
+    pub lam: f64,
+    /// gravitational acceleration (m/s^2)
+    pub g: f64,
+    /// rear wheel radius (m)
+    pub rR: f64,
+    /// rear wheel mass (kg)
+    pub mR: f64,
+    /// rear wheel diametral moment of inertia (kg m^2)
+    pub IRxx: f64,
+    /// rear wheel axial moment of inertia (kg m^2)
+    pub IRyy: f64,
+    /// rear frame mass centre, forward of the rear contact (m)
+    pub xB: f64,
+    /// rear frame mass centre, below the ground (negative: above) (m)
+    pub zB: f64,
+    /// rear frame and rider mass (kg)
+    pub mB: f64,
+    /// rear frame moment of inertia about x at its mass centre (kg m^2)
+    pub IBxx: f64,
+    /// rear frame moment of inertia about y at its mass centre (kg m^2)
+    pub IByy: f64,
+    /// rear frame moment of inertia about z at its mass centre (kg m^2)
+    pub IBzz: f64,
+    /// rear frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IBxz: f64,
+    /// front frame mass centre, forward of the rear contact (m)
+    pub xH: f64,
+    /// front frame mass centre, below the ground (negative: above) (m)
+    pub zH: f64,
+    /// front frame (fork and handlebar) mass (kg)
+    pub mH: f64,
+    /// front frame moment of inertia about x at its mass centre (kg m^2)
+    pub IHxx: f64,
+    /// front frame moment of inertia about y at its mass centre (kg m^2)
+    pub IHyy: f64,
+    /// front frame moment of inertia about z at its mass centre (kg m^2)
+    pub IHzz: f64,
+    /// front frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IHxz: f64,
+    /// front wheel radius (m)
+    pub rF: f64,
+    /// front wheel mass (kg)
+    pub mF: f64,
+    /// front wheel diametral moment of inertia (kg m^2)
+    pub IFxx: f64,
+    /// front wheel axial moment of inertia (kg m^2)
+    pub IFyy: f64,
+}
+impl Parameters {
+    /// From values in [`PARAMETERS`] order.
+    pub fn from_array(p: &[f64; 26usize]) -> Self {
+        Parameters {
+            w: p[0usize],
+            c: p[1usize],
+            lam: p[2usize],
+            g: p[3usize],
+            rR: p[4usize],
+            mR: p[5usize],
+            IRxx: p[6usize],
+            IRyy: p[7usize],
+            xB: p[8usize],
+            zB: p[9usize],
+            mB: p[10usize],
+            IBxx: p[11usize],
+            IByy: p[12usize],
+            IBzz: p[13usize],
+            IBxz: p[14usize],
+            xH: p[15usize],
+            zH: p[16usize],
+            mH: p[17usize],
+            IHxx: p[18usize],
+            IHyy: p[19usize],
+            IHzz: p[20usize],
+            IHxz: p[21usize],
+            rF: p[22usize],
+            mF: p[23usize],
+            IFxx: p[24usize],
+            IFyy: p[25usize],
+        }
+    }
+    /// The values in [`PARAMETERS`] order.
+    pub fn to_array(&self) -> [f64; 26usize] {
+        [
+            self.w,
+            self.c,
+            self.lam,
+            self.g,
+            self.rR,
+            self.mR,
+            self.IRxx,
+            self.IRyy,
+            self.xB,
+            self.zB,
+            self.mB,
+            self.IBxx,
+            self.IByy,
+            self.IBzz,
+            self.IBxz,
+            self.xH,
+            self.zH,
+            self.mH,
+            self.IHxx,
+            self.IHyy,
+            self.IHzz,
+            self.IHxz,
+            self.rF,
+            self.mF,
+            self.IFxx,
+            self.IFyy,
+        ]
+    }
+    /// From any source of named values; the first parameter it lacks is the error.
+    pub fn from_set(set: &impl ParameterSource) -> Result<Self, MissingParameter> {
+        let get = |name: &'static str| {
+            set
+                .parameter(name)
+                .ok_or(MissingParameter {
+                    model: NAME,
+                    name,
+                })
+        };
+        Ok(Parameters {
+            w: get("w")?,
+            c: get("c")?,
+            lam: get("lam")?,
+            g: get("g")?,
+            rR: get("rR")?,
+            mR: get("mR")?,
+            IRxx: get("IRxx")?,
+            IRyy: get("IRyy")?,
+            xB: get("xB")?,
+            zB: get("zB")?,
+            mB: get("mB")?,
+            IBxx: get("IBxx")?,
+            IByy: get("IByy")?,
+            IBzz: get("IBzz")?,
+            IBxz: get("IBxz")?,
+            xH: get("xH")?,
+            zH: get("zH")?,
+            mH: get("mH")?,
+            IHxx: get("IHxx")?,
+            IHyy: get("IHyy")?,
+            IHzz: get("IHzz")?,
+            IHxz: get("IHxz")?,
+            rF: get("rF")?,
+            mF: get("mF")?,
+            IFxx: get("IFxx")?,
+            IFyy: get("IFyy")?,
+        })
+    }
+    /// The canonical matrices for these parameters.
+    pub fn canonical(&self) -> Canonical<2usize> {
+        canonical(&self.to_array())
+    }
+}
 /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
 #[allow(non_snake_case, clippy::all)]
 pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
@@ -540,13 +824,13 @@ pub fn dynamics(
     let t45 = -cos_pitch * sin_lam * cos_steer;
     let t46 = t42 + cos_lam * (t43 + t44 + t45);
     let t47 = IHxx * t41 + IHxz * t46;
-    let t48 = IHzz * t46 + IHxz * t41;
-    let t49 = IFxx * t41;
-    let t50 = IFxx * t46;
-    let t51 = sin_pitch * sin_lam - cos_pitch * cos_lam;
-    let t52 = sin_steer * t51;
-    let t53 = IHyy * t52;
-    let t54 = IFyy * t52;
+    let t48 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t49 = sin_steer * t48;
+    let t50 = IHyy * t49;
+    let t51 = IHzz * t46 + IHxz * t41;
+    let t52 = IFyy * t49;
+    let t53 = IFxx * t41;
+    let t54 = IFxx * t46;
     let t55 = w + c + t19;
     let t56 = sin_pitch * t55;
     let t57 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
@@ -666,7 +950,7 @@ pub fn dynamics(
             + cos_lam
                 * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
                     + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
-    let t126 = mH * t124 * t7 + mF * t125 * t7;
+    let t126 = mH * t124 * t7 + mF * t7 * t125;
     let t127 = -sin_pitch * xH;
     let t128 = cos_pitch * t79;
     let t129 = cos_lam * (sin_pitch * t108 + cos_pitch * t15);
@@ -675,7 +959,7 @@ pub fn dynamics(
         + cos_lam
             * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
                 - cos_lean * sin_steer * xH);
-    let t132 = mH * (t131 * t124 + t57 * t82);
+    let t132 = mH * (t124 * t131 + t57 * t82);
     let t133 = -sin_pitch * w;
     let t134 = cos_pitch * t85;
     let t135 = sin_pitch * sin_lam * rF * t34;
@@ -686,29 +970,29 @@ pub fn dynamics(
             + cos_lam * (t135 + cos_pitch * sin_lam * t113 + cos_lam * (t136 + t137))
             + t7) - cos_lean * sin_lam * sin_steer * rF
         + cos_lean * cos_lam * sin_steer * c;
-    let t139 = mF * (t138 * t125 + t62 * t89);
+    let t139 = mF * (t138 * t125 + t89 * t62);
     let t140 = t127 + t128 + cos_lam * (sin_pitch * t107 + cos_pitch * t80 + t129) + t7;
-    let t141 = mH * (t140 * t124 + t106 * t57 + t59 * t109);
+    let t141 = mH * (t124 * t140 + t57 * t106 + t59 * t109);
     let t142 = t133 + t134
         + cos_lam
             * (sin_pitch * t112 + cos_pitch * t86 + cos_lam * (t136 + cos_pitch * t87))
         + t7;
-    let t143 = mF * (t142 * t125 + t62 * t111 + t64 * t114);
+    let t143 = mF * (t142 * t125 + t111 * t62 + t114 * t64);
     let t144 = -sin_lean * rR;
-    let t145 = mR * t144 * t7;
+    let t145 = mR * t7 * t144;
     let t146 = -sin_pitch * xB;
     let t147 = cos_pitch * t76;
     let t148 = t146 + t147 + t7;
     let t149 = sin_lean * t148;
     let t150 = mB * t7 * t149;
-    let t151 = mH * t131 * t7;
-    let t152 = mF * t138 * t7;
+    let t151 = mH * t7 * t131;
+    let t152 = mF * t7 * t138;
     let t153 = sin_lean * IRyy;
-    let t154 = mR * t7 * t7 + IRyy + mB * t7 * t148 + mH * t140 * t7 + mF * t142 * t7;
+    let t154 = mR * t7 * t7 + IRyy + mB * t7 * t148 + mH * t7 * t140 + mF * t7 * t142;
     let t155 = sin_lean * IByy;
     let t156 = mR * t144 * t7;
-    let t157 = mB * (t149 * t148 + t103 * t77);
-    let t158 = mH * (t131 * t140 + t106 * t82);
+    let t157 = mB * (t149 * t148 + t77 * t103);
+    let t158 = mH * (t131 * t140 + t82 * t106);
     let t159 = mF * (t138 * t142 + t89 * t111);
     let t160 = -sin_lean * yaw_rate;
     let t161 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
@@ -763,7 +1047,7 @@ pub fn dynamics(
     let t207 = sin_pitch * cos_steer * zH + cos_pitch * t18 + t81;
     let t208 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
     let t209 = t188
-        + steer_rate * (sin_lean * lean_rate * t51 + cos_lean * pitch_rate * t208);
+        + steer_rate * (sin_lean * lean_rate * t48 + cos_lean * pitch_rate * t208);
     let t210 = -sin_lean * sin_lam * sin_steer * zH
         + cos_lean * (t56 + cos_pitch * cos_steer * zH + t130)
         + cos_lam
@@ -772,7 +1056,7 @@ pub fn dynamics(
     let t211 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
     let t212 = t190 + steer_rate * (sin_lean * yaw_rate * t211 + pitch_rate * t211);
     let t213 = lean_rate + steer_rate * t96;
-    let t214 = sin_lean * steer_rate * t51 + t183;
+    let t214 = sin_lean * steer_rate * t48 + t183;
     let t215 = sin_lean * (t58 - cos_pitch * cos_steer * zH + t23) + t26 + t27;
     let t216 = -t207 * t214 + t215 * t213;
     let t217 = t191 + cos_lean * steer_rate * t211 + yaw_rate;
@@ -943,15 +1227,15 @@ pub fn dynamics(
             * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
                 + front_wheel_rate * t282) + yaw_rate;
     let t284 = sin_lean * sin_steer * t208 + cos_lean * cos_steer;
-    let t285 = -cos_lean * pitch_rate * t52 + lean_rate * t284
-        + steer_rate * (sin_lean * t52 * t211 + t284 * t96);
+    let t285 = -cos_lean * pitch_rate * t49 + lean_rate * t284
+        + steer_rate * (sin_lean * t49 * t211 + t284 * t96);
     let t286 = t283 * t284 * t285;
     let t287 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
     let t288 = sin_lean
         * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
             + front_wheel_rate * t287) + cos_lean * cos_steer * front_wheel_rate + t183;
-    let t289 = -lean_rate * t97 + steer_rate * (cos_lean * t52 * t211 + t97 * t208)
-        + t52 * t192;
+    let t289 = -lean_rate * t97 + steer_rate * (cos_lean * t49 * t211 + t97 * t208)
+        + t49 * t192;
     let t290 = t281 * t281;
     let t291 = rF * t281
         * (cos_lean
@@ -959,7 +1243,7 @@ pub fn dynamics(
                 + cos_lean * cos_steer
                     * (-2.0 * sin_pitch * cos_lam * sin_steer
                         - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t282);
-    let t292 = sin_lean * lean_rate * steer_rate * t51
+    let t292 = sin_lean * lean_rate * steer_rate * t48
         + cos_lean
             * (lean_rate * pitch_rate
                 + steer_rate
@@ -990,12 +1274,12 @@ pub fn dynamics(
                 + steer_rate
                     * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t45)
                         - cos_lean * sin_steer));
-    let t295 = -t283 * t52 * t285;
+    let t295 = -t283 * t49 * t285;
     let t296 = sin_pitch
         * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
         + cos_pitch * (t235 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
     let t297 = cos_lean * pitch_rate * t97
-        + steer_rate * (sin_lean * t97 * t51 + cos_lean * t284 * t51)
+        + steer_rate * (sin_lean * t97 * t48 + cos_lean * t284 * t48)
         + t284 * (t197 - yaw_rate);
     let t298 = rF * t281
         * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
@@ -1018,7 +1302,7 @@ pub fn dynamics(
                     * (sin_lean * sin_pitch * cos_lam * sin_steer
                         + sin_lean * cos_pitch * sin_lam * sin_steer
                         - cos_lean * cos_steer));
-    let t300 = -t296 * t284 + t288 * t52;
+    let t300 = -t296 * t284 + t288 * t49;
     let t301 = 1.0 / cos_lean;
     let t302 = -sin_lean * lean_rate;
     let t303 = cos_lean * lean_rate;
@@ -1030,19 +1314,19 @@ pub fn dynamics(
             [
                 sin_pitch * (t0 + t1) + cos_pitch * (t2 + t3) + mR * (t4 * t4 + t5 * t5)
                     + mB * (t11 * t11 + t12 * t12) + mH * (t25 * t25 + t28 * t28)
-                    + mF * (t37 * t37 + t40 * t40) + t47 * t41 + t48 * t46 + t49 * t41
-                    + t50 * t46 + t52 * t53 + t52 * t54,
+                    + mF * (t37 * t37 + t40 * t40) + t41 * t47 + t49 * t50 + t46 * t51
+                    + t49 * t52 + t53 * t41 + t54 * t46,
                 t60 + t65 + t41 * t66 + t46 * t67 + t41 * t68 + t46 * t69,
                 0.0,
                 sin_pitch * (t72 + t73) + cos_pitch * (t74 + t75) + t78 + t83 + t90
-                    + t41 * t94 + t52 * t98 + t46 * t99 + t41 * t100 + t52 * t101
-                    + t46 * t102,
-                t105 + t110 + t115 + t118 * t41 + t119 * t52 + t120 * t46 + t121 * t41
-                    + t122 * t52 + t123 * t46,
-                t54,
+                    + t41 * t94 + t49 * t98 + t46 * t99 + t100 * t41 + t101 * t49
+                    + t102 * t46,
+                t105 + t110 + t115 + t41 * t118 + t49 * t119 + t46 * t120 + t121 * t41
+                    + t122 * t49 + t123 * t46,
+                t52,
             ],
             [
-                sin_lam * (t47 + t49) + cos_lam * (t48 + t50) + t60 + t65,
+                sin_lam * (t47 + t53) + cos_lam * (t51 + t54) + t60 + t65,
                 sin_lam * (t66 + t68) + cos_lam * (t67 + t69)
                     + mH * (t124 * t124 + t57 * t57 + t59 * t59)
                     + mF * (t125 * t125 + t62 * t62 + t64 * t64),
@@ -1060,26 +1344,26 @@ pub fn dynamics(
                 0.0,
             ],
             [
-                t78 + t83 + t90 + t2 * t71 + t0 * t70 + t47 * t92 + t48 * t93 + t3 * t71
-                    + t1 * t70 + t49 * t92 + t50 * t93 + t53 * t97 + t54 * t97,
-                t132 + t139 + t66 * t92 + t67 * t93 + t68 * t92 + t69 * t93,
+                t78 + t83 + t90 + t2 * t71 + t0 * t70 + t47 * t92 + t50 * t97 + t51 * t93
+                    + t3 * t71 + t1 * t70 + t52 * t97 + t53 * t92 + t54 * t93,
+                t132 + t139 + t66 * t92 + t67 * t93 + t92 * t68 + t93 * t69,
                 t153 + t145 + t150 + t151 + t152,
                 sin_lean * (t155 + t153) + mR * (t144 * t144)
                     + mB * (t149 * t149 + t77 * t77) + mH * (t131 * t131 + t82 * t82)
                     + mF * (t138 * t138 + t89 * t89) + t71 * t74 + t70 * t72 + t92 * t94
                     + t97 * t98 + t93 * t99 + t71 * t75 + t70 * t73 + t92 * t100
-                    + t97 * t101 + t93 * t102,
-                sin_lean * (IRyy + IByy) + t156 + t157 + t158 + t159 + t118 * t92
-                    + t119 * t97 + t120 * t93 + t121 * t92 + t122 * t97 + t123 * t93,
+                    + t93 * t102 + t101 * t97,
+                sin_lean * (IRyy + IByy) + t156 + t157 + t158 + t159 + t92 * t118
+                    + t97 * t119 + t93 * t120 + t122 * t97 + t92 * t121 + t93 * t123,
                 t101,
             ],
             [
-                cos_steer * (t53 + t54) + t105 + t110 + t115 + t47 * t116 + t48 * t117
-                    + t49 * t116 + t50 * t117,
-                t141 + t143 + t116 * t66 + t117 * t67 + t116 * t68 + t117 * t69,
+                cos_steer * (t50 + t52) + t105 + t110 + t115 + t47 * t116 + t51 * t117
+                    + t53 * t116 + t54 * t117,
+                t141 + t143 + t66 * t116 + t67 * t117 + t116 * t68 + t117 * t69,
                 t154,
-                cos_steer * (t98 + t101) + t156 + t157 + t158 + t159 + t116 * t94
-                    + t117 * t99 + t116 * t100 + t117 * t102 + t155 + t153,
+                cos_steer * (t98 + t101) + t156 + t157 + t158 + t159 + t155 + t94 * t116
+                    + t99 * t117 + t153 + t100 * t116 + t102 * t117,
                 cos_steer * (t119 + t122) + mR * (t7 * t7) + IRyy
                     + mB * (t148 * t148 + t103 * t103 + t104 * t104) + IByy
                     + mH * (t140 * t140 + t106 * t106 + t109 * t109)
@@ -1087,25 +1371,25 @@ pub fn dynamics(
                     + t117 * t120 + t116 * t121 + t117 * t123,
                 t122,
             ],
-            [t54, 0.0, 0.0, t101, t122, IFyy],
+            [t52, 0.0, 0.0, t101, t122, IFyy],
         ],
         forcing: [
             sin_pitch * (-t174 - t177) + cos_pitch * (-t179 - t181) + lean_torque
-                + t11 * t194 + t12 * t199 + t25 * t219 + t28 * t226 - t239 * t41
-                - t246 * t52 - t247 * t46 + t4 * (-mR * t187) + t5 * (mR * (g - t196))
-                + t37 * t254 + t40 * t257 - t260 * t41 - t262 * t52 - t263 * t46,
+                + t11 * t194 + t12 * t199 + t25 * t219 + t28 * t226 - t41 * t239
+                - t49 * t246 - t46 * t247 + t4 * (-mR * t187) + t5 * (mR * (g - t196))
+                + t37 * t254 + t40 * t257 - t260 * t41 - t262 * t49 - t263 * t46,
             sin_lam * (-t239 - t260) + cos_lam * (-t247 - t263) + steer_torque
-                + t266 * t124 + t219 * t57 + t226 * t59 + t268 * t125 + t254 * t62
+                + t124 * t266 + t57 * t219 + t59 * t226 + t268 * t125 + t254 * t62
                 + t257 * t64,
-            t7 * t269 + t266 * t7 + t270 * t7 + t272 + t268 * t7,
-            sin_lean * (t273 + t272) + t149 * t269 + t194 * t77 - t179 * t71 - t174 * t70
-                + t131 * t266 + t219 * t82 - t239 * t92 - t246 * t97 - t247 * t93
-                + t144 * t270 - t181 * t71 - t177 * t70 + t138 * t268 + t254 * t89
-                - t260 * t92 - t262 * t97 - t263 * t93,
-            cos_steer * (-t246 + t274) + t148 * t269 + t103 * t194 + t199 * t104 + t273
-                + t140 * t266 + t106 * t219 - t116 * t239 - t117 * t247 + t226 * t109
-                + t7 * t270 + t272 + t142 * t268 - t116 * t260 - t117 * t263
-                + t254 * t111 + t257 * t114,
+            t7 * t269 + t7 * t266 + t7 * t270 + t272 + t7 * t268,
+            sin_lean * (t273 + t272) + t149 * t269 + t77 * t194 - t71 * t179 - t70 * t174
+                + t131 * t266 + t82 * t219 - t92 * t239 - t97 * t246 - t93 * t247
+                + t144 * t270 - t71 * t181 - t70 * t177 + t138 * t268 + t89 * t254
+                - t92 * t260 - t93 * t263 - t262 * t97,
+            cos_steer * (-t246 + t274) + t148 * t269 + t103 * t194 + t104 * t199 + t273
+                + t140 * t266 + t106 * t219 + t109 * t226 - t116 * t239 - t117 * t247
+                + t7 * t270 + t272 + t142 * t268 + t111 * t254 + t114 * t257
+                - t260 * t116 - t263 * t117,
             t274,
         ],
         constraint_bias: [
@@ -1648,6 +1932,11 @@ pub const MODEL: crate::Model = crate::Model {
     name: NAME,
     description: DESCRIPTION,
     parameters: &PARAMETERS,
+    gravity: GRAVITY,
+    bodies: &BODIES,
+    wheels: &WHEELS,
+    joint_springs: &JOINT_SPRINGS,
+    roles: ROLES,
     coordinates: &CANONICAL_COORDINATES,
     canonical_into,
     nonlinear: Nonlinear {

@@ -31,6 +31,8 @@ pub struct File {
     #[serde(default)]
     pub joint_springs: Vec<JointSpring>,
     pub linearisation: Linearisation,
+    #[serde(default)]
+    pub roles: Roles,
 }
 
 #[derive(Debug, Deserialize)]
@@ -46,6 +48,11 @@ pub struct Parameter {
     pub name: Spanned<String>,
     pub unit: String,
     pub meaning: String,
+    /// Exclusive lower bound of the physically possible values, beyond what the parameter's
+    /// role (a mass, a radius, gravity, a spring) already requires.
+    pub above: Option<Spanned<f64>>,
+    /// Exclusive upper bound of the physically possible values.
+    pub below: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -105,6 +112,8 @@ pub struct Point {
 #[serde(deny_unknown_fields)]
 pub struct Body {
     pub name: Spanned<String>,
+    /// What the body is, in words, for messages; the name with spaces when absent.
+    pub meaning: Option<String>,
     pub frame: Spanned<String>,
     pub mass: Spanned<String>,
     pub mass_centre: Spanned<String>,
@@ -117,6 +126,8 @@ pub struct Body {
 #[serde(deny_unknown_fields)]
 pub struct Wheel {
     pub name: Spanned<String>,
+    /// What the wheel is, in words, for messages; the name with spaces when absent.
+    pub meaning: Option<String>,
     /// Frame the wheel spins in (its axle is fixed in it).
     pub carrier: Spanned<String>,
     /// Axis of the carrier frame the wheel spins about.
@@ -163,4 +174,13 @@ pub struct Linearisation {
     /// Independent speeds that are non-zero in the steady motion, as expressions in the
     /// parameters and the forward speed; every coordinate is zero there.
     pub equilibrium_speeds: Spanned<BTreeMap<String, String>>,
+}
+
+/// Which coordinates the analyses treat as the lean of the body the root wheel carries and
+/// as the steer: fall limits, mode names and plots. Each names a canonical coordinate.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Roles {
+    pub lean: Option<Spanned<String>>,
+    pub steer: Option<Spanned<String>>,
 }

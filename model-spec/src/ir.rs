@@ -38,6 +38,9 @@ pub struct Parameter {
     pub name: String,
     pub unit: String,
     pub meaning: String,
+    /// Exclusive bounds of the physically possible values, where the spec declares them.
+    pub above: Option<f64>,
+    pub below: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -92,6 +95,8 @@ pub struct Point {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Body {
     pub name: String,
+    /// What the body is, in words.
+    pub meaning: String,
     pub frame: usize,
     pub mass: String,
     pub mass_centre: usize,
@@ -110,6 +115,8 @@ pub enum Contact {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Wheel {
     pub name: String,
+    /// What the wheel is, in words.
+    pub meaning: String,
     pub carrier: usize,
     pub spin_axis: Axis,
     /// Index into [`Model::coordinates`] of the wheel's rotation angle.
@@ -170,6 +177,17 @@ pub struct Model {
     pub inputs: Vec<Input>,
     pub joint_springs: Vec<JointSpring>,
     pub linearisation: Linearisation,
+    pub roles: Roles,
+}
+
+/// The coordinates with a meaning for the analyses, as indices into [`Model::coordinates`];
+/// each is one of the canonical coordinates.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Roles {
+    /// The lean (roll) of the body the root wheel is carried by.
+    pub lean: Option<usize>,
+    /// The steer angle.
+    pub steer: Option<usize>,
 }
 
 impl Model {

@@ -131,6 +131,7 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
     for b in &file.bodies {
         bodies.push(Body {
             name: b.name.get_ref().clone(),
+            meaning: meaning_or_name(&b.meaning, &b.name),
             frame: frame_index(&b.frame, &format!("body `{}`", b.name.get_ref()))?,
             mass: ctx.parameter(&b.mass, "mass")?,
             mass_centre: point_index(&b.mass_centre, &format!("body `{}`", b.name.get_ref()))?,
@@ -150,6 +151,7 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
         }
         wheels.push(Wheel {
             name: w.name.get_ref().clone(),
+            meaning: meaning_or_name(&w.meaning, &w.name),
             carrier: frame_index(&w.carrier, &what)?,
             spin_axis: axis(&ctx, &w.spin_axis, &what)?,
             angle,
@@ -209,6 +211,51 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
     }
 
     let linearisation = linearisation(&ctx, &file, &coordinates, &coordinate_index)?;
+    let role = |name: &Option<Spanned<String>>, what: &str| -> Result<Option<usize>, SpecError> {
+        let Some(name) = name else { return Ok(None) };
+        let index = coordinate_index(name, &format!("roles.{what}"))?;
+        if !linearisation.coordinates.contains(&index) {
+            return Err(ctx.error(
+                name,
+                format!(
+                    "roles.{what}: `{}` must be one of the canonical coordinates in [linearisation]",
+                    name.get_ref()
+                ),
+            ));
+        }
+        Ok(Some(index))
+    };
+    let roles = Roles { lean: role(&file.roles.lean, "lean")?, steer: role(&file.roles.steer, "steer")? };
+    if roles.lean.is_some() && roles.lean == roles.steer {
+        let at = file.roles.steer.as_ref().expect("steer is set when it equals lean");
+        return Err(ctx.error(at, "roles: lean and steer must be different coordinates"));
+    }
+    let mut parameters = Vec::new();
+    for p in &file.parameters {
+        let bound = |b: &Option<Spanned<f64>>, what: &str| -> Result<Option<f64>, SpecError> {
+            match b {
+                Some(value) if !value.get_ref().is_finite() => {
+                    Err(ctx.error(value, format!("parameter `{}`: `{what}` must be a finite number", p.name.get_ref())))
+                }
+                Some(value) => Ok(Some(*value.get_ref())),
+                None => Ok(None),
+            }
+        };
+        let (above, below) = (bound(&p.above, "above")?, bound(&p.below, "below")?);
+        if let (Some(low), Some(high), Some(at)) = (above, below, &p.below)
+            && low >= high
+        {
+            return Err(ctx
+                .error(at, format!("parameter `{}`: `below` = {high} must exceed `above` = {low}", p.name.get_ref())));
+        }
+        parameters.push(Parameter {
+            name: p.name.get_ref().clone(),
+            unit: p.unit.clone(),
+            meaning: p.meaning.clone(),
+            above,
+            below,
+        });
+    }
 
     let unused: Vec<&String> = file
         .parameters
@@ -225,11 +272,7 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
         name: file.model.name.get_ref().clone(),
         description: file.model.description.clone(),
         source: path.to_path_buf(),
-        parameters: file
-            .parameters
-            .iter()
-            .map(|p| Parameter { name: p.name.get_ref().clone(), unit: p.unit.clone(), meaning: p.meaning.clone() })
-            .collect(),
+        parameters,
         down,
         gravity,
         coordinates,
@@ -242,7 +285,13 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
         inputs,
         joint_springs,
         linearisation,
+        roles,
     })
+}
+
+/// A body's or wheel's meaning as the spec gives it, or its name with spaces.
+fn meaning_or_name(meaning: &Option<String>, name: &Spanned<String>) -> String {
+    meaning.clone().unwrap_or_else(|| name.get_ref().replace('_', " "))
 }
 
 fn coordinates(ctx: &Context, file: &File) -> Result<Vec<Coordinate>, SpecError> {

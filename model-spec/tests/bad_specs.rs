@@ -89,3 +89,36 @@ fn unused_parameter_and_missing_root_wheel() {
     let e = edited("contact = \"root\"", "contact = \"constrained\"");
     assert!(e.to_string().contains("exactly one wheel must have contact = \"root\""), "{e}");
 }
+
+#[test]
+fn roles_must_name_distinct_canonical_coordinates() {
+    let e = edited("[roles]\nlean = \"lean\"", "[roles]\nlean = \"pitch\"");
+    assert_names(&e, line_of(&whipple(), "[roles]") + 1, &["roles.lean", "pitch", "canonical coordinates"]);
+    let e = edited("[roles]\nlean = \"lean\"", "[roles]\nlean = \"roll\"");
+    assert!(e.to_string().contains("`roll` is not a declared coordinate"), "{e}");
+    let e = edited("steer = \"steer\"\n", "steer = \"lean\"\n");
+    assert!(e.to_string().contains("lean and steer must be different coordinates"), "{e}");
+}
+
+#[test]
+fn parameter_bounds_must_be_ordered() {
+    let e = edited("below = 1.5707963267948966", "below = -2.0");
+    assert_names(&e, line_of(&whipple(), "below = 1.5707963267948966"), &["lam", "must exceed `above`"]);
+    let e = edited("above = 0.0", "above = \"zero\"");
+    assert!(e.line.is_some(), "{e}");
+}
+
+#[test]
+fn roles_and_meanings_reach_the_ir() {
+    let model = parse(&whipple(), Path::new("whipple.toml")).expect("valid");
+    let name = |k: Option<usize>| k.map(|k| model.coordinates[k].name.as_str());
+    assert_eq!((name(model.roles.lean), name(model.roles.steer)), (Some("lean"), Some("steer")));
+    let w = model.parameters.iter().find(|p| p.name == "w").expect("w");
+    assert_eq!((w.above, w.below), (Some(0.0), None));
+    assert_eq!(model.bodies[0].meaning, "rear frame");
+    // Without [roles], nothing is guessed.
+    let text = whipple();
+    let at = text.find("[roles]").expect("roles");
+    let bare = parse(&text[..at], Path::new("bare.toml")).expect("valid without roles");
+    assert_eq!(bare.roles, model_spec::ir::Roles::default());
+}

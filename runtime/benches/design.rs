@@ -3,7 +3,7 @@
 
 use std::hint::black_box;
 
-use bikedyn::design::{DesignInput, Target, design};
+use bikedyn::inverse_design::{DesignInput, Target, design};
 use bikedyn::{geometry, models};
 use criterion::{Criterion, criterion_group, criterion_main};
 

@@ -11,6 +11,9 @@ use nalgebra::DMatrix;
 pub struct CanonicalForm {
     /// Names of the canonical coordinates, in matrix order.
     pub coordinates: Vec<&'static str>,
+    /// Indices of the coordinates that carry the weave, capsize and caster modes: the lean
+    /// and the steer, as the model's roles declare them (empty when it declares neither).
+    pub mode_coordinates: Vec<usize>,
     /// Mass matrix M (kg·m², …).
     pub m: DMatrix<f64>,
     /// Speed-independent damping C0 (joint dampers).

@@ -5,11 +5,14 @@ pub mod analysis;
 pub mod canonical;
 pub mod design;
 pub mod geometry;
+pub mod inverse_design;
 pub mod models;
 pub mod params;
 pub mod simulation;
 pub mod study;
+#[cfg(feature = "web")]
 pub mod web;
 
 pub use canonical::CanonicalForm;
+pub use design::{Design, DesignError};
 pub use params::ParameterSet;

@@ -9,7 +9,12 @@ use clap::Parser;
 fn main() -> ExitCode {
     restore_default_sigpipe();
     match cli::run(cli::Cli::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => {
+            for warning in cli::warnings::all() {
+                eprintln!("warning: {warning}");
+            }
+            ExitCode::SUCCESS
+        }
         Err(message) => {
             eprintln!("error: {message}");
             ExitCode::FAILURE

@@ -4,11 +4,15 @@ use std::fmt;
 
 use nalgebra::DMatrix;
 
-pub use generated::{Coordinate, Input, Model, Nonlinear, Parameter, Role};
+pub use generated::{
+    Body, Coordinate, Inertia, Input, JointSpring, MissingParameter, Model, Nonlinear, Parameter, ParameterSource,
+    Role, Roles, Wheel, WheelContact,
+};
 
 use crate::{CanonicalForm, ParameterSet};
 
-/// Name of the model used when none is given.
+/// Name of the model used when none is given: the one the embedded library's benchmark
+/// parameter sets describe.
 pub const DEFAULT_MODEL: &str = "whipple";
 
 /// All generated models, in spec order.
@@ -42,20 +46,51 @@ pub fn canonical_form(model: &Model, set: &ParameterSet) -> Result<CanonicalForm
     let block = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
     Ok(CanonicalForm {
         coordinates: model.coordinates.to_vec(),
+        mode_coordinates: model.lean_index().into_iter().chain(model.steer_index()).collect(),
         m: block(0),
         c0: block(1),
         c1: block(2),
         k0: block(3),
         k2: block(4),
         ks: block(5),
-        g: set.get("g").unwrap_or(0.0),
+        g: p[gravity_index(model)],
     })
 }
 
+/// The index in the parameter vector of the model's gravity parameter.
+fn gravity_index(model: &Model) -> usize {
+    model
+        .parameters
+        .iter()
+        .position(|p| p.name == model.gravity)
+        .expect("the generator declares the gravity parameter among the parameters")
+}
+
+impl ParameterSource for ParameterSet {
+    fn parameter(&self, name: &str) -> Option<f64> {
+        self.get(name)
+    }
+}
+
+/// A model that is not generated, or a parameter set that lacks some of its parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
-    UnknownModel { name: String, known: Vec<&'static str> },
-    MissingParameters { model: &'static str, source: String, missing: Vec<&'static str> },
+    /// No generated model has this name.
+    UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// The generated models.
+        known: Vec<&'static str>,
+    },
+    /// The parameter set lacks parameters the model needs.
+    MissingParameters {
+        /// The model.
+        model: &'static str,
+        /// Where the set came from.
+        source: String,
+        /// What it lacks.
+        missing: Vec<&'static str>,
+    },
 }
 
 impl fmt::Display for ModelError {

@@ -5,7 +5,7 @@
 //! recomputes every dependent quantity as the generation spec's §10 prescribes) or one
 //! parameter of a parameter set. The points of a [`Sweep`] are analysed independently and
 //! in parallel. A point whose design is invalid (a geometry with no knee or elbow position,
-//! a parameter set that fails [`params::validate`], …) carries its [`PointError`] instead of
+//! a parameter set that fails [`params::validate`](crate::params::validate), …) carries its [`PointError`] instead of
 //! ending the study, so one infeasible end of a range does not hide the rest; only a badly
 //! posed study (an unknown name, a model whose parameters the baseline does not give, fewer
 //! than two or more than [`MAX_POINTS`] points, non-finite bounds) is a [`StudyError`].
@@ -16,11 +16,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 use serde::ser::{SerializeStruct, Serializer};
 
-use crate::analysis::{AnalysisError, CharacteristicPolynomial, MAX_SPEED, Stability};
+use crate::analysis::{AnalysisError, MAX_SPEED, Stability};
 use crate::geometry::{Geometry, GeometryError};
-use crate::models::{self, Model, ModelError};
-use crate::params::{self, BENCHMARK_PARAMETERS, ParamError};
-use crate::{CanonicalForm, ParameterSet};
+use crate::models::{Model, ModelError};
+use crate::params::BENCHMARK_PARAMETERS;
+use crate::{Design, DesignError, ParameterSet};
 
 /// Most points one sweep may have, so that a slip in the count fails at once instead of
 /// exhausting memory and hours of computation.
@@ -147,9 +147,8 @@ impl Study {
         self.baseline.source()
     }
 
-    /// The canonical form of the design with the varied quantity at `value`, and any
-    /// geometry warnings.
-    pub fn design_at(&self, value: f64) -> Result<(CanonicalForm, Vec<String>), PointError> {
+    /// The design with the varied quantity at `value`, and any geometry warnings.
+    pub fn design_at(&self, value: f64) -> Result<(Design, Vec<String>), PointError> {
         let (parameters, warnings) = match &self.baseline {
             Baseline::Geometry(geometry) => {
                 let varied = geometry.with_input(&self.parameter, value)?;
@@ -163,17 +162,16 @@ impl Study {
                 (varied, Vec::new())
             }
         };
-        params::validate(&parameters)?;
-        Ok((models::canonical_form(self.model, &parameters)?, warnings))
+        let design = Design::new(self.model, parameters)?;
+        let mut warnings = warnings;
+        warnings.extend(design.warnings().iter().map(ToString::to_string));
+        Ok((design, warnings))
     }
 
     /// The analysis at one value of the varied quantity.
     pub fn point(&self, value: f64, max_speed: f64) -> StudyPoint {
         let (outcome, warnings) = match self.design_at(value) {
-            Ok((form, warnings)) => {
-                let stability = CharacteristicPolynomial::new(&form).and_then(|p| p.stability(max_speed));
-                (stability.map_err(PointError::from), warnings)
-            }
+            Ok((design, warnings)) => (design.stability(max_speed).map_err(PointError::from), warnings),
             Err(error) => (Err(error), Vec::new()),
         };
         StudyPoint { value, outcome, warnings }
@@ -344,11 +342,9 @@ impl std::error::Error for StudyError {}
 pub enum PointError {
     /// The geometry admits no bicycle at this value (e.g. the arms cannot reach the bars).
     Geometry(GeometryError),
-    /// The parameter set is not a physical bicycle.
-    Parameters(ParamError),
-    /// The model cannot be evaluated on the parameter set.
-    Model(ModelError),
-    /// The canonical form cannot be analysed (e.g. a singular mass matrix).
+    /// The parameter set is not a physical bicycle, or cannot be analysed.
+    Design(DesignError),
+    /// The stability analysis failed.
     Analysis(AnalysisError),
 }
 
@@ -356,8 +352,7 @@ impl fmt::Display for PointError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PointError::Geometry(error) => error.fmt(f),
-            PointError::Parameters(error) => error.fmt(f),
-            PointError::Model(error) => error.fmt(f),
+            PointError::Design(error) => error.fmt(f),
             PointError::Analysis(error) => error.fmt(f),
         }
     }
@@ -371,15 +366,9 @@ impl From<GeometryError> for PointError {
     }
 }
 
-impl From<ParamError> for PointError {
-    fn from(error: ParamError) -> Self {
-        PointError::Parameters(error)
-    }
-}
-
-impl From<ModelError> for PointError {
-    fn from(error: ModelError) -> Self {
-        PointError::Model(error)
+impl From<DesignError> for PointError {
+    fn from(error: DesignError) -> Self {
+        PointError::Design(error)
     }
 }
 
@@ -396,9 +385,9 @@ mod tests {
     use serde_json::{Value, json};
 
     use super::*;
-    use crate::analysis;
     use crate::geometry::{GeometryErrorKind, nominal};
     use crate::params::library;
+    use crate::{analysis, models};
 
     fn whipple() -> &'static Model {
         models::find(models::DEFAULT_MODEL).unwrap()
@@ -596,7 +585,7 @@ mod tests {
 
         let mass_study = Study::new(whipple(), Baseline::Parameters(library::benchmark()), "mB").unwrap();
         let point = mass_study.point(-1.0, analysis::DEFAULT_MAX_SPEED);
-        assert!(matches!(point.outcome, Err(PointError::Parameters(_))), "{:?}", point.outcome);
+        assert!(matches!(point.outcome, Err(PointError::Design(DesignError::Parameters(_)))), "{:?}", point.outcome);
         assert!(point.outcome.unwrap_err().to_string().contains("with mB = -1 kg"));
     }
 

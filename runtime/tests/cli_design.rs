@@ -2,7 +2,7 @@
 
 mod common;
 
-use bikedyn::design::{self, DesignInput, Outcome, Target};
+use bikedyn::inverse_design::{self, DesignInput, Outcome, Target};
 use bikedyn::{geometry, models};
 use common::{bikedyn, success as stdout};
 use serde_json::Value;
@@ -15,7 +15,8 @@ fn json_gives_the_library_design_with_speeds_in_metres_per_second() {
     let answer: Value = serde_json::from_str(&text).unwrap();
     let model = models::find(models::DEFAULT_MODEL).unwrap();
     let target = Target::new(3.4, None).unwrap();
-    let Outcome::Met(expected) = design::design(model, &geometry::nominal(), &[DesignInput::Trail], &target).unwrap()
+    let Outcome::Met(expected) =
+        inverse_design::design(model, &geometry::nominal(), &[DesignInput::Trail], &target).unwrap()
     else {
         panic!("the library finds no design")
     };
@@ -27,7 +28,7 @@ fn json_gives_the_library_design_with_speeds_in_metres_per_second() {
     assert_eq!(outcome["inputs"][0]["input"], "trail");
     assert_eq!(outcome["inputs"][0]["designed"].as_f64(), Some(expected.inputs[0].designed));
     assert_eq!(outcome["stability"]["weave_speed"].as_f64(), expected.stability.weave_speed);
-    let start = design::geometry_stability(model, &geometry::nominal()).unwrap();
+    let start = inverse_design::geometry_stability(model, &geometry::nominal()).unwrap();
     assert_eq!(answer["start_stability"]["weave_speed"].as_f64(), start.weave_speed);
 }
 

@@ -7,7 +7,7 @@ use std::net::{SocketAddr, TcpStream};
 use std::sync::{OnceLock, mpsc};
 use std::time::Duration;
 
-use bikedyn::design::{self, DesignInput, Outcome, Target};
+use bikedyn::inverse_design::{self, DesignInput, Outcome, Target};
 use bikedyn::{geometry, models, web};
 use serde_json::{Value, json};
 
@@ -135,7 +135,7 @@ fn the_library_and_the_adjustable_inputs_are_listed() {
 #[test]
 fn analyses_match_the_library() {
     let changed = geometry::nominal().with_input("trail", 0.08).unwrap().with_input("rider.mass", 90.0).unwrap();
-    let expected = design::geometry_stability(whipple(), &changed).unwrap();
+    let expected = inverse_design::geometry_stability(whipple(), &changed).unwrap();
     let answer = post_json("/api/analyse", &json!({ "geometry": { "trail": 0.08, "rider_mass": 90 }, "max_speed": 8 }));
     assert_eq!(answer["stability"], serde_json::to_value(&expected).unwrap());
     assert_eq!(answer["source"], changed.source());
@@ -160,7 +160,7 @@ fn analyses_match_the_library() {
 fn a_design_matches_the_library() {
     let target = Target::new(3.4, None).unwrap();
     let Outcome::Met(expected) =
-        design::design(whipple(), &geometry::nominal(), &[DesignInput::Trail], &target).unwrap()
+        inverse_design::design(whipple(), &geometry::nominal(), &[DesignInput::Trail], &target).unwrap()
     else {
         panic!("the library finds no design")
     };

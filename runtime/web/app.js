@@ -158,9 +158,9 @@ function onBicycleChange() {
 
 function analysisRequest() {
   const maxSpeed = Number($("max-speed").value);
-  return isAdjustable()
-    ? { geometry: geometryChanges(), max_speed: maxSpeed }
-    : { bicycle: $("bicycle").value, max_speed: maxSpeed };
+  const bicycle = isAdjustable() ? { geometry: geometryChanges() } : { bicycle: $("bicycle").value };
+  const speed = checkSpeed();
+  return speed === null ? { ...bicycle, max_speed: maxSpeed } : { ...bicycle, max_speed: maxSpeed, check_speed: speed };
 }
 
 // At most one request in flight; changes made meanwhile are sent together when it returns,
@@ -267,16 +267,22 @@ function renderCheck() {
     answer.textContent = "Type a speed.";
     return;
   }
+  // The server decides; until its answer for this speed arrives, nothing is claimed.
+  const verdict = result.speed_check;
+  if (!verdict || verdict.speed !== speed) {
+    answer.textContent = "Checking…";
+    return;
+  }
   const stability = result.stability;
-  const stable = stability.stable_intervals.some(([low, high]) => low <= speed && speed <= high);
+  const stable = verdict.self_stable;
   const at = `${$("check-speed").value} ${$("check-unit").value}`;
   let text;
   if (stable) {
     text = `Yes: at ${at} it balances itself.`;
-  } else if (stability.weave_speed !== null && speed < stability.weave_speed) {
-    text = `No: ${at} is ${kmh(stability.weave_speed - speed)} km/h too slow; ` +
+  } else if (verdict.below_weave_by !== null) {
+    text = `No: ${at} is ${kmh(verdict.below_weave_by)} km/h too slow; ` +
       `it balances itself from ${speedText(stability.weave_speed)}.`;
-  } else if (stability.capsize_speed !== null && speed > stability.capsize_speed) {
+  } else if (verdict.above_capsize_by !== null) {
     text = `No: ${at} is above ${speedText(stability.capsize_speed)}, where it starts to fall ` +
       "slowly to one side (capsize) unless the rider steers.";
   } else {
@@ -285,6 +291,7 @@ function renderCheck() {
   answer.textContent = text;
   answer.classList.add(stable ? "yes" : "no");
   answer.dataset.selfStable = stable;
+  answer.dataset.speed = verdict.speed;
 }
 
 // ---- push ------------------------------------------------------------------------------
@@ -301,7 +308,7 @@ async function runPush() {
     answer.textContent = "Type a speed in step 3.";
     return;
   }
-  const { max_speed: _, ...bicycle } = analysisRequest();
+  const { max_speed: _, check_speed: __, ...bicycle } = analysisRequest();
   const request = { ...bicycle, speed, lean_rate: PUSH.leanRate, duration: PUSH.duration };
   const id = ++pushRequests;
   try {
@@ -683,7 +690,7 @@ async function start() {
   $("reset").addEventListener("click", () => { setSlidersToOriginal(); requestAnalysis(); });
   $("max-speed").addEventListener("change", requestAnalysis);
   for (const id of ["check-speed", "check-unit"]) {
-    $(id).addEventListener("input", () => { render(); runPush(); });
+    $(id).addEventListener("input", () => { render(); requestAnalysis(); });
   }
   $("design-form").addEventListener("submit", design);
   window.addEventListener("resize", render);

@@ -152,6 +152,11 @@ async function main() {
       await page.fill("#check-speed", speed);
       await page.selectOption("#check-unit", "km/h");
       const expected = cli("stability", "--geometry", geometryFile(scratch, trail), "--check-speed", `${speed}km/h`);
+      // The server's answer for this speed.
+      await page.waitForFunction(
+        (mps) => Math.abs(Number(document.getElementById("check-answer").dataset.speed) - mps) < 1e-9,
+        Number(speed) / KMH_PER_MPS,
+      );
       const shown = await page.$eval("#check-answer", (answer) => answer.dataset.selfStable);
       check(shown === String(expected.self_stable), `at ${speed} km/h the page says self-stable = ${shown}, as the CLI`);
 

@@ -3,7 +3,8 @@
 
 use bikedyn::analysis::CharacteristicPolynomial;
 use bikedyn::params::library;
-use bikedyn::{CanonicalForm, ParameterSet, models};
+use bikedyn::{CanonicalForm, Design, ParameterSet, models};
+use bikedyn_tests::rigid_body::combine;
 
 /// The rider's upper body, split off the benchmark's rear frame B (mB = 85 kg at
 /// (0.3, −0.9) m): 30 kg at (0.3, −1.2) m with its own inertia, hip axis at zP = −0.9 m.
@@ -19,26 +20,6 @@ struct UpperBody {
 
 const UPPER: UpperBody = UpperBody { m: 30.0, x: 0.3, z: -1.2, ixx: 1.2, iyy: 1.2, izz: 0.4, ixz: 0.1 };
 const HIP_HEIGHT: f64 = -0.9;
-
-/// Rigid body (m, x, z, Ixx, Iyy, Izz, Ixz) minus or plus another, about the new mass centre
-/// (parallel-axis theorem in the x–z plane; Ixz is the tensor entry, −∫xz dm).
-fn combine(a: [f64; 7], b: [f64; 7], sign: f64) -> [f64; 7] {
-    let m = a[0] + sign * b[0];
-    let x = (a[0] * a[1] + sign * b[0] * b[1]) / m;
-    let z = (a[0] * a[2] + sign * b[0] * b[2]) / m;
-    // Inertia about the origin of each body, then back to the new centre.
-    let about_origin = |p: [f64; 7]| {
-        [
-            p[3] + p[0] * p[2] * p[2],
-            p[4] + p[0] * (p[1] * p[1] + p[2] * p[2]),
-            p[5] + p[0] * p[1] * p[1],
-            p[6] - p[0] * p[1] * p[2],
-        ]
-    };
-    let (ia, ib) = (about_origin(a), about_origin(b));
-    let i: Vec<f64> = (0..4).map(|k| ia[k] + sign * ib[k]).collect();
-    [m, x, z, i[0] - m * z * z, i[1] - m * (x * x + z * z), i[2] - m * x * x, i[3] + m * x * z]
-}
 
 fn body_b(set: &ParameterSet) -> [f64; 7] {
     ["mB", "xB", "zB", "IBxx", "IByy", "IBzz", "IBxz"].map(|k| set.get(k).expect("benchmark parameter"))
@@ -70,8 +51,7 @@ fn extended(lower: [f64; 7], upper: [f64; 7], stiffness: f64, damping: f64) -> P
 
 fn form(model: &str, set: &ParameterSet) -> CanonicalForm {
     let model = models::find(model).expect("generated model");
-    bikedyn::params::validate(set).expect("a physically valid set");
-    models::canonical_form(model, set).expect("complete parameter set")
+    Design::new(model, set.clone()).expect("a physically valid, complete set").canonical().clone()
 }
 
 fn critical(form: &CanonicalForm) -> (f64, f64) {

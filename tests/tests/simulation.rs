@@ -4,6 +4,7 @@
 
 use bikedyn::models;
 use bikedyn::params::library;
+use bikedyn::simulation::run::FallCause;
 use bikedyn::simulation::{Equations, Loads, Settings, Start, Trajectory, simulate};
 use nalgebra::DVector;
 
@@ -95,8 +96,8 @@ fn the_bicycle_falls_well_below_the_weave_speed() {
     assert!(column(&t, "steer").iter().all(|x| x.abs() <= s.steer_limit * (1.0 + 1e-9) && x.is_finite()));
     let (lean, steer) = (column(&t, "lean").last().expect("a sample"), column(&t, "steer").last().expect("a sample"));
     let at_limit = match s.fall_cause {
-        Some("lean") => (lean.abs() - s.fall_lean).abs(),
-        Some("steer") => (steer.abs() - s.steer_limit).abs(),
+        Some(FallCause::Lean) => (lean.abs() - s.fall_lean).abs(),
+        Some(FallCause::Steer) => (steer.abs() - s.steer_limit).abs(),
         other => panic!("fall cause {other:?}"),
     };
     assert!(at_limit <= 1e-9, "the last sample is {at_limit:.3e} rad from the limit");

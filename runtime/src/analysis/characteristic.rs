@@ -154,7 +154,7 @@ fn checked_dof(form: &CanonicalForm) -> Result<usize, AnalysisError> {
         }
     }
     if !form.g.is_finite() {
-        return Err(AnalysisError::NonFiniteEntry { matrix: "g", row: 0, column: 0 });
+        return Err(AnalysisError::NonFiniteEntry { matrix: "gravity", row: 0, column: 0 });
     }
     Ok(dof)
 }

@@ -62,6 +62,31 @@ pub struct Stability {
     pub stable_intervals: Vec<(f64, f64)>,
 }
 
+/// Whether a bicycle balances itself at one speed, and by how much it misses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SpeedCheck {
+    /// The speed checked (m/s).
+    pub speed: f64,
+    /// Every eigenvalue has a negative real part at `speed`.
+    pub self_stable: bool,
+    /// How far `speed` is below the weave speed (m/s), when it is.
+    pub below_weave_by: Option<f64>,
+    /// How far `speed` is above the capsize speed (m/s), when it is.
+    pub above_capsize_by: Option<f64>,
+}
+
+impl Stability {
+    /// The speed check at `speed` (m/s), which must lie in the analysed range.
+    pub fn at(&self, speed: f64) -> SpeedCheck {
+        SpeedCheck {
+            speed,
+            self_stable: self.stable_intervals.iter().any(|&(lo, hi)| lo <= speed && speed <= hi),
+            below_weave_by: self.weave_speed.filter(|&w| speed < w).map(|w| w - speed),
+            above_capsize_by: self.capsize_speed.filter(|&c| speed > c).map(|c| speed - c),
+        }
+    }
+}
+
 /// The critical speeds of `form` on `[0, max_speed]` (m/s).
 pub fn stability(form: &CanonicalForm, max_speed: f64) -> Result<Stability, AnalysisError> {
     CharacteristicPolynomial::new(form)?.stability(max_speed)

@@ -26,7 +26,7 @@ mod test_data;
 use std::fmt;
 
 pub use characteristic::CharacteristicPolynomial;
-pub use critical::{DEFAULT_MAX_SPEED, MAX_SPEED, Stability, stability};
+pub use critical::{DEFAULT_MAX_SPEED, MAX_SPEED, SpeedCheck, Stability, stability};
 pub use eigen::{Eigenvalue, eigenvalue_sweep, eigenvalues};
 pub use grid::{SpeedGrid, SpeedGridError};
 pub use modes::{Mode, ModeName, modes, named_modes};
@@ -57,9 +57,13 @@ impl fmt::Display for AnalysisError {
             AnalysisError::MatrixShape { matrix, rows, columns, dof } => {
                 write!(f, "canonical matrix {matrix} is {rows}×{columns}, expected {dof}×{dof} like M")
             }
-            AnalysisError::NonFiniteEntry { matrix, row, column } => {
-                write!(f, "canonical matrix {matrix} has a non-finite entry at row {}, column {}", row + 1, column + 1)
-            }
+            AnalysisError::NonFiniteEntry { matrix, row, column } => write!(
+                f,
+                "canonical matrix {matrix} has a non-finite entry at row {}, column {} ({matrix} has entries that \
+                 overflow: the parameters are too large to evaluate)",
+                row + 1,
+                column + 1
+            ),
             AnalysisError::UnsupportedDof { dof } => write!(
                 f,
                 "a model with {dof} degrees of freedom cannot be analysed: expected 1 to {}",

@@ -13,7 +13,8 @@
 //!   capsize.
 //!
 //! With more than two coordinates the rules apply to the four eigenvalues whose eigenvectors
-//! lie most in the first two coordinates (lean and steer). The others, and a second complex
+//! lie most in the lean and steer coordinates (as the model's roles declare them; a model
+//! that declares neither has numbered modes only). The others, and a second complex
 //! pair among the four, continue the count as `mode 4 (oscillatory)`, `mode 5 (real)`, …
 //! in order of increasing real part.
 
@@ -28,9 +29,6 @@ use super::{AnalysisError, Eigenvalue, eigenvalues};
 
 /// Eigenvalues given the Whipple mode names.
 const WHIPPLE_EIGENVALUES: usize = 4;
-
-/// Coordinates that carry the Whipple modes: lean and steer.
-const WHIPPLE_COORDINATES: usize = 2;
 
 /// Number of the first mode beyond weave, capsize and caster.
 const FIRST_OTHER_NUMBER: usize = 4;
@@ -94,7 +92,9 @@ pub fn named_modes(form: &CanonicalForm, v: f64, values: &[Eigenvalue]) -> Vec<M
         .collect();
 
     let mut others = Vec::new();
-    if form.dof() > WHIPPLE_COORDINATES {
+    if form.mode_coordinates.is_empty() {
+        others = std::mem::take(&mut units);
+    } else if form.dof() > form.mode_coordinates.len() {
         let mut scored: Vec<(f64, Vec<Eigenvalue>)> =
             units.into_iter().map(|unit| (whipple_share(form, v, unit[unit.len() - 1]), unit)).collect();
         scored.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -116,10 +116,12 @@ pub fn named_modes(form: &CanonicalForm, v: f64, values: &[Eigenvalue]) -> Vec<M
     pairs.sort_by(by_real_part);
     reals.sort_by(by_real_part);
     let weave = match pairs.pop() {
-        Some(pair) => pair,
-        None => reals.split_off(reals.len().saturating_sub(2)).concat(),
+        Some(pair) => Some(pair),
+        None if reals.len() >= 2 => Some(reals.split_off(reals.len() - 2).concat()),
+        None => None,
     };
-    let mut named = vec![Mode { name: ModeName::Weave, eigenvalues: weave }];
+    let mut named: Vec<Mode> =
+        weave.into_iter().map(|eigenvalues| Mode { name: ModeName::Weave, eigenvalues }).collect();
     let mut reals = reals.into_iter();
     if let (Some(caster), Some(capsize)) = (reals.next(), reals.next()) {
         named.push(Mode { name: ModeName::Capsize, eigenvalues: capsize });
@@ -146,7 +148,7 @@ fn whipple_share(form: &CanonicalForm, v: f64, (re, im): Eigenvalue) -> f64 {
     let ones = DVector::from_element(form.dof(), Complex::new(1.0, 0.0));
     // An exactly singular P(σ) leaves the eigenvector unknown: the mode counts as extra.
     matrix.lu().solve(&ones).map_or(0.0, |vector| {
-        let lean_steer: f64 = vector.iter().take(WHIPPLE_COORDINATES).map(|x| x.norm_sqr()).sum();
+        let lean_steer: f64 = form.mode_coordinates.iter().map(|&k| vector[k].norm_sqr()).sum();
         lean_steer / vector.norm_squared()
     })
 }

@@ -28,6 +28,7 @@ pub fn benchmark_form() -> CanonicalForm {
     };
     CanonicalForm {
         coordinates: vec!["phi", "delta"],
+        mode_coordinates: vec![0, 1],
         m: matrix("M"),
         c0: DMatrix::zeros(2, 2),
         c1: matrix("C1"),
@@ -52,6 +53,7 @@ pub fn with_extra_coordinate(form: CanonicalForm, coupling: f64) -> CanonicalFor
     };
     CanonicalForm {
         coordinates: vec![form.coordinates[0], form.coordinates[1], "extra"],
+        mode_coordinates: form.mode_coordinates.clone(),
         m: grow(&form.m, 2.0, coupling),
         c0: grow(&form.c0, 30.0, 0.0),
         c1: grow(&form.c1, 0.0, 0.0),

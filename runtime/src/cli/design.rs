@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 
 use bikedyn::analysis::Stability;
-use bikedyn::design::{self, DesignInput, Outcome, Target};
 use bikedyn::geometry::{self, Geometry};
+use bikedyn::inverse_design::{self, DesignInput, Outcome, Target};
 use bikedyn::models;
 use serde_json::json;
 
@@ -53,8 +53,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     };
     let model = models::find(models::DEFAULT_MODEL).map_err(|e| e.to_string())?;
     let target = Target::new(args.weave_below, args.capsize_above).map_err(|e| e.to_string())?;
-    let outcome = design::design(model, &start, &args.vary, &target).map_err(|e| e.to_string())?;
-    let start_stability = design::geometry_stability(model, &start)?;
+    let outcome = inverse_design::design(model, &start, &args.vary, &target).map_err(|e| e.to_string())?;
+    let start_stability = inverse_design::geometry_stability(model, &start)?;
     if args.json {
         let bounds: serde_json::Map<String, serde_json::Value> =
             args.vary.iter().map(|input| (input.key().to_string(), json!(input.bounds()))).collect();

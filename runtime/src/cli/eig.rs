@@ -7,7 +7,9 @@ use serde_json::json;
 
 use super::plot;
 use super::print_json;
-use super::source::{Design, Source};
+use bikedyn::Design;
+
+use super::source::Source;
 
 /// Speeds at which the plot evaluates the eigenvalues, so that its curves are smooth
 /// whatever the step of `--speeds`.
@@ -36,10 +38,10 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), String> {
     let design = args.source.load()?;
     let speeds = args.speeds.parse::<SpeedGrid>().map_err(|e| format!("--speeds `{}`: {e}", args.speeds))?.speeds();
-    let polynomial = design.polynomial()?;
+    let polynomial = design.polynomial();
     let table: Vec<Vec<Eigenvalue>> = polynomial.sweep(&speeds);
     if let Some(path) = &args.plot {
-        draw(path, &design, &polynomial, &speeds)?;
+        draw(path, &design, polynomial, &speeds)?;
     }
     if args.json {
         let eigenvalues: Vec<Vec<[f64; 2]>> =
@@ -56,7 +58,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         return Ok(());
     }
-    println!("Eigenvalues (1/s) of {} ({}), sorted by real part:", design.model.name, design.parameters.source);
+    println!("Eigenvalues (1/s) of {} ({}), sorted by real part:", design.model().name, design.source());
     print_table(&speeds, &table);
     Ok(())
 }
@@ -76,9 +78,9 @@ fn draw(path: &Path, design: &Design, polynomial: &CharacteristicPolynomial, spe
     let modes: Vec<Vec<Mode>> = plotted
         .iter()
         .zip(polynomial.sweep(&plotted))
-        .map(|(&v, eigenvalues)| analysis::named_modes(&design.form, v, &eigenvalues))
+        .map(|(&v, eigenvalues)| analysis::named_modes(design.canonical(), v, &eigenvalues))
         .collect();
-    let title = format!("Eigenvalues of the {} model ({})", design.model.name, design.parameters.source);
+    let title = format!("Eigenvalues of the {} model ({})", design.model().name, design.source());
     plot::eigenvalues(path, &title, &plotted, &modes, &stability)
 }
 

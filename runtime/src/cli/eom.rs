@@ -11,7 +11,8 @@ use super::print_json;
 pub struct Args {
     #[command(flatten)]
     pub start: StartArgs,
-    /// Print JSON: {"pitch": .., "lean_acc": .., "steer_acc": .., "speed_rate": .., "yaw_rate": .., ...}
+    /// Print JSON: each coordinate, speed and `<coordinate>_acc` by name (e.g. pitch, lean_acc,
+    /// yaw_rate), "speed", "speed_rate", the contact rates and energies, and "units"
     #[arg(long)]
     pub json: bool,
 }

@@ -16,7 +16,7 @@ pub struct Args {
     /// angles in degrees)
     #[arg(long, value_name = "FILE")]
     pub geometry: PathBuf,
-    /// Print JSON: {"benchmark": {"w": .., "c": .., "lam": .., ...}, "bodies": {"rear_wheel":
+    /// Print JSON: {"benchmark": {w: .., c: .., lam: .., ...}, "bodies": {rear_wheel:
     /// {"mass": kg, "centre_of_mass": [x, y, z] m, "inertia": [[..], [..], [..]] kg m^2}, ...}};
     /// benchmark parameters in SI units (lam in rad) and benchmark axes (x forward, y right,
     /// z down); bodies in the generator frame (origin at the rear contact, x forward, y left,

@@ -48,12 +48,61 @@ fn nonlinear_json(n: &models::Nonlinear) -> serde_json::Value {
     })
 }
 
+/// What the model is made of: gravity, bodies, wheels, joint springs and roles, as JSON.
+fn structure_json(m: &models::Model) -> serde_json::Value {
+    let bodies: Vec<_> = m
+        .bodies
+        .iter()
+        .map(|b| {
+            let inertia: serde_json::Map<String, serde_json::Value> =
+                [("xx", 0, 0), ("yy", 1, 1), ("zz", 2, 2), ("xy", 0, 1), ("xz", 0, 2), ("yz", 1, 2)]
+                    .into_iter()
+                    .filter_map(|(key, i, j)| Some((key.to_string(), json!(b.inertia.entry(i, j)?))))
+                    .collect();
+            json!({ "name": b.name, "meaning": b.meaning, "mass": b.mass, "mass_centre": b.mass_centre,
+                    "mass_centre_parameters": b.mass_centre_parameters, "inertia": inertia })
+        })
+        .collect();
+    let wheels: Vec<_> = m
+        .wheels
+        .iter()
+        .map(|w| {
+            json!({ "name": w.name, "meaning": w.meaning, "radius": w.radius, "mass": w.mass,
+                         "axial_inertia": w.axial_inertia, "diametral_inertia": w.diametral_inertia })
+        })
+        .collect();
+    let springs: Vec<_> = m
+        .joint_springs
+        .iter()
+        .map(|s| json!({ "coordinate": s.coordinate, "stiffness": s.stiffness, "damping": s.damping }))
+        .collect();
+    json!({
+        "gravity": m.gravity,
+        "bodies": bodies,
+        "wheels": wheels,
+        "joint_springs": springs,
+        "roles": { "lean": m.roles.lean, "steer": m.roles.steer },
+    })
+}
+
 pub fn models(args: &ModelsArgs) -> Result<(), String> {
     let all = models::all();
     if args.json {
         let list: Vec<_> = all
             .iter()
-            .map(|m| json!({ "name": m.name, "description": m.description, "coordinates": m.coordinates, "parameters": m.parameters.iter().map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning})).collect::<Vec<_>>(), "nonlinear": nonlinear_json(&m.nonlinear) }))
+            .map(|m| {
+                let parameters: Vec<_> = m
+                    .parameters
+                    .iter()
+                    .map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning, "above": p.above, "below": p.below}))
+                    .collect();
+                let mut entry = json!({ "name": m.name, "description": m.description, "coordinates": m.coordinates,
+                                        "parameters": parameters, "nonlinear": nonlinear_json(&m.nonlinear) });
+                if let (Some(entry), serde_json::Value::Object(structure)) = (entry.as_object_mut(), structure_json(m)) {
+                    entry.extend(structure);
+                }
+                entry
+            })
             .collect();
         return print_json(&json!({ "models": list }));
     }
@@ -72,6 +121,10 @@ pub fn models(args: &ModelsArgs) -> Result<(), String> {
             names(Role::Ignorable),
             n.inputs.iter().map(|i| i.name).collect::<Vec<_>>().join(", ")
         );
+        let bodies: Vec<String> = m.bodies.iter().map(|b| format!("{} ({})", b.name, b.mass)).collect();
+        let wheels: Vec<String> =
+            m.wheels.iter().map(|w| format!("{} ({}, radius {})", w.name, w.mass, w.radius)).collect();
+        println!("  bodies: {}; wheels: {}; gravity {}", bodies.join(", "), wheels.join(", "), m.gravity);
     }
     Ok(())
 }

@@ -21,7 +21,7 @@ fn rows(m: &DMatrix<f64>) -> Value {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let design = args.source.load()?;
-    let f = &design.form;
+    let f = design.canonical();
     let mut named = vec![("M", &f.m), ("C1", &f.c1), ("K0", &f.k0), ("K2", &f.k2)];
     // Speed-independent damping and stiffness exist only in models with joint springs.
     let has_springs = f.c0.iter().any(|x| *x != 0.0) || f.ks.iter().any(|x| *x != 0.0);
@@ -31,18 +31,11 @@ pub fn run(args: &Args) -> Result<(), String> {
     } else {
         "M q̈ + v C1 q̇ + (g K0 + v² K2) q = T"
     };
-    // Finite but extreme parameters (a mass of 1e308 kg) can overflow the evaluators.
-    if let Some((name, _)) = named.iter().find(|(_, m)| m.iter().any(|x| !x.is_finite())) {
-        return Err(format!(
-            "{}: {name} has entries that overflow: the parameters are too large to evaluate",
-            design.parameters.source
-        ));
-    }
     if args.json {
         let map: serde_json::Map<String, Value> = named.iter().map(|(n, m)| (n.to_string(), rows(m))).collect();
         return print_json(&Value::Object(map));
     }
-    println!("{} ({}), q = ({})", design.model.name, design.parameters.source, f.coordinates.join(", "));
+    println!("{} ({}), q = ({})", design.model().name, design.source(), f.coordinates.join(", "));
     println!("{equation}, g = {} m/s²", f.g);
     for (name, m) in named {
         println!("\n{name}:");

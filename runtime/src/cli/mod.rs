@@ -14,6 +14,7 @@ mod source;
 mod speed;
 mod stability;
 mod sweep;
+pub mod warnings;
 
 use clap::{Parser, Subcommand};
 
@@ -86,9 +87,17 @@ pub fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
-/// Formats a JSON value for stdout.
+/// Formats a JSON value for stdout; an object gains the command's `"warnings"`, when there
+/// are any.
 fn print_json(value: &serde_json::Value) -> Result<(), String> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| format!("cannot write JSON: {e}"))?;
+    let warned = warnings::all();
+    let with_warnings = value.as_object().filter(|_| !warned.is_empty()).map(|object| {
+        let mut object = object.clone();
+        object.insert("warnings".into(), serde_json::json!(warned));
+        serde_json::Value::Object(object)
+    });
+    let text = serde_json::to_string_pretty(with_warnings.as_ref().unwrap_or(value))
+        .map_err(|e| format!("cannot write JSON: {e}"))?;
     println!("{text}");
     Ok(())
 }

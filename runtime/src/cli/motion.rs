@@ -1,5 +1,6 @@
 //! The start and torque flags shared by `bikedyn eom` and `bikedyn simulate`.
 
+use bikedyn::models::Model;
 use bikedyn::simulation::{Equations, Loads, Start};
 
 use super::source::Source;
@@ -51,19 +52,28 @@ impl StartArgs {
     /// The model's equations for the chosen parameter set.
     pub fn equations(&self) -> Result<Equations, String> {
         let design = self.source.load()?;
-        Equations::new(design.model, &design.parameters).map_err(|e| format!("{}: {e}", design.parameters.source))
+        design.equations().map_err(|e| format!("{}: {e}", design.source()))
     }
 
-    /// The start: the named options, then each `--set` by name.
+    /// The start: the lean and steer options on the coordinates the model's roles name, then
+    /// each `--set` by name.
     pub fn start(&self, equations: &Equations) -> Result<Start, String> {
-        let named = |pairs: [(&str, f64); 2]| -> Vec<(String, f64)> {
-            pairs.into_iter().filter(|(_, v)| *v != 0.0).map(|(n, v)| (n.to_string(), v)).collect()
-        };
-        let mut start = Start {
-            speed: self.speed,
-            coordinates: named([("lean", self.lean), ("steer", self.steer)]),
-            speeds: named([("lean_rate", self.lean_rate), ("steer_rate", self.steer_rate)]),
-        };
+        let model = equations.model;
+        let mut start = Start { speed: self.speed, coordinates: Vec::new(), speeds: Vec::new() };
+        let roles = [
+            ("--lean", "--lean-rate", model.roles.lean, self.lean, self.lean_rate),
+            ("--steer", "--steer-rate", model.roles.steer, self.steer, self.steer_rate),
+        ];
+        for (option, rate_option, role, value, rate) in roles {
+            if value != 0.0 {
+                start.coordinates.push((role_coordinate(model, option, role)?.to_string(), value));
+            }
+            if rate != 0.0 {
+                let name = role_coordinate(model, rate_option, role)?;
+                let speed = model.rate_of(name).ok_or_else(|| format!("{rate_option}: `{name}` has no rate"))?;
+                start.speeds.push((speed.to_string(), rate));
+            }
+        }
         for text in &self.set {
             let (name, value) = assignment("set", text)?;
             if equations.coordinate_index(&name).is_some() {
@@ -84,15 +94,39 @@ impl StartArgs {
         Ok(start)
     }
 
+    /// Constant inputs: the lean and steer torques on the inputs acting on the roles'
+    /// coordinates, then each `--input` by name.
     pub fn loads(&self) -> Result<Loads, String> {
-        let mut constant: Vec<(String, f64)> = [("lean_torque", self.lean_torque), ("steer_torque", self.steer_torque)]
-            .into_iter()
-            .filter(|(_, v)| *v != 0.0)
-            .map(|(n, v)| (n.to_string(), v))
-            .collect();
+        let model = self.source.model()?;
+        let mut constant = Vec::new();
+        for (option, role, torque) in [
+            ("--lean-torque", model.roles.lean, self.lean_torque),
+            ("--steer-torque", model.roles.steer, self.steer_torque),
+        ] {
+            if torque != 0.0 {
+                constant.push((role_input(model, option, role)?.to_string(), torque));
+            }
+        }
         for text in &self.input {
             constant.push(assignment("input", text)?);
         }
         Ok(Loads { constant, pulse: None })
     }
+}
+
+/// The coordinate a role names, for an option that sets it.
+fn role_coordinate(model: &Model, option: &str, role: Option<&'static str>) -> Result<&'static str, String> {
+    role.ok_or_else(|| {
+        format!("{option}: the model `{}` declares no such coordinate (see `[roles]` in its spec)", model.name)
+    })
+}
+
+/// The input acting on the coordinate a role names.
+pub fn role_input(model: &Model, option: &str, role: Option<&'static str>) -> Result<&'static str, String> {
+    let coordinate = role_coordinate(model, option, role)?;
+    model
+        .inputs_on(coordinate)
+        .next()
+        .map(|input| input.name)
+        .ok_or_else(|| format!("{option}: the model `{}` has no input acting on `{coordinate}`", model.name))
 }

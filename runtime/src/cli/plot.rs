@@ -163,21 +163,24 @@ pub fn study(path: &Path, title: &str, study: &Study, points: &[StudyPoint], max
     })
 }
 
-/// Draws lean and steer against time, the fall marked when there is one.
-pub fn time_series(path: &Path, title: &str, trajectory: &Trajectory) -> Result<(), String> {
+/// Draws the columns `angles` (the model's lean and steer) against time, the fall marked when
+/// there is one.
+pub fn time_series(path: &Path, title: &str, trajectory: &Trajectory, angles: &[&str]) -> Result<(), String> {
     let column = |name: &str| trajectory.column(name).ok_or_else(|| format!("nothing to plot: no `{name}` column"));
-    let (t, lean, steer) = (column("t")?, column("lean")?, column("steer")?);
+    let t = column(trajectory.time_column())?;
+    let curves: Vec<(&str, &[f64])> =
+        angles.iter().map(|&name| Ok((name, column(name)?))).collect::<Result<_, String>>()?;
     let (Some(&first), Some(&last)) = (t.first(), t.last()) else {
         return Err("nothing to plot: no samples".to_string());
     };
-    let top = lean.iter().chain(steer).fold(1e-6_f64, |m, x| m.max(x.abs()));
+    let top = curves.iter().flat_map(|(_, values)| values.iter()).fold(1e-6_f64, |m, x| m.max(x.abs()));
     let y_range = padded(-top, top);
     let x_range = first..last.max(first + 1e-9);
     draw(path, |root| {
         let axes = Axes { x: x_range, y: y_range.clone(), x_desc: "time t (s)", y_desc: "angle (rad)" };
         let mut chart = chart(root, title, axes)?;
         chart.draw_series([PathElement::new([(first, 0.0), (last, 0.0)], BLACK.stroke_width(1))])?;
-        for (name, values, colour) in [("lean φ", lean, WEAVE), ("steer δ", steer, CAPSIZE)] {
+        for (&(name, values), colour) in curves.iter().zip([WEAVE, CAPSIZE].into_iter().cycle()) {
             chart
                 .draw_series(LineSeries::new(t.iter().copied().zip(values.iter().copied()), colour.stroke_width(2)))?
                 .label(name)

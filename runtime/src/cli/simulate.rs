@@ -4,10 +4,11 @@ use std::path::PathBuf;
 
 use serde_json::{Map, Value, json};
 
+use bikedyn::simulation::run::FallCause;
 use bikedyn::simulation::run::{DEFAULT_FALL_LEAN, DEFAULT_STEER_LIMIT, DEFAULT_TOLERANCES};
 use bikedyn::simulation::{Pulse, Settings, Tolerances, Trajectory, simulate};
 
-use super::motion::StartArgs;
+use super::motion::{StartArgs, role_input};
 use super::{plot, print_json};
 
 #[derive(Debug, clap::Args)]
@@ -36,9 +37,9 @@ pub struct Args {
     /// Absolute error tolerance of each integration step
     #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCES.absolute, allow_hyphen_values = true)]
     pub atol: f64,
-    /// Print JSON: one array per column ("t", "x", "y", "yaw", "lean", "pitch", "steer",
-    /// "lean_rate", "steer_rate", "speed", "energy"), "units", and a "summary" object
-    /// ("fell_over", "fall_cause", "fall_time", "max_constraint_residual", "energy_drift", …)
+    /// Print JSON: one array per column (t, x, y, the model's coordinates and rates, speed,
+    /// energy), "units", and a "summary" object ("fell_over", "fall_cause", "fall_time",
+    /// "max_constraint_residual", "energy_drift", …)
     #[arg(long, conflicts_with = "csv")]
     pub json: bool,
     /// Print CSV: a header of the columns, one row per sample, the summary as `#` lines at the end
@@ -49,7 +50,8 @@ pub struct Args {
     pub plot: Option<PathBuf>,
 }
 
-fn parse_pulse(text: &str) -> Result<Pulse, String> {
+/// A `--pulse` of the steer torque (the input on the model's steer coordinate).
+fn parse_pulse(text: &str, input: &str) -> Result<Pulse, String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     let expected = "expected AMP,START,DURATION: amplitude in N·m, start and duration in s, e.g. 2,0.5,0.1";
     let [amplitude, start, duration] = parts.as_slice() else {
@@ -57,7 +59,7 @@ fn parse_pulse(text: &str) -> Result<Pulse, String> {
     };
     let number = |s: &str| s.parse::<f64>().map_err(|_| format!("--pulse `{text}`: `{s}` is not a number; {expected}"));
     Ok(Pulse {
-        input: "steer_torque".into(),
+        input: input.to_string(),
         amplitude: number(amplitude)?,
         start: number(start)?,
         duration: number(duration)?,
@@ -67,7 +69,10 @@ fn parse_pulse(text: &str) -> Result<Pulse, String> {
 pub fn run(args: &Args) -> Result<(), String> {
     let mut equations = args.start.equations()?;
     let mut loads = args.start.loads()?;
-    loads.pulse = args.pulse.as_deref().map(parse_pulse).transpose()?;
+    if let Some(text) = &args.pulse {
+        let model = equations.model;
+        loads.pulse = Some(parse_pulse(text, role_input(model, "--pulse", model.roles.steer)?)?);
+    }
     let mut settings = Settings::new(args.duration, args.step);
     settings.tolerances = Tolerances { relative: args.rtol, absolute: args.atol };
     settings.fall_lean = args.fall_lean;
@@ -76,7 +81,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     let trajectory = simulate(&mut equations, &start, &loads, &settings).map_err(|e| e.to_string())?;
     if let Some(path) = &args.plot {
         let title = format!("{}: {} m/s", args.start.source.model, args.start.speed);
-        plot::time_series(path, &title, &trajectory)?;
+        let roles = equations.model.roles;
+        let angles: Vec<&str> = roles.lean.into_iter().chain(roles.steer).collect();
+        plot::time_series(path, &title, &trajectory, &angles)?;
     }
     if args.json {
         return print_json(&to_json(&trajectory));
@@ -92,7 +99,7 @@ pub fn run(args: &Args) -> Result<(), String> {
 fn summary_lines(t: &Trajectory) -> Vec<String> {
     let s = &t.summary;
     let mut lines = vec![match (s.fall_time, s.fall_cause) {
-        (Some(at), Some("steer")) => format!(
+        (Some(at), Some(FallCause::Steer)) => format!(
             "fell over: yes, |steer| reached {:.4} rad at t = {at:.6} s: the front wheel turned across the bicycle",
             s.steer_limit
         ),

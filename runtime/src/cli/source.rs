@@ -4,12 +4,13 @@
 
 use std::path::{Path, PathBuf};
 
-use bikedyn::analysis::CharacteristicPolynomial;
 use bikedyn::geometry::Geometry;
 use bikedyn::models::{self, Model};
-use bikedyn::params::{self, library};
-use bikedyn::{CanonicalForm, ParameterSet};
+use bikedyn::params::{self, Strictness, library};
+use bikedyn::{Design, ParameterSet};
 use clap::Args;
+
+use super::warnings;
 
 #[derive(Debug, Clone, Args)]
 pub struct Source {
@@ -26,54 +27,53 @@ pub struct Source {
     /// benchmark parameters are generated; see `bikedyn estimate`
     #[arg(long, value_name = "FILE", conflicts_with_all = ["params", "bicycle"])]
     pub geometry: Option<PathBuf>,
-}
-
-/// A model with a validated parameter set and its canonical form.
-pub struct Design {
-    pub model: &'static Model,
-    pub parameters: ParameterSet,
-    pub form: CanonicalForm,
-}
-
-impl Design {
-    /// The characteristic polynomial, for the analyses; an error names the parameter set.
-    pub fn polynomial(&self) -> Result<CharacteristicPolynomial, String> {
-        CharacteristicPolynomial::new(&self.form).map_err(|error| format!("{}: {error}", self.parameters.source))
-    }
+    /// Refuse, instead of warning about, inertias whose principal moments miss the triangle
+    /// inequality (which measured data can, within its uncertainty)
+    #[arg(long)]
+    pub strict: bool,
 }
 
 impl Source {
+    /// The model `--model` names.
+    pub fn model(&self) -> Result<&'static Model, String> {
+        models::find(&self.model).map_err(|e| e.to_string())
+    }
+
+    /// The model and parameter set, validated; warnings go to [`warnings`].
     pub fn load(&self) -> Result<Design, String> {
-        let model = models::find(&self.model).map_err(|e| e.to_string())?;
+        let model = self.model()?;
+        let parameters = self.parameters(model)?;
+        self.design(model, parameters)
+    }
+
+    /// `parameters` validated for `model` as this source's options say.
+    pub fn design(&self, model: &'static Model, parameters: ParameterSet) -> Result<Design, String> {
+        let strictness = if self.strict { Strictness::Strict } else { Strictness::Lenient };
+        let design = Design::with_strictness(model, parameters, strictness).map_err(|e| e.to_string())?;
+        design.warnings().iter().for_each(warnings::warn);
+        Ok(design)
+    }
+
+    fn parameters(&self, model: &Model) -> Result<ParameterSet, String> {
         let names: Vec<&str> = model.parameters.iter().map(|p| p.name).collect();
-        let parameters = match (&self.params, &self.bicycle, &self.geometry) {
+        Ok(match (&self.params, &self.bicycle, &self.geometry) {
             (Some(path), _, _) => {
-                let (set, warnings) = params::load_file(path, &names).map_err(|e| e.to_string())?;
-                for w in warnings {
-                    eprintln!("warning: {}: {w}", path.display());
-                }
+                let (set, ignored) = params::load_file(path, &names).map_err(|e| e.to_string())?;
+                ignored.iter().for_each(|w| warnings::warn(format!("{}: {w}", path.display())));
                 set
             }
             (None, Some(name), _) => library::bicycle(name).map_err(|e| e.to_string())?,
             (None, None, Some(path)) => load_geometry(path)?.benchmark_parameters().map_err(|e| e.to_string())?,
             (None, None, None) => library::benchmark(),
-        };
-        design(model, parameters)
+        })
     }
 }
 
-/// Reads a geometry file and shows its warnings on stderr.
+/// Reads a geometry file; its warnings go to [`warnings`].
 pub fn load_geometry(path: &Path) -> Result<Geometry, String> {
     let geometry = Geometry::from_file(path).map_err(|e| e.to_string())?;
     for warning in geometry.warnings().map_err(|e| e.to_string())? {
-        eprintln!("warning: {}: {warning}", geometry.source());
+        warnings::warn(format!("{}: {warning}", geometry.source()));
     }
     Ok(geometry)
-}
-
-/// Validates `parameters` for `model` and evaluates its canonical form.
-pub fn design(model: &'static Model, parameters: ParameterSet) -> Result<Design, String> {
-    params::validate(&parameters).map_err(|e| e.to_string())?;
-    let form = models::canonical_form(model, &parameters).map_err(|e| e.to_string())?;
-    Ok(Design { model, parameters, form })
 }

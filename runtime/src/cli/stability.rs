@@ -6,7 +6,9 @@ use bikedyn::params::library;
 use serde_json::{Value, json};
 
 use super::print_json;
-use super::source::{Design, Source, design};
+use bikedyn::Design;
+
+use super::source::Source;
 use super::speed::{SpeedRange, parse_speed};
 
 #[derive(Debug, clap::Args)]
@@ -28,7 +30,7 @@ pub struct Args {
 }
 
 fn analyse(design: &Design, max_speed: f64) -> Result<Stability, String> {
-    design.polynomial()?.stability(max_speed).map_err(|e| e.to_string())
+    design.polynomial().stability(max_speed).map_err(|e| e.to_string())
 }
 
 pub(super) fn range_text(s: &Stability) -> String {
@@ -43,21 +45,8 @@ pub(super) fn range_text(s: &Stability) -> String {
     }
 }
 
-/// The speed check for one design.
-struct Check {
-    self_stable: bool,
-    below_weave_by: Option<f64>,
-}
-
-fn check(s: &Stability, speed: f64) -> Check {
-    Check {
-        self_stable: s.stable_intervals.iter().any(|&(lo, hi)| lo <= speed && speed <= hi),
-        below_weave_by: s.weave_speed.filter(|&w| speed < w).map(|w| w - speed),
-    }
-}
-
 fn check_json(s: &Stability, speed: f64) -> serde_json::Map<String, Value> {
-    let c = check(s, speed);
+    let c = s.at(speed);
     let mut map = serde_json::Map::new();
     map.insert("self_stable".into(), json!(c.self_stable));
     map.insert("weave_speed".into(), json!(s.weave_speed));
@@ -67,14 +56,14 @@ fn check_json(s: &Stability, speed: f64) -> serde_json::Map<String, Value> {
 }
 
 fn check_sentence(s: &Stability, speed: f64) -> String {
-    let c = check(s, speed);
+    let c = s.at(speed);
     let at = format!("{speed:.3} m/s ({:.1} km/h)", speed * 3.6);
-    match (c.self_stable, c.below_weave_by, s.capsize_speed) {
+    match (c.self_stable, c.below_weave_by, c.above_capsize_by.and(s.capsize_speed)) {
         (true, _, _) => format!("Yes: at {at} this bicycle balances itself (hands free)."),
         (false, Some(d), _) => {
             format!("No: {at} is {d:.3} m/s ({:.1} km/h) below the weave speed, where self-stability begins.", d * 3.6)
         }
-        (false, None, Some(cap)) if speed > cap => format!(
+        (false, None, Some(cap)) => format!(
             "No: {at} is above the capsize speed {cap:.3} m/s: a slow fall (capsize) must be corrected by the rider."
         ),
         (false, _, _) => format!("No: at {at} this bicycle is not self-stable."),
@@ -95,7 +84,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             return print_json(&Value::Object(map));
         }
         println!("{}", check_sentence(&s, speed));
-        println!("{} ({}) is {}.", design.model.name, design.parameters.source, range_text(&s));
+        println!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
         return Ok(());
     }
     if args.json {
@@ -107,7 +96,7 @@ pub fn run(args: &Args) -> Result<(), String> {
 
 fn print_stability(design: &Design, s: &Stability) {
     let speed = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.6} m/s ({:.2} km/h)", v * 3.6));
-    println!("{} ({}):", design.model.name, design.parameters.source);
+    println!("{} ({}):", design.model().name, design.source());
     println!("  weave speed        {}", speed(s.weave_speed));
     println!("  capsize speed      {}", speed(s.capsize_speed));
     println!("  weave born at      {}", speed(s.weave_birth_speed));
@@ -128,7 +117,7 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
     let mut rows = Vec::new();
     for entry in library::entries().into_iter().filter(|e| e.valid.is_ok()) {
         let parameters = library::bicycle(entry.name).map_err(|e| e.to_string())?;
-        let d = design(model, parameters)?;
+        let d = args.source.design(model, parameters)?;
         rows.push((entry.name, analyse(&d, analysed_up_to(args))?));
     }
     if args.json {
@@ -146,7 +135,7 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
     println!("{:<22} {:>12} {:>14} {:>15}  self-stable", "bicycle", "weave (m/s)", "capsize (m/s)", "below weave by");
     let number = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
     for (name, s) in &rows {
-        let c = check(s, speed);
+        let c = s.at(speed);
         println!(
             "{name:<22} {:>12} {:>14} {:>15}  {}",
             number(s.weave_speed),
@@ -160,14 +149,15 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
 
 /// The main job: the benchmark bicycle's stable range and eigenvalue table.
 pub fn summary() -> Result<(), String> {
-    let source = Source { model: models::DEFAULT_MODEL.to_string(), params: None, bicycle: None, geometry: None };
+    let source =
+        Source { model: models::DEFAULT_MODEL.to_string(), params: None, bicycle: None, geometry: None, strict: false };
     let design = source.load()?;
     let s = analyse(&design, analysis::DEFAULT_MAX_SPEED)?;
     println!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");
     print_stability(&design, &s);
     println!();
     let speeds: Vec<f64> = (0..=10).map(f64::from).collect();
-    let table = design.polynomial()?.sweep(&speeds);
+    let table = design.polynomial().sweep(&speeds);
     println!("Eigenvalues (1/s):");
     super::eig::print_table(&speeds, &table);
     Ok(())

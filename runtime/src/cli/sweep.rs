@@ -70,7 +70,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         None => {
             let design = args.source.load()?;
-            Study::new(design.model, Baseline::Parameters(design.parameters), &args.vary)
+            Study::new(design.model(), Baseline::Parameters(design.parameters().clone()), &args.vary)
         }
     }
     .map_err(|e| e.to_string())?;

@@ -487,7 +487,10 @@ mod tests {
             std::iter::once(nominal()).chain(variants.map(|(key, value)| nominal().with_input(key, value).unwrap()));
         for geometry in geometries {
             let set = geometry.benchmark_parameters().unwrap();
-            crate::params::validate(&set).unwrap_or_else(|error| panic!("{error}"));
+            let whipple = crate::models::find(crate::models::DEFAULT_MODEL).unwrap();
+            let warnings = crate::params::validate(whipple, &set, crate::params::Strictness::Strict)
+                .unwrap_or_else(|error| panic!("{error}"));
+            assert!(warnings.is_empty(), "{warnings:?}");
         }
     }
 

@@ -2,7 +2,27 @@
 //! bicycles and riders of BicycleParameters (see `runtime/data/README.md`), compiled into
 //! the program so that no data files are needed at run time.
 
-use super::{BENCHMARK_PARAMETERS, ParamError, ParameterSet, rider, text_format, toml_format, validate};
+use super::{ParamError, ParameterSet, Strictness, Warning, rider, text_format, toml_format, validate};
+use crate::models;
+
+/// The 25 parameters of the Meijaard et al. (2007) benchmark bicycle, and `g`: the
+/// format of the embedded library. Lengths in m, angles in rad, masses in kg, moments
+/// and products of inertia in kg m² (about the body's centre of mass, benchmark axes:
+/// x forward, y right, z down), g in m/s².
+pub const BENCHMARK_PARAMETERS: [&str; 26] = [
+    "w", "c", "lam", "rR", "rF", "mR", "IRxx", "IRyy", "xB", "zB", "mB", "IBxx", "IByy", "IBzz", "IBxz", "xH", "zH",
+    "mH", "IHxx", "IHyy", "IHzz", "IHxz", "mF", "IFxx", "IFyy", "g",
+];
+
+/// The model the library's benchmark parameter sets are for.
+fn library_model() -> &'static models::Model {
+    models::find(models::DEFAULT_MODEL).expect("the default model is generated")
+}
+
+/// Validates a library set for the library's model.
+fn checked(set: &ParameterSet) -> Result<Vec<Warning>, ParamError> {
+    validate(library_model(), set, Strictness::Lenient)
+}
 
 const BENCHMARK_TOML: &str = include_str!("../../data/benchmark.toml");
 
@@ -14,7 +34,8 @@ pub struct LibraryEntry {
     pub description: &'static str,
     /// `Err` says why the entry is not a usable bicycle ([`bicycle`] refuses it).
     pub valid: Result<(), String>,
-    /// What reading the entry's data ignored, e.g. bodies the Whipple model has not.
+    /// What reading the entry's data ignored (e.g. bodies the Whipple model has not), and
+    /// what validation found implausible.
     pub warnings: Vec<String>,
 }
 
@@ -31,14 +52,17 @@ pub fn entries() -> Vec<LibraryEntry> {
     all()
         .map(|entry| {
             let loaded = entry.load();
+            let validated = loaded
+                .as_ref()
+                .map_err(ToString::to_string)
+                .and_then(|(set, _)| checked(set).map_err(|error| error.to_string()));
+            let mut warnings = loaded.map(|(_, warnings)| warnings).unwrap_or_default();
+            warnings.extend(validated.iter().flatten().map(ToString::to_string));
             LibraryEntry {
                 name: entry.name(),
                 description: entry.description(),
-                valid: loaded
-                    .as_ref()
-                    .map_err(ToString::to_string)
-                    .and_then(|(set, _)| validate(set).map_err(|error| error.to_string())),
-                warnings: loaded.map(|(_, warnings)| warnings).unwrap_or_default(),
+                valid: validated.map(|_| ()),
+                warnings,
             }
         })
         .collect()
@@ -60,7 +84,7 @@ pub fn bicycle(name: &str) -> Result<ParameterSet, ParamError> {
     };
     entry
         .load()
-        .and_then(|(set, _)| validate(&set).map(|()| set))
+        .and_then(|(set, _)| checked(&set).map(|_| set))
         .map_err(|error| ParamError::UnusableBicycle { name: entry.name().to_string(), reason: error.to_string() })
 }
 
@@ -231,18 +255,26 @@ mod tests {
                 "Rigid+Jason",
             ]
         );
-        // Besides the two-mass skate, three measured frames have principal moments that no
-        // body has: Browser's IByy exceeds IBxx + IBzz by 0.030 kg m² (5 standard
-        // uncertainties), Yellow's and Yellowrev's IHyy falls short of the in-plane spread by
-        // 0.0023 and 0.0035 kg m².
-        let refused = [("Tms", "rR = 0.0"), ("Browser", "IByy = "), ("Yellow", "IHyy = "), ("Yellowrev", "IHyy = ")];
+        // Only the two-mass skate is refused. Three measured frames have principal moments
+        // that no rigid body has, within their measurement uncertainty: Browser's IByy
+        // exceeds IBxx + IBzz by 0.030 kg m² (5 standard uncertainties), Yellow's and
+        // Yellowrev's IHyy falls short of the in-plane spread by 0.0023 and 0.0035 kg m².
+        // Their tensors are positive definite, so they are usable, with a warning.
+        let warned = [("Browser", "IByy = "), ("Yellow", "IHyy = "), ("Yellowrev", "IHyy = ")];
         for entry in &entries {
-            match refused.iter().find(|(name, _)| *name == entry.name) {
+            if entry.name == "Tms" {
+                let reason = entry.valid.as_ref().unwrap_err();
+                assert!(reason.starts_with("Tms: rR = 0.0"), "{reason}");
+                continue;
+            }
+            assert_eq!(entry.valid, Ok(()), "{}", entry.name);
+            let triangle: Vec<&String> = entry.warnings.iter().filter(|w| w.contains("triangle inequality")).collect();
+            match warned.iter().find(|(name, _)| *name == entry.name) {
                 Some((_, blamed)) => {
-                    let reason = entry.valid.as_ref().unwrap_err();
-                    assert!(reason.starts_with(&format!("{}: {blamed}", entry.name)), "{reason}");
+                    let [warning] = triangle[..] else { panic!("{}: {:?}", entry.name, entry.warnings) };
+                    assert!(warning.starts_with(&format!("{}: {blamed}", entry.name)), "{warning}");
                 }
-                None => assert_eq!(entry.valid, Ok(()), "{}", entry.name),
+                None => assert!(triangle.is_empty(), "{}: {triangle:?}", entry.name),
             }
         }
     }
@@ -281,7 +313,7 @@ mod tests {
         let usable: Vec<&str> =
             entries().into_iter().filter(|entry| entry.valid.is_ok()).map(|entry| entry.name).collect();
         assert_eq!(*known, usable);
-        assert!(known.iter().any(|name| name == "Browser+Jason") && !known.iter().any(|name| name == "Tms"));
+        assert!(known.iter().any(|name| name == "Browser") && !known.iter().any(|name| name == "Tms"));
         assert!(error.to_string().contains("Stratos"), "{error}");
     }
 

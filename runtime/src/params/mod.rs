@@ -3,9 +3,10 @@
 //! Two file formats are read: a flat TOML table ([`toml_format`]) and the
 //! `name = value+/-uncertainty` text files of BicycleParameters ([`text_format`]).
 //! [`library`] embeds the benchmark bicycle and the measured bicycles (and riders) of
-//! BicycleParameters; [`validate`] checks a parameter set (the Whipple model's, with the
-//! upper body and hip spring of `rider_lean`) for physical sense.
+//! BicycleParameters; [`validate`] checks a parameter set for physical sense against a
+//! model's description.
 
+mod benchmark_bodies;
 mod error;
 pub mod library;
 pub mod rider;
@@ -13,57 +14,14 @@ pub mod text_format;
 pub mod toml_format;
 mod validate;
 
+pub(crate) use benchmark_bodies::Body;
+pub use library::BENCHMARK_PARAMETERS;
+
 use std::collections::BTreeMap;
 use std::path::Path;
 
 pub use error::ParamError;
-pub use validate::validate;
-
-/// The 25 parameters of the Meijaard et al. (2007) benchmark bicycle, and `g`: the
-/// format of the embedded library. Lengths in m, angles in rad, masses in kg, moments
-/// and products of inertia in kg m² (about the body's centre of mass, benchmark axes:
-/// x forward, y right, z down), g in m/s².
-pub const BENCHMARK_PARAMETERS: [&str; 26] = [
-    "w", "c", "lam", "rR", "rF", "mR", "IRxx", "IRyy", "xB", "zB", "mB", "IBxx", "IByy", "IBzz", "IBxz", "xH", "zH",
-    "mH", "IHxx", "IHyy", "IHzz", "IHxz", "mF", "IFxx", "IFyy", "g",
-];
-
-/// The rigid bodies of the Whipple model; their parameter names end in (or, for
-/// inertias, carry after the `I`) the body's letter.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Body {
-    RearWheel,
-    RearFrame,
-    FrontFrame,
-    FrontWheel,
-}
-
-impl Body {
-    pub(crate) const ALL: [Body; 4] = [Body::RearWheel, Body::RearFrame, Body::FrontFrame, Body::FrontWheel];
-
-    pub(crate) fn letter(self) -> char {
-        match self {
-            Body::RearWheel => 'R',
-            Body::RearFrame => 'B',
-            Body::FrontFrame => 'H',
-            Body::FrontWheel => 'F',
-        }
-    }
-
-    pub(crate) fn description(self) -> &'static str {
-        match self {
-            Body::RearWheel => "rear wheel",
-            Body::RearFrame => "rear frame",
-            Body::FrontFrame => "front frame",
-            Body::FrontWheel => "front wheel",
-        }
-    }
-
-    /// A wheel is axisymmetric about its axle: its inertia tensor is diag(Ixx, Iyy, Ixx).
-    pub(crate) fn is_wheel(self) -> bool {
-        matches!(self, Body::RearWheel | Body::FrontWheel)
-    }
-}
+pub use validate::{Strictness, Warning, validate};
 
 /// A named set of model parameters, e.g. the 25 benchmark parameters and g.
 #[derive(Debug, Clone, PartialEq, Default)]

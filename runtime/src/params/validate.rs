@@ -1,67 +1,134 @@
-//! Physical sense of a parameter set: the Whipple bicycle's, and the extra bodies and joint
-//! springs of the models built on it.
+//! Physical sense of a parameter set, for any generated model: the rules come from the model's
+//! description (its gravity parameter, bodies, wheels, joint springs and declared bounds), never
+//! from parameter names.
 
-use std::f64::consts::FRAC_PI_2;
+use nalgebra::{Matrix3, SymmetricEigen};
 
-use super::{Body, ParamError, ParameterSet};
+use super::{ParamError, ParameterSet};
+use crate::models::{Body, Model, Parameter, Wheel};
 
 /// Relative slack (of the tensor's trace) for the inequalities that hold with equality in
-/// limiting shapes, e.g. IRyy = 2·IRxx of a wheel whose mass lies in its mid-plane: it absorbs
-/// round-off in the source's decimals, not physical error.
+/// limiting shapes, e.g. a wheel's axial moment = 2 × its diametral one when its mass lies in
+/// its mid-plane: it absorbs round-off in the source's decimals, not physical error.
 const EQUALITY_TOLERANCE: f64 = 1e-12;
 
-/// A rigid body whose parameters are checked: its letter in the parameter names (mass
-/// `m{L}`, inertia `I{L}xx`, …), its name in messages, and whether it is a wheel
-/// (axisymmetric, with a radius `r{L}`).
-#[derive(Debug, Clone, Copy)]
-struct CheckedBody {
-    letter: char,
-    name: &'static str,
-    is_wheel: bool,
+/// How strictly [`validate`] treats what measured data can miss within its uncertainty.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Strictness {
+    /// Principal moments that miss the triangle inequality are a warning.
+    #[default]
+    Lenient,
+    /// They are an error.
+    Strict,
 }
 
-impl From<Body> for CheckedBody {
-    fn from(body: Body) -> Self {
-        CheckedBody { letter: body.letter(), name: body.description(), is_wheel: body.is_wheel() }
+/// A parameter value that is possible but implausible; shown on standard error and in a JSON
+/// `warnings` array.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning {
+    /// The parameter set's source.
+    pub source: String,
+    /// The parameter blamed.
+    pub parameter: String,
+    /// The value.
+    pub value: f64,
+    /// What is implausible about it.
+    pub message: String,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {} = {:?}: {}", self.source, self.parameter, self.value, self.message)
     }
 }
 
-/// The upper body of the `rider_lean` model, leaning on the hip roll joint.
-const UPPER_BODY: CheckedBody = CheckedBody { letter: 'U', name: "rider upper body", is_wheel: false };
+/// Checks that `set` gives `model` a physically possible system: every parameter of the model
+/// present and finite; within the bounds its spec declares; gravity positive; every body's
+/// and wheel's mass, and every wheel's radius, positive; joint stiffness and damping
+/// non-negative (a negative spring or damper is an actuator, not a passive joint); every
+/// inertia tensor positive semi-definite. Principal moments that miss the triangle inequality
+/// (which no rigid body has, but measured data can within its uncertainty) are a warning, or
+/// with [`Strictness::Strict`] an error. Errors name the parameter and, for a body, the body as
+/// the spec names it.
+pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Result<Vec<Warning>, ParamError> {
+    let missing: Vec<String> =
+        model.parameters.iter().filter(|p| set.get(p.name).is_none()).map(|p| p.name.to_string()).collect();
+    if !missing.is_empty() {
+        return Err(ParamError::MissingKeys { source: set.source.clone(), missing });
+    }
+    let value = |name: &str| set.get(name).expect("every parameter is present");
+    let invalid = |parameter: &str, expected: String| ParamError::Invalid {
+        source: set.source.clone(),
+        parameter: parameter.to_string(),
+        value: value(parameter),
+        expected,
+    };
 
-/// The Whipple model's four bodies and the upper body.
-fn checked_bodies() -> impl Iterator<Item = CheckedBody> {
-    Body::ALL.into_iter().map(CheckedBody::from).chain([UPPER_BODY])
+    if let Some(p) = model.parameters.iter().find(|p| !value(p.name).is_finite()) {
+        return Err(invalid(p.name, "every parameter must be a finite number".to_string()));
+    }
+    for p in model.parameters {
+        if let Some(expected) = outside_bounds(p, value(p.name)) {
+            return Err(invalid(p.name, expected));
+        }
+    }
+    for rule in sign_rules(model) {
+        if !rule.admits(value(rule.parameter)) {
+            return Err(invalid(rule.parameter, rule.expected()));
+        }
+    }
+
+    let mut warnings = Vec::new();
+    for tensor in model
+        .bodies
+        .iter()
+        .map(|b| InertiaTensor::of_body(b, set))
+        .chain(model.wheels.iter().map(|w| InertiaTensor::of_wheel(w, set)))
+    {
+        tensor.positive_semi_definite().map_err(|(entry, expected)| invalid(entry, expected))?;
+        if let Some((entry, message)) = tensor.triangle_violation() {
+            match strictness {
+                Strictness::Strict => return Err(invalid(entry, message)),
+                Strictness::Lenient => warnings.push(Warning {
+                    source: set.source.clone(),
+                    parameter: entry.to_string(),
+                    value: value(entry),
+                    message: format!("{message}: no rigid body has such moments, though a measurement can"),
+                }),
+            }
+        }
+    }
+    Ok(warnings)
 }
 
-/// A torsional spring and damper on a joint: stiffness (N m/rad) and damping (N m s/rad).
-struct JointSpring {
-    joint: &'static str,
-    stiffness: &'static str,
-    damping: &'static str,
+/// A spec's unit as messages write it: `m/s^2` as `m/s²`.
+fn written(unit: &str) -> String {
+    unit.replace("^2", "²").replace("^3", "³")
 }
 
-/// The `rider_lean` model's hip roll spring.
-const JOINT_SPRINGS: [JointSpring; 1] = [JointSpring { joint: "hip roll", stiffness: "kP", damping: "cP" }];
+/// What a parameter's declared bounds expect, when `value` is outside them.
+fn outside_bounds(p: &Parameter, value: f64) -> Option<String> {
+    let (what, unit) = (format!("the {} must", p.meaning), written(p.unit));
+    match (p.above, p.below) {
+        (Some(low), Some(high)) if !(value > low && value < high) => {
+            Some(format!("{what} lie in ({low}, {high}) {unit}"))
+        }
+        (Some(low), None) if value <= low => Some(format!("{what} be > {low} {unit}")),
+        (None, Some(high)) if value >= high => Some(format!("{what} be < {high} {unit}")),
+        _ => None,
+    }
+}
 
 /// A scalar parameter that must be positive or, where zero is physical (no spring, no
 /// damper), non-negative.
 struct SignRule {
-    name: String,
+    parameter: &'static str,
     quantity: String,
-    unit: &'static str,
+    unit: String,
     zero_allowed: bool,
 }
 
 impl SignRule {
-    fn positive(name: impl Into<String>, quantity: impl Into<String>, unit: &'static str) -> Self {
-        SignRule { name: name.into(), quantity: quantity.into(), unit, zero_allowed: false }
-    }
-
-    fn non_negative(name: impl Into<String>, quantity: impl Into<String>, unit: &'static str) -> Self {
-        SignRule { name: name.into(), quantity: quantity.into(), unit, zero_allowed: true }
-    }
-
     fn admits(&self, value: f64) -> bool {
         if self.zero_allowed { value >= 0.0 } else { value > 0.0 }
     }
@@ -72,161 +139,232 @@ impl SignRule {
     }
 }
 
-/// Wheelbase, gravity, wheel radii and masses must be positive; joint stiffness and damping
-/// non-negative (a negative spring or damper is an actuator, not a passive joint).
-fn sign_rules() -> impl Iterator<Item = SignRule> {
-    let scalars = [
-        SignRule::positive("w", "the wheelbase", "m"),
-        SignRule::positive("g", "the gravitational acceleration", "m/s²"),
-    ];
-    let bodies = checked_bodies().flat_map(|body| {
-        let radius = body
-            .is_wheel
-            .then(|| SignRule::positive(format!("r{}", body.letter), format!("the {} radius", body.name), "m"));
-        radius.into_iter().chain([SignRule::positive(
-            format!("m{}", body.letter),
-            format!("the {} mass", body.name),
-            "kg",
-        )])
-    });
-    let springs = JOINT_SPRINGS.iter().flat_map(|spring| {
-        [
-            SignRule::non_negative(spring.stiffness, format!("the {} stiffness", spring.joint), "N m/rad"),
-            SignRule::non_negative(spring.damping, format!("the {} damping", spring.joint), "N m s/rad"),
-        ]
-    });
-    scalars.into_iter().chain(bodies).chain(springs)
-}
-
-/// Checks that `set` describes a physically possible bicycle: every value finite; wheelbase,
-/// gravity, wheel radii and masses positive; the steer axis tilt within (−π/2, π/2) rad;
-/// joint stiffness and damping non-negative; and every body's inertia tensor (the Whipple
-/// bodies' and the rider upper body's) positive semi-definite with principal moments that
-/// satisfy the triangle inequalities. A check runs only when the set has its parameters,
-/// so a Whipple set and an extended model's set are checked alike.
-pub fn validate(set: &ParameterSet) -> Result<(), ParamError> {
-    let invalid = |parameter: &str, value: f64, expected: String| ParamError::Invalid {
-        source: set.source.clone(),
-        parameter: parameter.to_string(),
-        value,
-        expected,
+/// Gravity, masses and wheel radii positive; joint stiffness and damping non-negative. Units
+/// come from the spec's parameter declarations.
+fn sign_rules(model: &Model) -> Vec<SignRule> {
+    let unit = |name: &str| model.parameter(name).map_or(String::new(), |p| written(p.unit));
+    let meaning = |name: &str| model.parameter(name).map_or(String::new(), |p| p.meaning.to_string());
+    let rule = |parameter: &'static str, quantity: String, zero_allowed: bool| SignRule {
+        parameter,
+        quantity,
+        unit: unit(parameter),
+        zero_allowed,
     };
-    if let Some((name, value)) = set.iter().find(|(_, value)| !value.is_finite()) {
-        return Err(invalid(name, value, "every parameter must be a finite number".to_string()));
+    let mut rules = vec![rule(model.gravity, format!("the {}", meaning(model.gravity)), false)];
+    for wheel in model.wheels {
+        rules.push(rule(wheel.radius, format!("the {} radius", wheel.meaning), false));
+        rules.push(rule(wheel.mass, format!("the {} mass", wheel.meaning), false));
     }
-
-    for rule in sign_rules() {
-        if let Some(value) = set.get(&rule.name)
-            && !rule.admits(value)
-        {
-            return Err(invalid(&rule.name, value, rule.expected()));
-        }
+    for body in model.bodies {
+        rules.push(rule(body.mass, format!("the {} mass", body.meaning), false));
     }
-
-    if let Some(lam) = set.get("lam")
-        && lam.abs() >= FRAC_PI_2
-    {
-        return Err(invalid("lam", lam, "the steer axis tilt must lie in (−π/2, π/2) rad".to_string()));
+    for spring in model.joint_springs {
+        rules.push(rule(spring.stiffness, format!("the {}", meaning(spring.stiffness)), true));
+        rules.push(rule(spring.damping, format!("the {}", meaning(spring.damping)), true));
     }
-
-    for body in checked_bodies() {
-        if let Some(tensor) = InertiaTensor::of(set, body) {
-            tensor.check().map_err(|(entry, expected)| invalid(&entry.name, entry.value, expected))?;
-        }
-    }
-    Ok(())
+    rules
 }
 
-struct Entry {
-    name: String,
-    value: f64,
-}
-
-/// A body's inertia tensor about its centre of mass, [[xx, 0, xz], [0, yy, 0], [xz, 0, zz]]:
-/// lateral symmetry makes y a principal axis. A wheel's is diag(Ixx, Iyy, Ixx).
+/// A body's inertia tensor about its mass centre, with the parameter behind each entry
+/// (`None`: a zero product).
 struct InertiaTensor {
-    body: CheckedBody,
-    xx: Entry,
-    yy: Entry,
-    zz: Entry,
-    xz: Option<Entry>,
+    /// How messages name it: the body's meaning and its spec name.
+    described: String,
+    /// How messages list its entries, e.g. `(IBxx, IByy, IBzz, IBxz)`.
+    entries: String,
+    names: [[Option<&'static str>; 3]; 3],
+    matrix: Matrix3<f64>,
 }
 
 impl InertiaTensor {
-    /// The tensor, when `set` has all of the body's inertia parameters.
-    fn of(set: &ParameterSet, body: CheckedBody) -> Option<Self> {
-        let entry = |axes: &str| {
-            let name = format!("I{}{axes}", body.letter);
-            set.get(&name).map(|value| Entry { name, value })
-        };
-        Some(if body.is_wheel {
-            InertiaTensor { body, xx: entry("xx")?, yy: entry("yy")?, zz: entry("xx")?, xz: None }
-        } else {
-            InertiaTensor { body, xx: entry("xx")?, yy: entry("yy")?, zz: entry("zz")?, xz: Some(entry("xz")?) }
-        })
+    fn of_body(body: &Body, set: &ParameterSet) -> Self {
+        let names: [[Option<&'static str>; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| body.inertia.entry(i, j)));
+        let listed: Vec<&str> =
+            [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].into_iter().filter_map(|(i, j)| names[i][j]).collect();
+        Self::new(format!("the {} inertia tensor", body.meaning), format!("({})", listed.join(", ")), names, set)
+    }
+
+    /// diag(diametral, axial, diametral): a wheel is axisymmetric about its axle.
+    fn of_wheel(wheel: &Wheel, set: &ParameterSet) -> Self {
+        let (d, a) = (Some(wheel.diametral_inertia), Some(wheel.axial_inertia));
+        let names = [[d, None, None], [None, a, None], [None, None, d]];
+        let entries =
+            format!("diag({}, {}, {})", wheel.diametral_inertia, wheel.axial_inertia, wheel.diametral_inertia);
+        Self::new(format!("the {} inertia tensor", wheel.meaning), entries, names, set)
+    }
+
+    fn new(described: String, entries: String, names: [[Option<&'static str>; 3]; 3], set: &ParameterSet) -> Self {
+        let matrix = Matrix3::from_fn(|i, j| names[i][j].and_then(|n| set.get(n)).unwrap_or(0.0));
+        InertiaTensor { described, entries, names, matrix }
+    }
+
+    fn tensor(&self) -> String {
+        format!("{} {}", self.described, self.entries)
+    }
+
+    fn slack(&self) -> f64 {
+        EQUALITY_TOLERANCE * self.matrix.trace().abs()
     }
 
     /// `Err` names the entry to blame and what is expected of it.
-    fn check(&self) -> Result<(), (&Entry, String)> {
-        let (xx, yy, zz) = (self.xx.value, self.yy.value, self.zz.value);
-        let xz = self.xz.as_ref().map_or(0.0, |entry| entry.value);
-        let (x, y, z) = (&self.xx.name, &self.yy.name, &self.zz.name);
-        let names = match &self.xz {
-            Some(product) => format!("({x}, {y}, {z}, {})", product.name),
-            None => format!("diag({x}, {y}, {z})"),
-        };
-        let tensor = format!("the {} inertia tensor {names}", self.body.name);
-        let not_psd = format!("{tensor} is not positive semi-definite");
-        let not_triangle = format!("{tensor} violates the triangle inequality of its principal moments");
-
-        if let Some(negative) = [&self.xx, &self.yy, &self.zz].into_iter().find(|entry| entry.value < 0.0) {
-            return Err((negative, format!("{not_psd}: a moment of inertia must be ≥ 0 kg m²")));
+    fn positive_semi_definite(&self) -> Result<(), (&'static str, String)> {
+        let not_psd = format!("{} is not positive semi-definite", self.tensor());
+        let moment = |i: usize| self.names[i][i].expect("moments are declared");
+        if let Some(i) = (0..3).find(|&i| self.matrix[(i, i)] < 0.0) {
+            return Err((moment(i), format!("{not_psd}: a moment of inertia must be ≥ 0 kg m²")));
         }
-        let slack = EQUALITY_TOLERANCE * (xx + yy + zz);
-        if let Some(product) = &self.xz {
-            let bound = (xx * zz).sqrt();
-            if xz.abs() > bound + slack {
-                return Err((
-                    product,
-                    format!("{not_psd}: |{}| must not exceed √({x}·{z}) = {bound} kg m²", product.name),
-                ));
+        for (i, j) in [(0, 2), (0, 1), (1, 2)] {
+            let Some(product) = self.names[i][j] else { continue };
+            let bound = (self.matrix[(i, i)] * self.matrix[(j, j)]).sqrt();
+            if self.matrix[(i, j)].abs() > bound + self.slack() {
+                let (a, b) = (moment(i), moment(j));
+                return Err((product, format!("{not_psd}: |{product}| must not exceed √({a}·{b}) = {bound} kg m²")));
             }
         }
-        // Principal moments: yy and the in-plane pair (xx + zz)/2 ± spread/2.
-        if yy > xx + zz + slack {
-            return Err((&self.yy, format!("{not_triangle}: {y} must not exceed {x} + {z} = {} kg m²", xx + zz)));
-        }
-        let spread = (xx - zz).hypot(2.0 * xz);
-        if let Some(product) = &self.xz
-            && spread > yy + slack
-        {
-            return Err((
-                &self.yy,
-                format!(
-                    "{not_triangle}: {y} must be at least the difference of the in-plane principal moments, \
-                     √(({x} − {z})² + 4·{}²) = {spread} kg m²",
-                    product.name
-                ),
-            ));
+        let smallest = self.principal_moments()[0];
+        if smallest < -self.slack() {
+            let blamed = [(0, 1), (0, 2), (1, 2)].into_iter().find_map(|(i, j)| self.names[i][j]).unwrap_or(moment(0));
+            return Err((blamed, format!("{not_psd}: its smallest principal moment is {smallest} kg m²")));
         }
         Ok(())
+    }
+
+    /// Ascending.
+    fn principal_moments(&self) -> [f64; 3] {
+        let mut moments: [f64; 3] = SymmetricEigen::new(self.matrix).eigenvalues.into();
+        moments.sort_by(f64::total_cmp);
+        moments
+    }
+
+    /// The entry to blame and the message when the largest principal moment exceeds the sum
+    /// of the other two.
+    fn triangle_violation(&self) -> Option<(&'static str, String)> {
+        let [low, middle, high] = self.principal_moments();
+        if high <= low + middle + self.slack() {
+            return None;
+        }
+        let not_triangle = format!("{} violates the triangle inequality of its principal moments", self.tensor());
+        let moment = |i: usize| self.names[i][i].expect("moments are declared");
+        let (m, slack) = (&self.matrix, self.slack());
+        if self.names[0][1].is_none() && self.names[1][2].is_none() {
+            // Lateral symmetry: y is a principal axis, and its moment is the one to blame,
+            // against the in-plane pair (xx + zz)/2 ± spread/2.
+            let (x, y, z) = (moment(0), moment(1), moment(2));
+            let spread = (m[(0, 0)] - m[(2, 2)]).hypot(2.0 * m[(0, 2)]);
+            let expected = if m[(1, 1)] > m[(0, 0)] + m[(2, 2)] + slack {
+                format!("{y} must not exceed {x} + {z} = {} kg m²", m[(0, 0)] + m[(2, 2)])
+            } else {
+                let product = self.names[0][2].map_or(String::new(), |p| format!(" + 4·{p}²"));
+                format!(
+                    "{y} must be at least the difference of the in-plane principal moments, √(({x} − {z})²{product}) \
+                     = {spread} kg m²"
+                )
+            };
+            return Some((y, format!("{not_triangle}: {expected}")));
+        }
+        // Otherwise blame the moment about the axis nearest the largest principal axis.
+        let eigen = SymmetricEigen::new(self.matrix);
+        let largest = eigen.eigenvalues.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |(k, _)| k);
+        let direction = eigen.eigenvectors.column(largest);
+        let nearest = (0..3).max_by(|&a, &b| direction[a].abs().total_cmp(&direction[b].abs())).unwrap_or(0);
+        Some((
+            moment(nearest),
+            format!(
+                "{not_triangle}: the largest, {high} kg m², exceeds the sum of the other two, {} kg m²",
+                low + middle
+            ),
+        ))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::models::{Inertia, JointSpring, Roles, WheelContact};
     use crate::params::library;
 
-    fn benchmark_with(name: &str, value: f64) -> ParameterSet {
-        let mut set = library::benchmark();
-        set.set(name, value);
+    /// A model description with names unlike any generated model's; its evaluators are never
+    /// called.
+    fn ballast_model() -> Model {
+        fn unused(_: &[f64], _: &mut [f64]) {}
+        static PARAMETERS: [Parameter; 14] = [
+            Parameter { name: "grav", unit: "m/s^2", meaning: "local gravity", above: None, below: None },
+            Parameter { name: "mQ", unit: "kg", meaning: "ballast mass", above: None, below: None },
+            Parameter { name: "IQxx", unit: "kg m^2", meaning: "ballast Ixx", above: None, below: None },
+            Parameter { name: "IQyy", unit: "kg m^2", meaning: "ballast Iyy", above: None, below: None },
+            Parameter { name: "IQzz", unit: "kg m^2", meaning: "ballast Izz", above: None, below: None },
+            Parameter { name: "IQxz", unit: "kg m^2", meaning: "ballast Ixz", above: None, below: None },
+            Parameter { name: "hub", unit: "m", meaning: "roller radius", above: None, below: None },
+            Parameter { name: "mW", unit: "kg", meaning: "roller mass", above: None, below: None },
+            Parameter { name: "Jax", unit: "kg m^2", meaning: "roller axial moment", above: None, below: None },
+            Parameter { name: "Jdi", unit: "kg m^2", meaning: "roller diametral moment", above: None, below: None },
+            Parameter { name: "stiff", unit: "N m/rad", meaning: "tail spring stiffness", above: None, below: None },
+            Parameter { name: "damp", unit: "N m s/rad", meaning: "tail spring damping", above: None, below: None },
+            Parameter { name: "tilt", unit: "rad", meaning: "tilt", above: Some(-1.0), below: Some(1.0) },
+            Parameter { name: "span", unit: "m", meaning: "span", above: Some(0.0), below: None },
+        ];
+        static BODIES: [Body; 1] = [Body {
+            name: "ballast",
+            meaning: "ballast",
+            mass: "mQ",
+            mass_centre: "ballast_centre",
+            mass_centre_parameters: &[],
+            inertia: Inertia { xx: "IQxx", yy: "IQyy", zz: "IQzz", xy: None, xz: Some("IQxz"), yz: None },
+        }];
+        static WHEELS: [Wheel; 1] = [Wheel {
+            name: "roller",
+            meaning: "roller",
+            radius: "hub",
+            mass: "mW",
+            axial_inertia: "Jax",
+            diametral_inertia: "Jdi",
+            contact: WheelContact::Root,
+        }];
+        static SPRINGS: [JointSpring; 1] = [JointSpring { coordinate: "tail", stiffness: "stiff", damping: "damp" }];
+        let whipple = crate::models::find(crate::models::DEFAULT_MODEL).unwrap();
+        Model {
+            name: "ballast_cart",
+            description: "a hand-written description",
+            parameters: &PARAMETERS,
+            gravity: "grav",
+            bodies: &BODIES,
+            wheels: &WHEELS,
+            joint_springs: &SPRINGS,
+            roles: Roles::default(),
+            coordinates: &[],
+            canonical_into: unused,
+            nonlinear: whipple.nonlinear,
+        }
+    }
+
+    fn ballast_set(changes: &[(&str, f64)]) -> ParameterSet {
+        let mut set = ParameterSet::new("ballast.toml");
+        let values = [
+            ("grav", 9.5),
+            ("mQ", 20.0),
+            ("IQxx", 2.0),
+            ("IQyy", 3.0),
+            ("IQzz", 1.5),
+            ("IQxz", 0.4),
+            ("hub", 0.3),
+            ("mW", 2.0),
+            ("Jax", 0.1),
+            ("Jdi", 0.06),
+            ("stiff", 10.0),
+            ("damp", 1.0),
+            ("tilt", 0.2),
+            ("span", 1.0),
+        ];
+        for (name, value) in values.into_iter().chain(changes.iter().copied()) {
+            set.set(name, value);
+        }
         set
     }
 
     /// The parameter `validate` blames, and its message.
-    fn invalid_parameter(set: &ParameterSet) -> (String, String) {
-        let error = validate(set).expect_err("the set should be invalid");
+    fn invalid_parameter(model: &Model, set: &ParameterSet) -> (String, String) {
+        let error = validate(model, set, Strictness::Lenient).expect_err("the set should be invalid");
         let message = error.to_string();
         match error {
             ParamError::Invalid { parameter, .. } => (parameter, message),
@@ -235,131 +373,108 @@ mod tests {
     }
 
     #[test]
-    fn benchmark_is_valid() {
-        assert!(validate(&library::benchmark()).is_ok());
-    }
-
-    #[test]
-    fn non_finite_values_are_refused() {
-        let (parameter, message) = invalid_parameter(&benchmark_with("c", f64::NAN));
-        assert_eq!(parameter, "c", "{message}");
-        assert!(message.contains("finite"), "{message}");
-    }
-
-    #[test]
-    fn non_positive_masses_radii_and_wheelbase_are_refused() {
-        for (name, value, quantity) in [
-            ("mB", -1.0, "rear frame mass"),
-            ("mF", 0.0, "front wheel mass"),
-            ("rF", 0.0, "front wheel radius"),
-            ("w", -1.02, "wheelbase"),
+    fn a_hand_written_description_is_validated_by_its_own_names() {
+        let model = ballast_model();
+        assert_eq!(validate(&model, &ballast_set(&[]), Strictness::Lenient).unwrap(), vec![]);
+        // Gravity is read from `grav`.
+        let (parameter, message) = invalid_parameter(&model, &ballast_set(&[("grav", 0.0)]));
+        assert_eq!(parameter, "grav");
+        assert!(message.contains("the local gravity must be > 0 m/s²"), "{message}");
+        // |IQxz| above √(IQxx·IQzz) = 1.73 kg m²: not positive semi-definite, by name.
+        let (parameter, message) = invalid_parameter(&model, &ballast_set(&[("IQxz", 1.8)]));
+        assert_eq!(parameter, "IQxz");
+        assert!(
+            message.contains("the ballast inertia tensor (IQxx, IQyy, IQzz, IQxz) is not positive semi-definite"),
+            "{message}"
+        );
+        for (name, value, expected) in [
+            ("mQ", -10.0, "the ballast mass must be > 0 kg"),
+            ("hub", 0.0, "the roller radius must be > 0 m"),
+            ("mW", 0.0, "the roller mass must be > 0 kg"),
+            ("stiff", -1.0, "the tail spring stiffness must be ≥ 0 N m/rad"),
+            ("damp", -1.0, "the tail spring damping must be ≥ 0 N m s/rad"),
+            ("tilt", 1.0, "the tilt must lie in (-1, 1) rad"),
+            ("span", 0.0, "the span must be > 0 m"),
+            ("IQyy", -3.0, "a moment of inertia must be ≥ 0 kg m²"),
+            ("Jax", f64::NAN, "finite"),
         ] {
-            let (parameter, message) = invalid_parameter(&benchmark_with(name, value));
+            let (parameter, message) = invalid_parameter(&model, &ballast_set(&[(name, value)]));
             assert_eq!(parameter, name, "{message}");
-            assert!(message.contains(quantity) && message.contains("> 0"), "{message}");
+            assert!(message.contains(expected), "{message}");
         }
+        // Zero springs are physical.
+        assert!(validate(&model, &ballast_set(&[("stiff", 0.0), ("damp", 0.0)]), Strictness::Lenient).is_ok());
     }
 
     #[test]
-    fn non_positive_gravity_is_refused() {
-        for g in [0.0, -9.81] {
-            let (parameter, message) = invalid_parameter(&benchmark_with("g", g));
-            assert_eq!(parameter, "g", "{message}");
-            assert!(message.contains("gravitational acceleration must be > 0 m/s²"), "{message}");
-        }
+    fn a_missed_triangle_inequality_is_a_warning_or_with_strict_an_error() {
+        let model = ballast_model();
+        // IQyy above the sum of the in-plane principal moments, 3.5 kg m².
+        let set = ballast_set(&[("IQyy", 3.6)]);
+        let [warning] = validate(&model, &set, Strictness::Lenient).unwrap().try_into().unwrap();
+        assert_eq!(warning.parameter, "IQyy");
+        assert!(
+            warning
+                .to_string()
+                .contains("the ballast inertia tensor (IQxx, IQyy, IQzz, IQxz) violates the triangle inequality"),
+            "{warning}"
+        );
+        let (parameter, message) = {
+            let error = validate(&model, &set, Strictness::Strict).unwrap_err();
+            let message = error.to_string();
+            let ParamError::Invalid { parameter, .. } = error else { panic!("{message}") };
+            (parameter, message)
+        };
+        assert_eq!(parameter, "IQyy");
+        assert!(message.contains("violates the triangle inequality"), "{message}");
+        // A wheel's axial moment above twice its diametral one.
+        let [warning] =
+            validate(&model, &ballast_set(&[("Jax", 0.13)]), Strictness::Lenient).unwrap().try_into().unwrap();
+        assert_eq!(warning.parameter, "Jax", "{warning}");
     }
 
-    /// The benchmark with the `rider_lean` model's upper body and hip spring (the values of
-    /// `tests/tests/rider_lean.rs`), `name` set to `value`.
-    fn rider_lean_with(name: &str, value: f64) -> ParameterSet {
+    #[test]
+    fn a_missing_parameter_is_named() {
+        let model = ballast_model();
+        let mut set = ballast_set(&[]);
+        set.remove("grav");
+        let error = validate(&model, &set, Strictness::Lenient).unwrap_err();
+        assert!(matches!(error, ParamError::MissingKeys { ref missing, .. } if missing == &["grav"]), "{error}");
+    }
+
+    fn whipple() -> &'static Model {
+        crate::models::find(crate::models::DEFAULT_MODEL).unwrap()
+    }
+
+    fn benchmark_with(name: &str, value: f64) -> ParameterSet {
         let mut set = library::benchmark();
-        let upper = [("mU", 30.0), ("xU", 0.3), ("zU", -1.2), ("IUxx", 1.2), ("IUyy", 1.2), ("IUzz", 0.4)];
-        let hip = [("IUxz", 0.1), ("zP", -0.9), ("kP", 1000.0), ("cP", 50.0)];
-        for (key, entry) in upper.into_iter().chain(hip) {
-            set.set(key, entry);
-        }
         set.set(name, value);
         set
     }
 
     #[test]
-    fn the_upper_body_is_checked_like_the_rear_frame() {
-        assert!(validate(&rider_lean_with("mU", 30.0)).is_ok());
-        for mass in [0.0, -30.0] {
-            let (parameter, message) = invalid_parameter(&rider_lean_with("mU", mass));
-            assert_eq!(parameter, "mU", "{message}");
-            assert!(message.contains("the rider upper body mass must be > 0 kg"), "{message}");
-        }
-        // |IUxz| above √(IUxx·IUzz) = 0.69 kg m².
-        let (parameter, message) = invalid_parameter(&rider_lean_with("IUxz", 0.7));
-        assert_eq!(parameter, "IUxz", "{message}");
-        assert!(
-            message
-                .contains("the rider upper body inertia tensor (IUxx, IUyy, IUzz, IUxz) is not positive semi-definite"),
-            "{message}"
-        );
-        assert_eq!(invalid_parameter(&rider_lean_with("IUzz", -0.1)).0, "IUzz");
-        // IUyy above IUxx + IUzz = 1.6 kg m², and below the in-plane spread √(0.8² + 4·0.1²) = 0.82 kg m².
-        for iyy in [1.7, 0.8] {
-            let (parameter, message) = invalid_parameter(&rider_lean_with("IUyy", iyy));
-            assert_eq!(parameter, "IUyy", "{message}");
-            assert!(message.contains("violates the triangle inequality"), "{message}");
-        }
+    fn benchmark_is_valid_without_warnings() {
+        assert_eq!(validate(whipple(), &library::benchmark(), Strictness::Strict).unwrap(), vec![]);
     }
 
     #[test]
-    fn joint_stiffness_and_damping_must_not_be_negative() {
-        for (name, quantity) in
-            [("kP", "the hip roll stiffness must be ≥ 0 N m/rad"), ("cP", "the hip roll damping must be ≥ 0 N m s/rad")]
-        {
-            let (parameter, message) = invalid_parameter(&rider_lean_with(name, -1.0));
+    fn whipple_rules_come_from_its_description() {
+        for (name, value, expected) in [
+            ("mB", -1.0, "the rear frame mass must be > 0 kg"),
+            ("mF", 0.0, "the front wheel mass must be > 0 kg"),
+            ("rF", 0.0, "the front wheel radius must be > 0 m"),
+            ("w", -1.02, "the wheelbase must be > 0 m"),
+            ("g", 0.0, "gravitational acceleration must be > 0"),
+            ("lam", -2.0, "steer axis tilt from vertical must lie in"),
+            ("IHzz", -0.001, "front frame inertia tensor (IHxx, IHyy, IHzz, IHxz) is not positive semi-definite"),
+            ("IBxz", 9.0, "rear frame inertia tensor (IBxx, IByy, IBzz, IBxz) is not positive semi-definite"),
+        ] {
+            let (parameter, message) = invalid_parameter(whipple(), &benchmark_with(name, value));
             assert_eq!(parameter, name, "{message}");
-            assert!(message.contains(quantity), "{message}");
-            // A free joint or one without a damper is physical.
-            assert!(validate(&rider_lean_with(name, 0.0)).is_ok(), "{name} = 0");
+            assert!(message.contains(expected), "{message}");
         }
-    }
-
-    #[test]
-    fn steer_axis_tilt_must_be_within_a_quarter_turn() {
-        for lam in [FRAC_PI_2, -2.0] {
-            let (parameter, message) = invalid_parameter(&benchmark_with("lam", lam));
-            assert_eq!(parameter, "lam", "{message}");
-        }
-        assert!(validate(&benchmark_with("lam", -1.5)).is_ok());
-    }
-
-    #[test]
-    fn product_of_inertia_too_large_is_not_positive_semi_definite() {
-        let (parameter, message) = invalid_parameter(&benchmark_with("IBxz", 9.0));
-        assert_eq!(parameter, "IBxz");
-        assert!(
-            message.contains(
-                "IBxz = 9.0: the rear frame inertia tensor (IBxx, IByy, IBzz, IBxz) is not positive semi-definite"
-            ),
-            "{message}"
-        );
-    }
-
-    #[test]
-    fn negative_moment_of_inertia_is_not_positive_semi_definite() {
-        let (parameter, message) = invalid_parameter(&benchmark_with("IHzz", -0.001));
-        assert_eq!(parameter, "IHzz");
-        assert!(message.contains("front frame") && message.contains("not positive semi-definite"), "{message}");
-    }
-
-    #[test]
-    fn principal_moments_must_satisfy_the_triangle_inequalities() {
-        // A wheel's polar moment exceeds twice its diametral one.
-        let (parameter, message) = invalid_parameter(&benchmark_with("IRyy", 2.0 * 0.0603 * (1.0 + 1e-9)));
-        assert_eq!(parameter, "IRyy");
-        assert!(message.contains("diag(IRxx, IRyy, IRxx) violates the triangle inequality"), "{message}");
-        // The rear frame's IByy above IBxx + IBzz = 12.
-        assert_eq!(invalid_parameter(&benchmark_with("IByy", 12.1)).0, "IByy");
-        // The in-plane principal moments, 10 and 2, differ by more than IByy = 7.
-        let (parameter, message) = invalid_parameter(&benchmark_with("IByy", 7.0));
-        assert_eq!(parameter, "IByy");
-        assert!(message.contains("at least the difference"), "{message}");
+        assert!(validate(whipple(), &benchmark_with("lam", -1.5), Strictness::Lenient).is_ok());
+        assert_eq!(invalid_parameter(whipple(), &benchmark_with("lam", std::f64::consts::FRAC_PI_2)).0, "lam");
     }
 
     #[test]
@@ -370,20 +485,12 @@ mod tests {
         for (name, value) in [("IBxx", 3.0), ("IByy", 3.0), ("IBzz", 0.0), ("IBxz", 0.0)] {
             set.set(name, value);
         }
-        assert!(validate(&set).is_ok());
-    }
-
-    #[test]
-    fn only_the_parameters_present_are_checked() {
-        let mut set = ParameterSet::new("partial");
-        set.set("mB", 2.0);
-        set.set("IBxx", 1.0);
-        set.set("spring", -3.0);
-        assert!(validate(&set).is_ok());
-        set.set("mH", -1.0);
-        assert_eq!(invalid_parameter(&set).0, "mH");
-        set.set("mH", 1.0);
-        set.set("spring", f64::INFINITY);
-        assert_eq!(invalid_parameter(&set).0, "spring");
+        assert_eq!(validate(whipple(), &set, Strictness::Strict).unwrap(), vec![]);
+        let [warning] = validate(whipple(), &benchmark_with("IRyy", 2.0 * 0.0603 * (1.0 + 1e-9)), Strictness::Lenient)
+            .unwrap()
+            .try_into()
+            .unwrap();
+        assert_eq!(warning.parameter, "IRyy");
+        assert!(warning.message.contains("diag(IRxx, IRyy, IRxx) violates the triangle inequality"), "{warning}");
     }
 }

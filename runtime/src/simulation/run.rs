@@ -299,6 +299,16 @@ impl Settings {
     }
 }
 
+/// Which limit a fall reached: the lean or the steer coordinate of the model's roles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FallCause {
+    /// |lean| reached the fall lean.
+    Lean,
+    /// |steer| reached the steer limit.
+    Steer,
+}
+
 /// One sampled quantity.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Column {
@@ -311,9 +321,9 @@ pub struct Column {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     pub fell_over: bool,
-    /// What made it fall: `"lean"` (|lean| reached the fall lean) or `"steer"` (|steer|
-    /// reached the steer limit: the front wheel turned across the bicycle).
-    pub fall_cause: Option<&'static str>,
+    /// What made it fall: the lean coordinate reaching the fall lean or the steer reaching
+    /// the steer limit (the front wheel turned across the bicycle); `lean` or `steer` in JSON.
+    pub fall_cause: Option<FallCause>,
     /// When |lean| or |steer| reached its limit (s).
     pub fall_time: Option<f64>,
     /// The fall limits (rad).
@@ -342,6 +352,12 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
+    /// The name of the time column, the first.
+    pub fn time_column(&self) -> &str {
+        &self.columns[0].name
+    }
+
+    /// The values of the column called `name`.
     pub fn column(&self, name: &str) -> Option<&[f64]> {
         self.columns.iter().find(|c| c.name == name).map(|c| c.values.as_slice())
     }
@@ -400,11 +416,16 @@ pub fn simulate(
     let schedule = InputSchedule::new(loads, equations)?;
     let n = &equations.model.nonlinear;
     let (nq, ni) = (n.coordinates.len(), n.independent_speeds);
-    let limits: Vec<(usize, f64, &'static str)> = [("lean", settings.fall_lean), ("steer", settings.steer_limit)]
-        .into_iter()
-        .filter_map(|(name, limit)| equations.coordinate_index(name).map(|k| (k, limit, name)))
-        .collect();
-    for &(k, limit, name) in &limits {
+    let roles = equations.model.roles;
+    let limits: Vec<(usize, f64, FallCause, &'static str)> =
+        [(roles.lean, settings.fall_lean, FallCause::Lean), (roles.steer, settings.steer_limit, FallCause::Steer)]
+            .into_iter()
+            .filter_map(|(name, limit, cause)| {
+                let name = name?;
+                equations.coordinate_index(name).map(|k| (k, limit, cause, name))
+            })
+            .collect();
+    for &(k, limit, _, name) in &limits {
         if state.coordinates[k].abs() >= limit {
             return Err(argument(name, format!("the start is already beyond the fall limit of {limit} rad")));
         }
@@ -435,7 +456,7 @@ pub fn simulate(
     let mut inputs_applied = false;
 
     let mut statistics = Statistics::default();
-    let mut fall: Option<(f64, &'static str)> = None;
+    let mut fall: Option<(f64, FallCause)> = None;
     // Samples as one flat buffer of states, `width` values each.
     let mut sampled: Vec<f64> = Vec::with_capacity(times.len() * width);
     let mut sample_times: Vec<f64> = Vec::with_capacity(times.len());
@@ -459,7 +480,7 @@ pub fn simulate(
             Ok(())
         };
         // Positive once any limit is passed.
-        let beyond = |y: &[f64]| limits.iter().map(|&(k, limit, _)| y[2 + k].abs() - limit).fold(-1.0, f64::max);
+        let beyond = |y: &[f64]| limits.iter().map(|&(k, limit, _, _)| y[2 + k].abs() - limit).fold(-1.0, f64::max);
         let mut fall_event = |_t: f64, y: &[f64]| beyond(y);
         let mut piece_end = y.clone();
         let mut record = |t: f64, state: &[f64]| {
@@ -480,7 +501,7 @@ pub fn simulate(
             let cause = limits
                 .iter()
                 .max_by(|a, b| (piece_end[2 + a.0].abs() - a.1).total_cmp(&(piece_end[2 + b.0].abs() - b.1)))
-                .map_or("lean", |&(_, _, name)| name);
+                .map_or(FallCause::Lean, |&(_, _, cause, _)| cause);
             fall = Some((t, cause));
             if sample_times.last() != Some(&t) {
                 sample_times.push(t);

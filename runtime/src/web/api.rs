@@ -10,13 +10,14 @@ use serde::Deserialize;
 use serde_json::{Value, json};
 
 use super::AppState;
+use super::benchmark_side_view::side_view;
 use super::error::ApiError;
-use crate::ParameterSet;
-use crate::analysis::DEFAULT_MAX_SPEED;
-use crate::design::{self, DesignInput, Target};
+use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED};
 use crate::geometry::{Geometry, GeometryError};
+use crate::inverse_design::{self, DesignInput, Target};
 use crate::params::library;
-use crate::simulation::{self, Equations, Loads, Settings, Start};
+use crate::simulation::{self, Loads, Settings, Start};
+use crate::{Design, ParameterSet};
 
 /// Speeds in an eigenvalue sweep, evenly spaced from 0 to the maximum speed.
 pub const SWEEP_POINTS: usize = 201;
@@ -97,6 +98,8 @@ pub(super) struct AnalyseRequest {
     bicycle: Option<String>,
     geometry: Option<BTreeMap<String, f64>>,
     max_speed: Option<f64>,
+    /// A speed to check (m/s): is the bicycle self-stable there, and by how much not?
+    check_speed: Option<f64>,
 }
 
 /// `POST /api/analyse`.
@@ -111,21 +114,34 @@ pub(super) async fn analyse(
             "max_speed = {max_speed} m/s is out of range: expected more than 0 and at most {DEFAULT_MAX_SPEED} m/s"
         )));
     }
+    if let Some(speed) = request.check_speed
+        && !(0.0..=MAX_SPEED).contains(&speed)
+    {
+        return Err(ApiError::invalid(format!(
+            "check_speed = {speed} m/s is out of range: expected 0 to {MAX_SPEED} m/s"
+        )));
+    }
     let (parameters, geometry) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
-    let polynomial = design::characteristic_polynomial(state.model, &parameters).map_err(ApiError::invalid)?;
-    let stability = polynomial.stability(DEFAULT_MAX_SPEED).map_err(|error| ApiError::invalid(error.to_string()))?;
+    let design = Design::new(state.model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
+    // Analysed up to the checked speed when that is higher, as `bikedyn stability` does.
+    let analysed_to = request.check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED));
+    let stability = design.stability(analysed_to).map_err(|error| ApiError::invalid(error.to_string()))?;
+    let speed_check = request.check_speed.map(|speed| stability.at(speed));
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
-    let eigenvalues = polynomial.sweep(&speeds);
-    let warnings: Vec<String> = match &geometry {
+    let eigenvalues = design.eigenvalue_sweep(&speeds);
+    let mut warnings: Vec<String> = match &geometry {
         Some(geometry) => geometry.warnings().map_err(geometry_error)?.iter().map(ToString::to_string).collect(),
         None => Vec::new(),
     };
+    warnings.extend(design.warnings().iter().map(ToString::to_string));
+    let parameters = design.parameters();
     Ok(Json(json!({
         "source": parameters.source,
         "stability": stability,
+        "speed_check": speed_check,
         "speeds": speeds,
         "eigenvalues": eigenvalues,
-        "side_view": side_view(&parameters, geometry.as_ref())?,
+        "side_view": side_view(parameters, geometry.as_ref()).map_err(geometry_error)?,
         "warnings": warnings,
     })))
 }
@@ -145,34 +161,6 @@ fn chosen_bicycle(
             Ok((geometry.benchmark_parameters().map_err(geometry_error)?, Some(geometry)))
         }
     }
-}
-
-/// What the page needs to draw the bicycle from the side, in a frame with x forward and z
-/// up from the rear contact (m): the benchmark parameters that place the wheels, the steer
-/// axis and the two frames' mass centres, and for a geometry its 25 points.
-fn side_view(parameters: &ParameterSet, geometry: Option<&Geometry>) -> Result<Value, ApiError> {
-    let parameter = |name: &str| parameters.get(name);
-    let points = match geometry {
-        Some(geometry) => {
-            let points = geometry.points().map_err(geometry_error)?;
-            let named: serde_json::Map<String, Value> =
-                points.into_iter().map(|(name, point)| (name.to_string(), json!([point.x, point.z]))).collect();
-            Some(json!({ "points": named, "head_radius": geometry.get("head_radius").ok() }))
-        }
-        None => None,
-    };
-    // The benchmark frame's z points down.
-    let centre = |x: &str, z: &str| Some([parameter(x)?, -parameter(z)?]);
-    Ok(json!({
-        "wheelbase": parameter("w"),
-        "trail": parameter("c"),
-        "steer_axis_tilt": parameter("lam"),
-        "rear_wheel_radius": parameter("rR"),
-        "front_wheel_radius": parameter("rF"),
-        "rear_frame_centre": centre("xB", "zB"),
-        "front_frame_centre": centre("xH", "zH"),
-        "geometry": points,
-    }))
 }
 
 #[derive(Debug, Deserialize)]
@@ -200,10 +188,11 @@ pub(super) async fn design(
     let target = Target::new(request.weave_below, request.capsize_above)
         .map_err(|error| ApiError::invalid(error.to_string()))?;
     // The search takes up to a second of computation: off the threads that serve requests.
-    let outcome = tokio::task::spawn_blocking(move || design::design(state.model, &start, &request.vary, &target))
-        .await
-        .map_err(|error| ApiError::internal(format!("the design failed: {error}")))?
-        .map_err(|error| ApiError::invalid(error.to_string()))?;
+    let outcome =
+        tokio::task::spawn_blocking(move || inverse_design::design(state.model, &start, &request.vary, &target))
+            .await
+            .map_err(|error| ApiError::internal(format!("the design failed: {error}")))?
+            .map_err(|error| ApiError::invalid(error.to_string()))?;
     Ok(Json(json!({ "target": target, "outcome": outcome })))
 }
 
@@ -249,27 +238,32 @@ pub(super) async fn simulate(
             Err(ApiError::invalid(format!("{name} = {value} {unit} is out of range: expected {low} to {high} {unit}")))
         }
     };
+    let model = state.model;
+    let (Some(lean), Some(steer)) = (model.roles.lean, model.roles.steer) else {
+        return Err(ApiError::invalid(format!("the model `{}` declares no lean and steer coordinates", model.name)));
+    };
+    // The push is the rate of the model's lean coordinate.
+    let lean_rate = model.rate_of(lean).expect("every coordinate has a rate");
     in_range("speed", request.speed, 0.0, MAX_SIMULATED_SPEED, "m/s")?;
-    in_range("lean_rate", request.lean_rate, -MAX_PUSH, MAX_PUSH, "rad/s")?;
+    in_range(lean_rate, request.lean_rate, -MAX_PUSH, MAX_PUSH, "rad/s")?;
     in_range("duration", request.duration, 0.0, MAX_DURATION, "s")?;
     let (parameters, _) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
-    crate::params::validate(&parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
+    let design = Design::new(model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
     let start =
-        Start { speed: request.speed, coordinates: vec![], speeds: vec![("lean_rate".into(), request.lean_rate)] };
+        Start { speed: request.speed, coordinates: vec![], speeds: vec![(lean_rate.into(), request.lean_rate)] };
     let settings = Settings::new(request.duration, SIMULATION_STEP);
-    let model = state.model;
     let trajectory = tokio::task::spawn_blocking(move || {
-        let mut equations = Equations::new(model, &parameters).map_err(|error| error.to_string())?;
+        let mut equations = design.equations().map_err(|error| error.to_string())?;
         simulation::simulate(&mut equations, &start, &Loads::default(), &settings).map_err(|error| error.to_string())
     })
     .await
     .map_err(|error| ApiError::internal(format!("the simulation failed: {error}")))?
     .map_err(ApiError::invalid)?;
     let column = |name: &str| json!(trajectory.column(name).unwrap_or_default());
-    Ok(Json(json!({
-        "t": column("t"),
-        "lean": column("lean"),
-        "steer": column("steer"),
-        "summary": trajectory.summary,
-    })))
+    let mut answer = serde_json::Map::new();
+    for name in [trajectory.time_column(), lean, steer] {
+        answer.insert(name.to_string(), column(name));
+    }
+    answer.insert("summary".into(), json!(trajectory.summary));
+    Ok(Json(Value::Object(answer)))
 }

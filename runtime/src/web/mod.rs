@@ -9,15 +9,19 @@
 //! - `POST /api/analyse` `{"bicycle": NAME}` or `{"geometry": {INPUT: VALUE, …}}` (inputs
 //!   `trail`, `head_tube_angle_deg`, `front_wheel_diameter`, `wheelbase`, `rider_mass`,
 //!   each optional, changing the nominal geometry), optional `"max_speed"` of the
-//!   eigenvalue sweep (default 10, at most 20): the stability, the eigenvalues at
+//!   eigenvalue sweep (default 10, at most 20) and `"check_speed"` (m/s): the stability,
+//!   `speed_check` (for `check_speed`: `self_stable`, `below_weave_by`, `above_capsize_by`,
+//!   decided by [`crate::analysis::Stability::at`]; `null` without one), the eigenvalues at
 //!   [`SWEEP_POINTS`] speeds from 0 and the data for a side view.
 //! - `POST /api/design` `{"geometry": {…}, "weave_below": V1, "capsize_above": V2,
 //!   "vary": [INPUT, …]}` (`capsize_above`, `vary` optional): the inverse design of
-//!   [`crate::design`] from that geometry.
+//!   [`crate::inverse_design`] from that geometry.
 //! - `POST /api/simulate` `{"bicycle": NAME}` or `{"geometry": {…}}`, `"speed"` (m/s, 0 to
-//!   20), optional `"lean_rate"` (the push, rad/s, default 0.5, at most 2 either way) and
-//!   `"duration"` (s, default 10, at most 30): the nonlinear motion from upright after the
-//!   push, `{"t", "lean", "steer", "summary"}` sampled every 0.02 s (angles in rad).
+//!   20), optional `lean_rate` (the push, rad/s, default 0.5, at most 2 either way) and
+//!   `duration` (s, default 10, at most 30): the nonlinear motion from upright after the
+//!   push, an object of the time, the model's lean and steer columns (named as its
+//!   coordinates: `t`, `lean`, `steer` for the Whipple model) and `summary`, sampled every
+//!   0.02 s (angles in rad).
 //!
 //! Every error of a request is a 4xx response `{"error": MESSAGE}`: malformed JSON (400), a
 //! body over [`BODY_LIMIT`] bytes (413), a body that is not `application/json` (415), an
@@ -25,6 +29,7 @@
 //! or method (405). A failure of the server itself is a 500 of the same form.
 
 mod api;
+mod benchmark_side_view;
 mod error;
 
 use std::io;

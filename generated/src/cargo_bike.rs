@@ -1,0 +1,2366 @@
+//! The `cargo_bike` model's evaluators, generated from `model-spec/models/cargo_bike.toml`. Do not edit by hand.
+//!
+//! Regenerate with `cargo run -p bikedyn-codegen --release`.
+//!
+//! spec-sha256: 269074787ba3cac72c8ca4561d9300f550bfd6e50eb1aea48e2d10ff39ce35d5
+//!
+//! canonical form: 162 additions, 222 multiplications, 4 divisions, 0 square roots, 2 trigonometric calls
+//!
+//! velocity constraints: 114 additions, 235 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! mass matrix, forcing, constraint rate, contact velocity: 1083 additions, 1761 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
+//!
+//! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! potential energy: 60 additions, 80 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
+use crate::{
+    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
+    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+};
+pub const NAME: &str = "cargo_bike";
+pub const DESCRIPTION: &str = "Cargo bicycle: the Whipple bicycle with a load box fixed to the front frame and a child seat with a child fixed to the rear frame";
+/// Parameters in the order the evaluators take them (`p`).
+#[allow(clippy::approx_constant)]
+pub const PARAMETERS: [Parameter; 40usize] = [
+    Parameter {
+        name: "w",
+        unit: "m",
+        meaning: "wheelbase",
+        above: Some(0f64),
+        below: None,
+    },
+    Parameter {
+        name: "c",
+        unit: "m",
+        meaning: "trail",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "lam",
+        unit: "rad",
+        meaning: "steer axis tilt from vertical",
+        above: Some(-1.5707963267948966f64),
+        below: Some(1.5707963267948966f64),
+    },
+    Parameter {
+        name: "g",
+        unit: "m/s^2",
+        meaning: "gravitational acceleration",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "rR",
+        unit: "m",
+        meaning: "rear wheel radius",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mR",
+        unit: "kg",
+        meaning: "rear wheel mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IRxx",
+        unit: "kg m^2",
+        meaning: "rear wheel diametral moment of inertia",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IRyy",
+        unit: "kg m^2",
+        meaning: "rear wheel axial moment of inertia",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "xB",
+        unit: "m",
+        meaning: "rear frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "zB",
+        unit: "m",
+        meaning: "rear frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mB",
+        unit: "kg",
+        meaning: "rear frame and rider mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IBxx",
+        unit: "kg m^2",
+        meaning: "rear frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IByy",
+        unit: "kg m^2",
+        meaning: "rear frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IBzz",
+        unit: "kg m^2",
+        meaning: "rear frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IBxz",
+        unit: "kg m^2",
+        meaning: "rear frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "xH",
+        unit: "m",
+        meaning: "front frame mass centre, forward of the rear contact",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "zH",
+        unit: "m",
+        meaning: "front frame mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mH",
+        unit: "kg",
+        meaning: "front frame (fork and handlebar) mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IHxx",
+        unit: "kg m^2",
+        meaning: "front frame moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IHyy",
+        unit: "kg m^2",
+        meaning: "front frame moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IHzz",
+        unit: "kg m^2",
+        meaning: "front frame moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IHxz",
+        unit: "kg m^2",
+        meaning: "front frame inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "rF",
+        unit: "m",
+        meaning: "front wheel radius",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mF",
+        unit: "kg",
+        meaning: "front wheel mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IFxx",
+        unit: "kg m^2",
+        meaning: "front wheel diametral moment of inertia",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "IFyy",
+        unit: "kg m^2",
+        meaning: "front wheel axial moment of inertia",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mL",
+        unit: "kg",
+        meaning: "load box mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "xL",
+        unit: "m",
+        meaning: "load box mass centre, forward of the rear contact",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "zL",
+        unit: "m",
+        meaning: "load box mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ILxx",
+        unit: "kg m^2",
+        meaning: "load box moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ILyy",
+        unit: "kg m^2",
+        meaning: "load box moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ILzz",
+        unit: "kg m^2",
+        meaning: "load box moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ILxz",
+        unit: "kg m^2",
+        meaning: "load box inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "mC",
+        unit: "kg",
+        meaning: "child and child seat mass",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "xC",
+        unit: "m",
+        meaning: "child and child seat mass centre, forward of the rear contact",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "zC",
+        unit: "m",
+        meaning: "child and child seat mass centre, below the ground (negative: above)",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ICxx",
+        unit: "kg m^2",
+        meaning: "child and child seat moment of inertia about x at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ICyy",
+        unit: "kg m^2",
+        meaning: "child and child seat moment of inertia about y at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ICzz",
+        unit: "kg m^2",
+        meaning: "child and child seat moment of inertia about z at its mass centre",
+        above: None,
+        below: None,
+    },
+    Parameter {
+        name: "ICxz",
+        unit: "kg m^2",
+        meaning: "child and child seat inertia tensor entry xz at its mass centre",
+        above: None,
+        below: None,
+    },
+];
+/// The canonical coordinates q, in matrix order.
+pub const CANONICAL_COORDINATES: [&str; 2usize] = ["lean", "steer"];
+/// Every coordinate, in the order the nonlinear evaluators take them (`q`).
+pub const COORDINATES: [Coordinate; 6usize] = [
+    Coordinate {
+        name: "yaw",
+        meaning: "heading of the rear frame, about the downward vertical (rad)",
+        role: Role::Ignorable,
+        speed: 3usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "lean",
+        meaning: "roll of the rear frame, positive to the right (rad)",
+        role: Role::Independent,
+        speed: 0usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "pitch",
+        meaning: "pitch of the rear frame, positive nose up (rad); fixed by the front contact",
+        role: Role::Dependent,
+        speed: 4usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "steer",
+        meaning: "steer angle about the steer axis, positive to the right (rad)",
+        role: Role::Independent,
+        speed: 1usize,
+        wheel: false,
+    },
+    Coordinate {
+        name: "rear_wheel_angle",
+        meaning: "rear wheel rotation relative to the rear frame (rad)",
+        role: Role::Ignorable,
+        speed: 2usize,
+        wheel: true,
+    },
+    Coordinate {
+        name: "front_wheel_angle",
+        meaning: "front wheel rotation relative to the front frame (rad)",
+        role: Role::Ignorable,
+        speed: 5usize,
+        wheel: true,
+    },
+];
+/// Every speed, independent then dependent (`u`).
+pub const SPEEDS: [&str; 6usize] = [
+    "lean_rate",
+    "steer_rate",
+    "rear_wheel_rate",
+    "yaw_rate",
+    "pitch_rate",
+    "front_wheel_rate",
+];
+/// The inputs (`inputs`).
+pub const INPUTS: [Input; 2usize] = [
+    Input {
+        name: "lean_torque",
+        unit: "N m",
+        meaning: "torque acting on the lean coordinate",
+        coordinate: "lean",
+    },
+    Input {
+        name: "steer_torque",
+        unit: "N m",
+        meaning: "torque between the rear and front frames about the steer axis",
+        coordinate: "steer",
+    },
+];
+/// The parameter holding the gravitational acceleration.
+pub const GRAVITY: &str = "g";
+/// The rigid bodies other than the wheels.
+pub const BODIES: [Body; 4usize] = [
+    Body {
+        name: "rear_frame",
+        meaning: "rear frame",
+        mass: "mB",
+        mass_centre: "rear_frame_mass_centre",
+        mass_centre_parameters: &["xB", "zB", "rR"],
+        inertia: crate::Inertia {
+            xx: "IBxx",
+            yy: "IByy",
+            zz: "IBzz",
+            xy: None,
+            xz: Some("IBxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "front_frame",
+        meaning: "front frame",
+        mass: "mH",
+        mass_centre: "front_frame_mass_centre",
+        mass_centre_parameters: &["xH", "w", "c", "zH"],
+        inertia: crate::Inertia {
+            xx: "IHxx",
+            yy: "IHyy",
+            zz: "IHzz",
+            xy: None,
+            xz: Some("IHxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "load_box",
+        meaning: "load box",
+        mass: "mL",
+        mass_centre: "load_mass_centre",
+        mass_centre_parameters: &["xL", "w", "c", "zL"],
+        inertia: crate::Inertia {
+            xx: "ILxx",
+            yy: "ILyy",
+            zz: "ILzz",
+            xy: None,
+            xz: Some("ILxz"),
+            yz: None,
+        },
+    },
+    Body {
+        name: "child_seat",
+        meaning: "child and child seat",
+        mass: "mC",
+        mass_centre: "child_mass_centre",
+        mass_centre_parameters: &["xC", "zC", "rR"],
+        inertia: crate::Inertia {
+            xx: "ICxx",
+            yy: "ICyy",
+            zz: "ICzz",
+            xy: None,
+            xz: Some("ICxz"),
+            yz: None,
+        },
+    },
+];
+/// The rolling wheels.
+pub const WHEELS: [Wheel; 2usize] = [
+    Wheel {
+        name: "rear_wheel",
+        meaning: "rear wheel",
+        radius: "rR",
+        mass: "mR",
+        axial_inertia: "IRyy",
+        diametral_inertia: "IRxx",
+        contact: crate::WheelContact::Root,
+    },
+    Wheel {
+        name: "front_wheel",
+        meaning: "front wheel",
+        radius: "rF",
+        mass: "mF",
+        axial_inertia: "IFyy",
+        diametral_inertia: "IFxx",
+        contact: crate::WheelContact::Constrained,
+    },
+];
+/// The torsional springs and dampers on joints.
+pub const JOINT_SPRINGS: [JointSpring; 0usize] = [];
+/// The canonical coordinates the analyses give a meaning.
+pub const ROLES: Roles = Roles {
+    lean: Some("lean"),
+    steer: Some("steer"),
+};
+/// The parameters by name, in SI units; [`Parameters::to_array`] gives the `p` the
+/// evaluators take.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(non_snake_case)]
+pub struct Parameters {
+    /// wheelbase (m)
+    pub w: f64,
+    /// trail (m)
+    pub c: f64,
+    /// steer axis tilt from vertical (rad)
+    pub lam: f64,
+    /// gravitational acceleration (m/s^2)
+    pub g: f64,
+    /// rear wheel radius (m)
+    pub rR: f64,
+    /// rear wheel mass (kg)
+    pub mR: f64,
+    /// rear wheel diametral moment of inertia (kg m^2)
+    pub IRxx: f64,
+    /// rear wheel axial moment of inertia (kg m^2)
+    pub IRyy: f64,
+    /// rear frame mass centre, forward of the rear contact (m)
+    pub xB: f64,
+    /// rear frame mass centre, below the ground (negative: above) (m)
+    pub zB: f64,
+    /// rear frame and rider mass (kg)
+    pub mB: f64,
+    /// rear frame moment of inertia about x at its mass centre (kg m^2)
+    pub IBxx: f64,
+    /// rear frame moment of inertia about y at its mass centre (kg m^2)
+    pub IByy: f64,
+    /// rear frame moment of inertia about z at its mass centre (kg m^2)
+    pub IBzz: f64,
+    /// rear frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IBxz: f64,
+    /// front frame mass centre, forward of the rear contact (m)
+    pub xH: f64,
+    /// front frame mass centre, below the ground (negative: above) (m)
+    pub zH: f64,
+    /// front frame (fork and handlebar) mass (kg)
+    pub mH: f64,
+    /// front frame moment of inertia about x at its mass centre (kg m^2)
+    pub IHxx: f64,
+    /// front frame moment of inertia about y at its mass centre (kg m^2)
+    pub IHyy: f64,
+    /// front frame moment of inertia about z at its mass centre (kg m^2)
+    pub IHzz: f64,
+    /// front frame inertia tensor entry xz at its mass centre (kg m^2)
+    pub IHxz: f64,
+    /// front wheel radius (m)
+    pub rF: f64,
+    /// front wheel mass (kg)
+    pub mF: f64,
+    /// front wheel diametral moment of inertia (kg m^2)
+    pub IFxx: f64,
+    /// front wheel axial moment of inertia (kg m^2)
+    pub IFyy: f64,
+    /// load box mass (kg)
+    pub mL: f64,
+    /// load box mass centre, forward of the rear contact (m)
+    pub xL: f64,
+    /// load box mass centre, below the ground (negative: above) (m)
+    pub zL: f64,
+    /// load box moment of inertia about x at its mass centre (kg m^2)
+    pub ILxx: f64,
+    /// load box moment of inertia about y at its mass centre (kg m^2)
+    pub ILyy: f64,
+    /// load box moment of inertia about z at its mass centre (kg m^2)
+    pub ILzz: f64,
+    /// load box inertia tensor entry xz at its mass centre (kg m^2)
+    pub ILxz: f64,
+    /// child and child seat mass (kg)
+    pub mC: f64,
+    /// child and child seat mass centre, forward of the rear contact (m)
+    pub xC: f64,
+    /// child and child seat mass centre, below the ground (negative: above) (m)
+    pub zC: f64,
+    /// child and child seat moment of inertia about x at its mass centre (kg m^2)
+    pub ICxx: f64,
+    /// child and child seat moment of inertia about y at its mass centre (kg m^2)
+    pub ICyy: f64,
+    /// child and child seat moment of inertia about z at its mass centre (kg m^2)
+    pub ICzz: f64,
+    /// child and child seat inertia tensor entry xz at its mass centre (kg m^2)
+    pub ICxz: f64,
+}
+impl Parameters {
+    /// From values in [`PARAMETERS`] order.
+    pub fn from_array(p: &[f64; 40usize]) -> Self {
+        Parameters {
+            w: p[0usize],
+            c: p[1usize],
+            lam: p[2usize],
+            g: p[3usize],
+            rR: p[4usize],
+            mR: p[5usize],
+            IRxx: p[6usize],
+            IRyy: p[7usize],
+            xB: p[8usize],
+            zB: p[9usize],
+            mB: p[10usize],
+            IBxx: p[11usize],
+            IByy: p[12usize],
+            IBzz: p[13usize],
+            IBxz: p[14usize],
+            xH: p[15usize],
+            zH: p[16usize],
+            mH: p[17usize],
+            IHxx: p[18usize],
+            IHyy: p[19usize],
+            IHzz: p[20usize],
+            IHxz: p[21usize],
+            rF: p[22usize],
+            mF: p[23usize],
+            IFxx: p[24usize],
+            IFyy: p[25usize],
+            mL: p[26usize],
+            xL: p[27usize],
+            zL: p[28usize],
+            ILxx: p[29usize],
+            ILyy: p[30usize],
+            ILzz: p[31usize],
+            ILxz: p[32usize],
+            mC: p[33usize],
+            xC: p[34usize],
+            zC: p[35usize],
+            ICxx: p[36usize],
+            ICyy: p[37usize],
+            ICzz: p[38usize],
+            ICxz: p[39usize],
+        }
+    }
+    /// The values in [`PARAMETERS`] order.
+    pub fn to_array(&self) -> [f64; 40usize] {
+        [
+            self.w,
+            self.c,
+            self.lam,
+            self.g,
+            self.rR,
+            self.mR,
+            self.IRxx,
+            self.IRyy,
+            self.xB,
+            self.zB,
+            self.mB,
+            self.IBxx,
+            self.IByy,
+            self.IBzz,
+            self.IBxz,
+            self.xH,
+            self.zH,
+            self.mH,
+            self.IHxx,
+            self.IHyy,
+            self.IHzz,
+            self.IHxz,
+            self.rF,
+            self.mF,
+            self.IFxx,
+            self.IFyy,
+            self.mL,
+            self.xL,
+            self.zL,
+            self.ILxx,
+            self.ILyy,
+            self.ILzz,
+            self.ILxz,
+            self.mC,
+            self.xC,
+            self.zC,
+            self.ICxx,
+            self.ICyy,
+            self.ICzz,
+            self.ICxz,
+        ]
+    }
+    /// From any source of named values; the first parameter it lacks is the error.
+    pub fn from_set(set: &impl ParameterSource) -> Result<Self, MissingParameter> {
+        let get = |name: &'static str| {
+            set
+                .parameter(name)
+                .ok_or(MissingParameter {
+                    model: NAME,
+                    name,
+                })
+        };
+        Ok(Parameters {
+            w: get("w")?,
+            c: get("c")?,
+            lam: get("lam")?,
+            g: get("g")?,
+            rR: get("rR")?,
+            mR: get("mR")?,
+            IRxx: get("IRxx")?,
+            IRyy: get("IRyy")?,
+            xB: get("xB")?,
+            zB: get("zB")?,
+            mB: get("mB")?,
+            IBxx: get("IBxx")?,
+            IByy: get("IByy")?,
+            IBzz: get("IBzz")?,
+            IBxz: get("IBxz")?,
+            xH: get("xH")?,
+            zH: get("zH")?,
+            mH: get("mH")?,
+            IHxx: get("IHxx")?,
+            IHyy: get("IHyy")?,
+            IHzz: get("IHzz")?,
+            IHxz: get("IHxz")?,
+            rF: get("rF")?,
+            mF: get("mF")?,
+            IFxx: get("IFxx")?,
+            IFyy: get("IFyy")?,
+            mL: get("mL")?,
+            xL: get("xL")?,
+            zL: get("zL")?,
+            ILxx: get("ILxx")?,
+            ILyy: get("ILyy")?,
+            ILzz: get("ILzz")?,
+            ILxz: get("ILxz")?,
+            mC: get("mC")?,
+            xC: get("xC")?,
+            zC: get("zC")?,
+            ICxx: get("ICxx")?,
+            ICyy: get("ICyy")?,
+            ICzz: get("ICzz")?,
+            ICxz: get("ICxz")?,
+        })
+    }
+    /// The canonical matrices for these parameters.
+    pub fn canonical(&self) -> Canonical<2usize> {
+        canonical(&self.to_array())
+    }
+}
+/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
+#[allow(non_snake_case, clippy::all)]
+pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
+    let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, _, IBzz, IBxz, xH, zH, mH,
+    IHxx, _, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, _, ILzz, ILxz, mC, xC, zC,
+    ICxx, _, ICzz, ICxz] = *p;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let t0 = zL * zL;
+    let t1 = mL * t0;
+    let t2 = zH * zH;
+    let t3 = t2 * mH;
+    let t4 = rF * rF;
+    let t5 = t4 * mF;
+    let t6 = zH * mH;
+    let t7 = mL * zL;
+    let t8 = 1.0 / w;
+    let t9 = 1.0 - t8 * xH;
+    let t10 = 1.0 - t8 * xL;
+    let t11 = -t8 * xB * zB * mB;
+    let t12 = t8 * IBxz;
+    let t13 = t8 * IHxz;
+    let t14 = t8 * ILxz;
+    let t15 = -t8 * mC * xC * zC;
+    let t16 = t8 * ICxz;
+    let t17 = sin_lam * (IHxx + IFxx + t1 + ILxx + t3 + t5)
+        + cos_lam
+            * (w * (t6 + t7)
+                + c * (zH * mH * t9 + mL * zL * t10 + t11 + t12 + t13 + t14 + t15 + t16)
+                - xH * zH * mH + IHxz - mL * xL * zL + ILxz);
+    let t18 = w * (mH + mL);
+    let t19 = -2.0 * t8;
+    let t20 = 1.0 / (w * w);
+    let t21 = t20 * xH;
+    let t22 = t20 * xL;
+    let t23 = t20 * IRxx;
+    let t24 = t20 * IBzz;
+    let t25 = t20 * IHzz;
+    let t26 = t20 * IFxx;
+    let t27 = t20 * ILzz;
+    let t28 = t20 * mC * (xC * xC);
+    let t29 = t20 * ICzz;
+    let t30 = t20 * (xB * xB) * mB;
+    let t31 = xH * xH;
+    let t32 = xL * xL;
+    let t33 = -t8 * zH * mH;
+    let t34 = t8 * rF * mF;
+    let t35 = -t8 * mL * zL;
+    let t36 = 1.0 / rR;
+    let t37 = 1.0 / rF;
+    let t38 = t8 * t37 * IFyy;
+    let t39 = t8 * rR * mR - t8 * zB * mB + t33 + t34 + t35 - t8 * mC * zC
+        + t8 * t36 * IRyy + t38;
+    let t40 = rF * mF;
+    let t41 = -t8 * xH * zH * mH;
+    let t42 = -t8 * mL * xL * zL;
+    let t43 = -t8;
+    let t44 = c * (mH * (t43 + t21) + mL * (t43 + t22) + t20 * xB * mB + t20 * mC * xC);
+    let t45 = -1.0 + t8 * xH;
+    let t46 = -1.0 + t8 * xL;
+    let t47 = -rF * mF;
+    let t48 = t18 + c * (mH * t9 + mL * t10 - t8 * xB * mB - t8 * mC * xC) - xH * mH
+        - mL * xL;
+    let t49 = sin_lam * zH * mH - sin_lam * rF * mF + sin_lam * mL * zL + cos_lam * t48;
+    Canonical {
+        m: [
+            [
+                IRxx + IBxx + IHxx + IFxx + t1 + ILxx + mC * (zC * zC) + ICxx
+                    + (rR * rR) * mR + (zB * zB) * mB + t3 + t5,
+                t17,
+            ],
+            [
+                t17,
+                cos_lam
+                    * (-2.0 * sin_lam * xH * zH * mH - 2.0 * sin_lam * mL * xL * zL
+                        + sin_lam * (2.0 * IHxz + 2.0 * ILxz)
+                        + cos_lam
+                            * (w
+                                * (t18 + c * (2.0 * mH + 2.0 * mL) - 2.0 * xH * mH
+                                    - 2.0 * mL * xL)
+                                + c
+                                    * (c
+                                        * (mH * (1.0 + xH * (t19 + t21))
+                                            + mL * (1.0 + xL * (t19 + t22)) + t23 + t24 + t25 + t26
+                                            + t27 + t28 + t29 + t30) + xH * mH * (-4.0 + 2.0 * t8 * xH)
+                                        + mL * xL * (-4.0 + 2.0 * t8 * xL) + 2.0 * t8 * IHzz
+                                        + 2.0 * t8 * IFxx + 2.0 * t8 * ILzz) + mH * (t31 - t2)
+                                - IHxx + IHzz + mL * (t32 - t0) - ILxx + ILzz - t4 * mF)
+                        + w * (2.0 * sin_lam * zH * mH + 2.0 * sin_lam * mL * zL)
+                        + c
+                            * (sin_lam * mH * (2.0 * zH - 2.0 * t8 * xH * zH)
+                                + sin_lam * mL * (2.0 * zL - 2.0 * t8 * xL * zL)
+                                + sin_lam * (2.0 * t8 * IHxz + 2.0 * t8 * ILxz))) + IHxx
+                    + IFxx + t1 + ILxx + t3 + t5,
+            ],
+        ],
+        c0: [[0.0, 0.0], [0.0, 0.0]],
+        c1: [
+            [
+                0.0,
+                cos_lam
+                    * (c * t39 + t40 + t11 + t12 + t41 + t13 + t42 + t14 + t15 + t16
+                        + t37 * IFyy),
+            ],
+            [
+                cos_lam * (c * (-t8 * t36 * IRyy - t8 * t37 * IFyy) - t37 * IFyy),
+                cos_lam
+                    * (sin_lam * c * (t33 + t34 + t35)
+                        + sin_lam * (t40 + t41 + t13 + t42 + t14)
+                        + cos_lam
+                            * (c
+                                * (t44 + mH * (-1.0 + t20 * t31) + mL * (-1.0 + t20 * t32)
+                                    + t23 + t24 + t25 + t26 + t27 + t28 + t29 + t30)
+                                + xH * mH * t45 + mL * xL * t46 + t8 * IHzz + t8 * IFxx
+                                + t8 * ILzz)),
+            ],
+        ],
+        k0: [
+            [-rR * mR + zB * mB + t6 + t47 + t7 + mC * zC, t49],
+            [
+                t49,
+                cos_lam * (sin_lam * t48 + cos_lam * (-zH * mH + t40 - mL * zL)) + t6
+                    + t47 + t7,
+            ],
+        ],
+        k2: [
+            [0.0, cos_lam * t39],
+            [
+                0.0,
+                cos_lam
+                    * (sin_lam * (t34 + t38) - sin_lam * t8 * zH * mH
+                        - sin_lam * t8 * mL * zL + cos_lam * (t44 + mH * t45 + mL * t46)),
+            ],
+        ],
+        ks: [[0.0, 0.0], [0.0, 0.0]],
+    }
+}
+/// The velocity constraints' matrix A(q): A u = 0.
+#[allow(non_snake_case, clippy::all)]
+pub fn velocity_constraints(
+    p: &[f64; 40usize],
+    q: &[f64; 6usize],
+) -> [[f64; 6usize]; 3usize] {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+            + cos_steer
+                * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
+    let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
+    let t9 = rF * t6 * t5;
+    let t10 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t11 = sin_lean * t10;
+    let t12 = -rR;
+    let t13 = -sin_pitch * w;
+    let t14 = -cos_steer * rF;
+    let t15 = t14 + rR;
+    let t16 = cos_pitch * t15;
+    let t17 = 1.0 - cos_steer;
+    let t18 = cos_steer * c - c;
+    let t19 = sin_pitch * t18;
+    let t20 = -1.0 + cos_steer;
+    let t21 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t22 = sin_lam * cos_steer * c - sin_lam * c;
+    let t23 = cos_steer * rF;
+    let t24 = t23 - rF;
+    let t25 = sin_pitch * cos_lam + cos_pitch * sin_lam;
+    let t26 = sin_lean * cos_steer + cos_lean * sin_steer * t25;
+    let t27 = sin_lean * sin_steer * (-sin_pitch * cos_lam - cos_pitch * sin_lam)
+        + cos_lean * cos_steer;
+    let t28 = t23 + t12;
+    let t29 = -cos_steer * c + c;
+    let t30 = sin_pitch * w + cos_pitch * t28
+        + cos_lam
+            * (sin_pitch * sin_lam * rF * t20 + cos_pitch * sin_lam * t29
+                + cos_lam * (sin_pitch * t29 + cos_pitch * rF * t17)) + rR;
+    let t31 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (-sin_pitch + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t32 = sin_pitch * t15 + cos_pitch * w
+        + cos_lam
+            * (sin_pitch * t22 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                + cos_lam * (sin_pitch * t24 + cos_pitch * t29));
+    let t33 = sin_steer * t10;
+    [
+        [
+            0.0,
+            -t7 * t8 + t9 * t11
+                + sin_steer
+                    * (sin_pitch * rF
+                        + cos_lam
+                            * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                                + cos_lam * (-sin_pitch * rF + cos_pitch * c))),
+            t12,
+            -t7
+                + sin_lean
+                    * (t13 + t16
+                        + cos_lam
+                            * (sin_pitch * sin_lam * rF * t17 + cos_pitch * sin_lam * t18
+                                + cos_lam * (t19 + cos_pitch * rF * t20)) + t12)
+                - cos_lean * sin_lam * sin_steer * rF
+                + cos_lean * cos_lam * sin_steer * c,
+            -sin_lean * t7 + cos_lean * t9 + t13 + t16
+                + cos_lam
+                    * (sin_pitch * t21 + cos_pitch * t22
+                        + cos_lam * (t19 + cos_pitch * t24)) + t12,
+            -t7 * t26 + t9 * t27,
+        ],
+        [
+            -t9 + -sin_lean * sin_lam * sin_steer * rF
+                + sin_lean * cos_lam * sin_steer * c + cos_lean * t30,
+            t31 * t8 - t9 * t25
+                + sin_lean
+                    * (-cos_pitch * sin_steer * rF
+                        + cos_lam
+                            * (cos_lam * sin_steer * (sin_pitch * c + cos_pitch * rF)
+                                + sin_steer
+                                    * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+                + cos_lean * sin_lam * cos_steer * rF
+                - cos_lean * cos_lam * cos_steer * c,
+            0.0,
+            t31 + t32,
+            sin_lean * t31 + sin_lean * t32,
+            t31 * t26 - t9 * t33,
+        ],
+        [
+            t7 + sin_lean * t30 + cos_lean * sin_lam * sin_steer * rF
+                - cos_lean * cos_lam * sin_steer * c,
+            -t31 * t11 + t7 * t25 + sin_lean * sin_lam * cos_steer * rF
+                - sin_lean * cos_lam * cos_steer * c
+                + cos_lean
+                    * (cos_pitch * sin_steer * rF
+                        + cos_lam
+                            * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
+                                + sin_steer
+                                    * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c))),
+            0.0,
+            0.0,
+            -cos_lean * t31
+                + cos_lean
+                    * (sin_pitch * t28 - cos_pitch * w
+                        + cos_lam
+                            * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c)
+                                + cos_pitch * t21
+                                + cos_lam * (sin_pitch * (t14 + rF) + cos_pitch * t18))),
+            -t31 * t27 + t7 * t33,
+        ],
+    ]
+}
+/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+#[allow(non_snake_case, clippy::all)]
+pub fn dynamics(
+    p: &[f64; 40usize],
+    q: &[f64; 6usize],
+    u: &[f64; 6usize],
+    inputs: &[f64; 2usize],
+) -> Dynamics<6usize, 3usize> {
+    let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, ILyy, ILzz, ILxz,
+    mC, xC, zC, ICxx, ICyy, ICzz, ICxz] = *p;
+    let [yaw, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate, yaw_rate, pitch_rate, front_wheel_rate,
+    ] = *u;
+    let [lean_torque, steer_torque] = *inputs;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let (sin_yaw, cos_yaw) = yaw.sin_cos();
+    let t0 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t1 = sin_pitch * ICzz + cos_pitch * ICxz;
+    let t2 = sin_pitch * IRxx;
+    let t3 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t4 = sin_pitch * ICxz + cos_pitch * ICxx;
+    let t5 = cos_pitch * IRxx;
+    let t6 = cos_lean * rR;
+    let t7 = sin_lean * rR;
+    let t8 = sin_pitch * xB;
+    let t9 = -rR;
+    let t10 = t9 - zB;
+    let t11 = cos_pitch * t10;
+    let t12 = t8 + t11 + rR;
+    let t13 = cos_lean * t12;
+    let t14 = sin_lean * t12;
+    let t15 = -cos_steer * zH;
+    let t16 = t15 + t9;
+    let t17 = t15 + zH;
+    let t18 = -w;
+    let t19 = -c;
+    let t20 = t18 + t19 + xH;
+    let t21 = -xH;
+    let t22 = cos_steer * t20 + w + c + t21;
+    let t23 = cos_steer * zH;
+    let t24 = t23 - zH;
+    let t25 = cos_lam
+        * (sin_pitch * sin_lam * t17 + cos_pitch * sin_lam * t22
+            + cos_lam * (sin_pitch * t22 + cos_pitch * t24));
+    let t26 = sin_pitch * xH + cos_pitch * t16 + t25 + rR;
+    let t27 = sin_lean * sin_steer * w;
+    let t28 = sin_lean * sin_steer * c;
+    let t29 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t26
+        + cos_lam * (t27 + t28 - sin_lean * sin_steer * xH);
+    let t30 = -cos_lean * sin_lam * sin_steer * zH;
+    let t31 = -cos_lean * sin_steer * w;
+    let t32 = -cos_lean * sin_steer * c;
+    let t33 = cos_lam * (t31 + t32 + cos_lean * sin_steer * xH);
+    let t34 = sin_lean * t26 + t30 + t33;
+    let t35 = cos_steer * rF;
+    let t36 = t35 + t9;
+    let t37 = -1.0 + cos_steer;
+    let t38 = sin_pitch * sin_lam * rF * t37;
+    let t39 = -cos_steer * c + c;
+    let t40 = 1.0 - cos_steer;
+    let t41 = cos_pitch * rF * t40;
+    let t42 = sin_pitch * w + cos_pitch * t36
+        + cos_lam * (t38 + cos_pitch * sin_lam * t39 + cos_lam * (sin_pitch * t39 + t41))
+        + rR;
+    let t43 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t42;
+    let t44 = cos_lean * sin_lam * sin_steer * rF;
+    let t45 = -cos_lean * cos_lam * sin_steer * c;
+    let t46 = sin_lean * t42 + t44 + t45;
+    let t47 = -cos_steer * zL;
+    let t48 = t47 + t9;
+    let t49 = t47 + zL;
+    let t50 = t18 + t19 + xL;
+    let t51 = -xL;
+    let t52 = cos_steer * t50 + w + c + t51;
+    let t53 = cos_steer * zL;
+    let t54 = t53 - zL;
+    let t55 = cos_lam
+        * (sin_pitch * sin_lam * t49 + cos_pitch * sin_lam * t52
+            + cos_lam * (sin_pitch * t52 + cos_pitch * t54));
+    let t56 = sin_pitch * xL + cos_pitch * t48 + t55 + rR;
+    let t57 = sin_lean * sin_lam * sin_steer * zL + cos_lean * t56
+        + cos_lam * (t27 + t28 - sin_lean * sin_steer * xL);
+    let t58 = -cos_lean * sin_lam * sin_steer * zL;
+    let t59 = cos_lam * (t31 + t32 + cos_lean * sin_steer * xL);
+    let t60 = sin_lean * t56 + t58 + t59;
+    let t61 = sin_pitch * xC;
+    let t62 = t9 - zC;
+    let t63 = cos_pitch * t62;
+    let t64 = t61 + t63 + rR;
+    let t65 = cos_lean * t64;
+    let t66 = sin_lean * t64;
+    let t67 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t40 + cos_pitch * cos_lam * t37);
+    let t68 = sin_pitch * cos_steer;
+    let t69 = sin_pitch * cos_lam * t40;
+    let t70 = cos_pitch * sin_lam;
+    let t71 = -cos_pitch * sin_lam * cos_steer;
+    let t72 = t68 + cos_lam * (t69 + t70 + t71);
+    let t73 = IHxx * t67 + IHxz * t72;
+    let t74 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t75 = sin_steer * t74;
+    let t76 = IHyy * t75;
+    let t77 = IHzz * t72 + IHxz * t67;
+    let t78 = ILxx * t67 + ILxz * t72;
+    let t79 = ILyy * t75;
+    let t80 = ILzz * t72 + ILxz * t67;
+    let t81 = IFxx * t67;
+    let t82 = IFyy * t75;
+    let t83 = IFxx * t72;
+    let t84 = w + c + t21;
+    let t85 = sin_pitch * t84;
+    let t86 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t85 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t84)
+                + cos_lean * cos_steer * t20);
+    let t87 = sin_pitch * t20;
+    let t88 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t20
+                + cos_lean * cos_lam * sin_steer * (t87 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t20));
+    let t89 = mH * (t29 * t86 + t34 * t88);
+    let t90 = sin_pitch * c;
+    let t91 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (t90 + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t92 = -sin_pitch * c;
+    let t93 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (t92 - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t94 = mF * (t43 * t91 + t46 * t93);
+    let t95 = w + c + t51;
+    let t96 = sin_pitch * t95;
+    let t97 = sin_lean * cos_pitch * sin_steer * zL - cos_lean * sin_lam * cos_steer * zL
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t96 - cos_pitch * zL)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t95)
+                + cos_lean * cos_steer * t50);
+    let t98 = sin_pitch * t50;
+    let t99 = -sin_lean * sin_lam * cos_steer * zL
+        - cos_lean * cos_pitch * sin_steer * zL
+        + cos_lam
+            * (sin_lean * cos_steer * t50
+                + cos_lean * cos_lam * sin_steer * (t98 + cos_pitch * zL)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t50));
+    let t100 = mL * (t57 * t97 + t60 * t99);
+    let t101 = sin_lam * IHxx + cos_lam * IHxz;
+    let t102 = sin_lam * IHxz + cos_lam * IHzz;
+    let t103 = sin_lam * ILxx + cos_lam * ILxz;
+    let t104 = sin_lam * ILxz + cos_lam * ILzz;
+    let t105 = sin_lam * IFxx;
+    let t106 = cos_lam * IFxx;
+    let t107 = cos_lean * cos_pitch;
+    let t108 = -cos_lean * sin_pitch;
+    let t109 = IBzz * t107 + IBxz * t108;
+    let t110 = ICzz * t107 + ICxz * t108;
+    let t111 = IRxx * t107;
+    let t112 = IBxx * t108 + IBxz * t107;
+    let t113 = ICxx * t108 + ICxz * t107;
+    let t114 = IRxx * t108;
+    let t115 = rR + zB;
+    let t116 = sin_pitch * t115 + cos_pitch * xB;
+    let t117 = mB * t13 * t116;
+    let t118 = t23 + rR;
+    let t119 = sin_lam * cos_steer * t84 + sin_lam * t20;
+    let t120 = cos_lam
+        * (sin_pitch * t119 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+            + cos_lam * (sin_pitch * t17 + cos_pitch * t22));
+    let t121 = sin_pitch * t118 + cos_pitch * xH + t120;
+    let t122 = mH * t29 * t121;
+    let t123 = -cos_steer * rF;
+    let t124 = t123 + rR;
+    let t125 = sin_lam * cos_steer * c - sin_lam * c;
+    let t126 = t35 - rF;
+    let t127 = cos_lam
+        * (sin_pitch * t125 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+            + cos_lam * (sin_pitch * t126 + cos_pitch * t39));
+    let t128 = sin_pitch * t124 + cos_pitch * w + t127;
+    let t129 = mF * t43 * t128;
+    let t130 = t53 + rR;
+    let t131 = sin_lam * cos_steer * t95 + sin_lam * t50;
+    let t132 = cos_lam
+        * (sin_pitch * t131 + cos_pitch * (-sin_lam * cos_steer * zL + sin_lam * zL)
+            + cos_lam * (sin_pitch * t49 + cos_pitch * t52));
+    let t133 = sin_pitch * t130 + cos_pitch * xL + t132;
+    let t134 = mL * t57 * t133;
+    let t135 = rR + zC;
+    let t136 = sin_pitch * t135 + cos_pitch * xC;
+    let t137 = mC * t65 * t136;
+    let t138 = -sin_pitch;
+    let t139 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t138 + cos_lam * (t69 + cos_pitch * sin_lam * t40));
+    let t140 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t40 + sin_lam * (t138 + t68)));
+    let t141 = IHxx * t139 + IHxz * t140;
+    let t142 = sin_lean * cos_steer;
+    let t143 = sin_pitch * cos_lam + t70;
+    let t144 = t142 + cos_lean * sin_steer * t143;
+    let t145 = IHyy * t144;
+    let t146 = IHzz * t140 + IHxz * t139;
+    let t147 = ILxx * t139 + ILxz * t140;
+    let t148 = ILyy * t144;
+    let t149 = ILzz * t140 + ILxz * t139;
+    let t150 = IFxx * t139;
+    let t151 = IFyy * t144;
+    let t152 = IFxx * t140;
+    let t153 = sin_lean * t116;
+    let t154 = cos_lean * (sin_pitch * t10 - cos_pitch * xB);
+    let t155 = mB * (t13 * t153 + t14 * t154);
+    let t156 = sin_lean * t121;
+    let t157 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t158 = cos_steer * t84 + t18 + t19 + xH;
+    let t159 = cos_lean
+        * (sin_pitch * t16 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t20 + sin_lam * t84)
+                    + cos_pitch * t157
+                    + cos_lam * (sin_pitch * t24 + cos_pitch * t158)));
+    let t160 = mH * (t29 * t156 + t34 * t159);
+    let t161 = sin_lean * t128;
+    let t162 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t163 = cos_steer * c + t19;
+    let t164 = cos_lean
+        * (sin_pitch * t36 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c)
+                    + cos_pitch * t162
+                    + cos_lam * (sin_pitch * (t123 + rF) + cos_pitch * t163)));
+    let t165 = mF * (t43 * t161 + t46 * t164);
+    let t166 = sin_lean * t133;
+    let t167 = sin_lam * cos_steer * zL - sin_lam * zL;
+    let t168 = cos_steer * t95 + t18 + t19 + xL;
+    let t169 = cos_lean
+        * (sin_pitch * t48 - cos_pitch * xL
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t50 + sin_lam * t95)
+                    + cos_pitch * t167
+                    + cos_lam * (sin_pitch * t54 + cos_pitch * t168)));
+    let t170 = mL * (t57 * t166 + t60 * t169);
+    let t171 = sin_lean * t136;
+    let t172 = cos_lean * (sin_pitch * t62 - cos_pitch * xC);
+    let t173 = mC * (t65 * t171 + t66 * t172);
+    let t174 = cos_lam * sin_steer;
+    let t175 = -sin_lam * sin_steer;
+    let t176 = IHxx * t174 + IHxz * t175;
+    let t177 = cos_steer * IHyy;
+    let t178 = IHzz * t175 + IHxz * t174;
+    let t179 = ILxx * t174 + ILxz * t175;
+    let t180 = cos_steer * ILyy;
+    let t181 = ILzz * t175 + ILxz * t174;
+    let t182 = IFxx * t174;
+    let t183 = cos_steer * IFyy;
+    let t184 = IFxx * t175;
+    let t185 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t20 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t84)));
+    let t186 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t187 = sin_steer
+        * (-sin_pitch * zL
+            + cos_lam
+                * (sin_pitch * sin_lam * t50 + cos_pitch * sin_lam * zL
+                    + cos_lam * (sin_pitch * zL + cos_pitch * t95)));
+    let t188 = mH * t185 * t9 + mF * t186 * t9 + mL * t187 * t9;
+    let t189 = -sin_pitch * xH;
+    let t190 = cos_pitch * t118;
+    let t191 = cos_lam * (sin_pitch * t158 + cos_pitch * t17);
+    let t192 = cos_lam * (sin_pitch * sin_lam * t24 + cos_pitch * sin_lam * t158 + t191);
+    let t193 = cos_lean * sin_steer * w;
+    let t194 = cos_lean * sin_steer * c;
+    let t195 = sin_lean * (t189 + t190 + t192 + t9) + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam * (t193 + t194 - cos_lean * sin_steer * xH);
+    let t196 = mH * (t185 * t195 + t86 * t121);
+    let t197 = -sin_pitch * w;
+    let t198 = cos_pitch * t124;
+    let t199 = sin_pitch * sin_lam * rF * t40;
+    let t200 = sin_pitch * t163;
+    let t201 = cos_pitch * rF * t37;
+    let t202 = sin_lean
+        * (t197 + t198
+            + cos_lam * (t199 + cos_pitch * sin_lam * t163 + cos_lam * (t200 + t201))
+            + t9) - cos_lean * sin_lam * sin_steer * rF
+        + cos_lean * cos_lam * sin_steer * c;
+    let t203 = mF * (t186 * t202 + t91 * t128);
+    let t204 = -sin_pitch * xL;
+    let t205 = cos_pitch * t130;
+    let t206 = cos_lam * (sin_pitch * t168 + cos_pitch * t49);
+    let t207 = cos_lam * (sin_pitch * sin_lam * t54 + cos_pitch * sin_lam * t168 + t206);
+    let t208 = sin_lean * (t204 + t205 + t207 + t9) + cos_lean * sin_lam * sin_steer * zL
+        + cos_lam * (t193 + t194 - cos_lean * sin_steer * xL);
+    let t209 = mL * (t187 * t208 + t97 * t133);
+    let t210 = t189 + t190 + cos_lam * (sin_pitch * t157 + cos_pitch * t119 + t191) + t9;
+    let t211 = mH * (t185 * t210 + t86 * t156 + t88 * t159);
+    let t212 = t197 + t198
+        + cos_lam
+            * (sin_pitch * t162 + cos_pitch * t125 + cos_lam * (t200 + cos_pitch * t126))
+        + t9;
+    let t213 = mF * (t186 * t212 + t91 * t161 + t93 * t164);
+    let t214 = t204 + t205 + cos_lam * (sin_pitch * t167 + cos_pitch * t131 + t206) + t9;
+    let t215 = mL * (t187 * t214 + t97 * t166 + t99 * t169);
+    let t216 = -sin_lean * rR;
+    let t217 = mR * t9 * t216;
+    let t218 = -sin_pitch * xB;
+    let t219 = cos_pitch * t115;
+    let t220 = t218 + t219 + t9;
+    let t221 = sin_lean * t220;
+    let t222 = mB * t9 * t221;
+    let t223 = mH * t9 * t195;
+    let t224 = mF * t9 * t202;
+    let t225 = mL * t9 * t208;
+    let t226 = -sin_pitch * xC;
+    let t227 = cos_pitch * t135;
+    let t228 = t226 + t227 + t9;
+    let t229 = sin_lean * t228;
+    let t230 = mC * t9 * t229;
+    let t231 = sin_lean * IRyy;
+    let t232 = mR * t9 * t9 + IRyy + mB * t9 * t220 + mH * t9 * t210 + mF * t9 * t212
+        + mL * t9 * t214 + mC * t9 * t228;
+    let t233 = sin_lean * IByy;
+    let t234 = sin_lean * ICyy;
+    let t235 = mR * t216 * t9;
+    let t236 = mB * (t221 * t220 + t116 * t153);
+    let t237 = mH * (t195 * t210 + t121 * t156);
+    let t238 = mF * (t202 * t212 + t128 * t161);
+    let t239 = mL * (t208 * t214 + t133 * t166);
+    let t240 = mC * (t229 * t228 + t136 * t171);
+    let t241 = -sin_lean * yaw_rate;
+    let t242 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
+        + cos_pitch * lean_rate * (t241 + pitch_rate);
+    let t243 = sin_lean * yaw_rate;
+    let t244 = -pitch_rate;
+    let t245 = -cos_lean * cos_pitch * yaw_rate * pitch_rate
+        + sin_pitch * lean_rate * (t243 + t244);
+    let t246 = -cos_lean * sin_pitch * yaw_rate;
+    let t247 = cos_pitch * lean_rate;
+    let t248 = t246 + t247;
+    let t249 = t243 + pitch_rate;
+    let t250 = IByy * t249;
+    let t251 = cos_lean * cos_pitch * yaw_rate;
+    let t252 = sin_pitch * lean_rate;
+    let t253 = t251 + t252;
+    let t254 = IBxx * t248 + IBxz * t253;
+    let t255 = IBzz * t242 + IBxz * t245 + t248 * t250 - t249 * t254;
+    let t256 = ICyy * t249;
+    let t257 = ICxx * t248 + ICxz * t253;
+    let t258 = ICzz * t242 + ICxz * t245 + t248 * t256 - t249 * t257;
+    let t259 = IRyy * (t243 + rear_wheel_rate + pitch_rate);
+    let t260 = IRxx * t248;
+    let t261 = IRxx * t242 + t248 * t259 - t249 * t260;
+    let t262 = IBzz * t253 + IBxz * t248;
+    let t263 = IBxx * t245 + IBxz * t242 + t249 * t262 - t253 * t250;
+    let t264 = ICzz * t253 + ICxz * t248;
+    let t265 = ICxx * t245 + ICxz * t242 + t249 * t264 - t253 * t256;
+    let t266 = IRxx * t253;
+    let t267 = IRxx * t245 + t249 * t266 - t253 * t259;
+    let t268 = sin_lean * (t8 + t11);
+    let t269 = cos_lean * pitch_rate;
+    let t270 = lean_rate * t268 - t116 * t269;
+    let t271 = lean_rate * lean_rate;
+    let t272 = t241 - rear_wheel_rate + t244;
+    let t273 = rR * (-sin_lean * t271 + yaw_rate * t272);
+    let t274 = cos_lean * lean_rate * pitch_rate;
+    let t275 = cos_lean * (t218 + t219);
+    let t276 = -cos_lean * yaw_rate * pitch_rate;
+    let t277 = sin_lean * pitch_rate;
+    let t278 = t277 + yaw_rate;
+    let t279 = -t268 * t278 + t275 * t269;
+    let t280 = -mB
+        * (-lean_rate * t270 + t273 + t116 * t274 - t275 * t276 + t278 * t279);
+    let t281 = -lean_rate * t275 + t116 * t278;
+    let t282 = cos_lean * rR * t271;
+    let t283 = -sin_lean * pitch_rate;
+    let t284 = lean_rate * (t283 + yaw_rate);
+    let t285 = mB
+        * (g - (lean_rate * t281 + t282 - t116 * t284 + t268 * t276 - t269 * t279));
+    let t286 = w + c;
+    let t287 = sin_lean * (sin_pitch * t286 - cos_pitch * rR);
+    let t288 = sin_pitch * rR + cos_pitch * t286;
+    let t289 = lean_rate * t287 - t288 * t269;
+    let t290 = cos_lean * (sin_pitch * (t18 + t19) + cos_pitch * rR);
+    let t291 = -t287 * t278 + t290 * t269;
+    let t292 = -lean_rate * t289 + t273 + t288 * t274 - t290 * t276 + t278 * t291;
+    let t293 = sin_pitch * cos_steer * zH + cos_pitch * t20 + t120;
+    let t294 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t295 = t274
+        + steer_rate * (sin_lean * lean_rate * t74 + cos_lean * pitch_rate * t294);
+    let t296 = -sin_lean * sin_steer * w;
+    let t297 = -sin_lean * sin_steer * c;
+    let t298 = -sin_lean * sin_lam * sin_steer * zH
+        + cos_lean * (t85 + cos_pitch * cos_steer * zH + t192)
+        + cos_lam * (t296 + t297 + sin_lean * sin_steer * xH);
+    let t299 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t300 = t276 + steer_rate * (sin_lean * yaw_rate * t299 + pitch_rate * t299);
+    let t301 = lean_rate + steer_rate * t143;
+    let t302 = sin_lean * steer_rate * t74 + t269;
+    let t303 = sin_lean * (t87 - cos_pitch * cos_steer * zH + t25) + t30 + t33;
+    let t304 = -t293 * t302 + t303 * t301;
+    let t305 = t277 + cos_lean * steer_rate * t299 + yaw_rate;
+    let t306 = -t303 * t305 + t298 * t302;
+    let t307 = -mH * (t292 + t293 * t295 - t298 * t300 - t301 * t304 + t305 * t306);
+    let t308 = -lean_rate * t290 + t288 * t278;
+    let t309 = lean_rate * t308 + t282 - t288 * t284 + t287 * t276 - t269 * t291;
+    let t310 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t311 = sin_lean * t310;
+    let t312 = t284
+        + steer_rate
+            * (t311 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+                + lean_rate
+                    * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
+    let t313 = t293 * t305 - t298 * t301;
+    let t314 = mH * (g - (t309 - t293 * t312 + t303 * t300 + t301 * t313 - t302 * t306));
+    let t315 = -sin_lean + t142;
+    let t316 = -sin_pitch * lean_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * pitch_rate * t40 - cos_pitch * sin_steer * steer_rate)
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * sin_steer * steer_rate
+                            + cos_lean * cos_pitch * pitch_rate * t40
+                            + sin_pitch * lean_rate * t315))
+                + cos_steer * steer_rate * pitch_rate
+                + lean_rate
+                    * (sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam * pitch_rate * t40)
+                + yaw_rate
+                    * (sin_lean * cos_steer * steer_rate
+                        + cos_lean * sin_pitch * sin_lam * pitch_rate * t37
+                        + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
+                        + lean_rate
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t315)))
+        + yaw_rate
+            * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
+    let t317 = -sin_lam * cos_steer * steer_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * sin_steer * steer_rate
+                        + cos_pitch * (-cos_steer * pitch_rate + pitch_rate))
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * cos_steer * pitch_rate
+                            - cos_lean * sin_pitch * pitch_rate
+                            + cos_lean * cos_pitch * sin_steer * steer_rate
+                            + cos_pitch * lean_rate * t315))
+                + lean_rate
+                    * (cos_pitch * sin_lam * sin_steer * steer_rate
+                        + sin_lam
+                            * (sin_pitch * cos_steer * pitch_rate
+                                - sin_pitch * pitch_rate))
+                + yaw_rate
+                    * (-cos_lean * sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam
+                            * (cos_lean * cos_steer * pitch_rate - cos_lean * pitch_rate)
+                        + sin_lam * lean_rate
+                            * (sin_lean * sin_pitch - sin_lean * sin_pitch * cos_steer)))
+        + lean_rate
+            * (-sin_pitch * sin_steer * steer_rate + cos_pitch * cos_steer * pitch_rate)
+        + yaw_rate
+            * (-sin_lean * sin_lam * cos_steer * steer_rate
+                - cos_lean * sin_pitch * cos_steer * pitch_rate
+                - cos_lean * cos_pitch * sin_steer * steer_rate
+                + lean_rate
+                    * (-sin_lean * cos_pitch * cos_steer
+                        - cos_lean * sin_lam * sin_steer));
+    let t318 = sin_lean * cos_steer * yaw_rate;
+    let t319 = sin_steer
+        * (cos_lean * yaw_rate * t143 + sin_pitch * sin_lam * lean_rate
+            - cos_pitch * cos_lam * lean_rate);
+    let t320 = cos_steer * pitch_rate;
+    let t321 = t318 + t319 + t320;
+    let t322 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+        + cos_lam
+            * (sin_lam
+                * (t246 + t247
+                    + cos_steer
+                        * (cos_lean * sin_pitch * yaw_rate - cos_pitch * lean_rate))
+                + cos_lam
+                    * (t251 + t252
+                        + cos_steer
+                            * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
+                + steer_rate) + cos_steer * t253;
+    let t323 = sin_lam * steer_rate;
+    let t324 = t246 + t247 + t323
+        + cos_lam
+            * (sin_pitch * sin_lam * lean_rate * t40
+                + cos_lam
+                    * (cos_lean * sin_pitch * yaw_rate * t40
+                        + cos_pitch * lean_rate * t37) + sin_steer * pitch_rate
+                + yaw_rate
+                    * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t40));
+    let t325 = IHzz * t322 + IHxz * t324;
+    let t326 = IHyy * t321;
+    let t327 = IHxx * t316 + IHxz * t317 + t321 * t325 - t322 * t326;
+    let t328 = -sin_pitch * sin_lam * pitch_rate;
+    let t329 = cos_pitch * cos_lam * pitch_rate;
+    let t330 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t331 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t332 = sin_steer
+        * (lean_rate * t310 - steer_rate * pitch_rate
+            + yaw_rate
+                * (-sin_lean * steer_rate + cos_lean * (t328 + t329)
+                    + lean_rate
+                        * (-sin_lean * sin_pitch * cos_lam
+                            - sin_lean * cos_pitch * sin_lam)))
+        + lean_rate * steer_rate * t330
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t331);
+    let t333 = IHxx * t324 + IHxz * t322;
+    let t334 = IHyy * t332 - t324 * t325 + t322 * t333;
+    let t335 = IHzz * t317 + IHxz * t316 + t324 * t326 - t321 * t333;
+    let t336 = sin_pitch * cos_steer * zL + cos_pitch * t50 + t132;
+    let t337 = -sin_lean * sin_lam * sin_steer * zL
+        + cos_lean * (t96 + cos_pitch * cos_steer * zL + t207)
+        + cos_lam * (t296 + t297 + sin_lean * sin_steer * xL);
+    let t338 = sin_lean * (t98 - cos_pitch * cos_steer * zL + t55) + t58 + t59;
+    let t339 = -t336 * t302 + t338 * t301;
+    let t340 = -t338 * t305 + t337 * t302;
+    let t341 = -mL * (t292 + t336 * t295 - t337 * t300 - t301 * t339 + t305 * t340);
+    let t342 = t336 * t305 - t337 * t301;
+    let t343 = mL * (g - (t309 - t336 * t312 + t338 * t300 + t301 * t342 - t302 * t340));
+    let t344 = ILzz * t322 + ILxz * t324;
+    let t345 = ILyy * t321;
+    let t346 = ILxx * t316 + ILxz * t317 + t321 * t344 - t322 * t345;
+    let t347 = ILxx * t324 + ILxz * t322;
+    let t348 = ILyy * t332 - t324 * t344 + t322 * t347;
+    let t349 = ILzz * t317 + ILxz * t316 + t324 * t345 - t321 * t347;
+    let t350 = sin_lean * (t61 + t63);
+    let t351 = lean_rate * t350 - t136 * t269;
+    let t352 = cos_lean * (t226 + t227);
+    let t353 = -t350 * t278 + t352 * t269;
+    let t354 = -mC
+        * (-lean_rate * t351 + t273 + t136 * t274 - t352 * t276 + t278 * t353);
+    let t355 = -lean_rate * t352 + t136 * t278;
+    let t356 = mC
+        * (g - (lean_rate * t355 + t282 - t136 * t284 + t350 * t276 - t269 * t353));
+    let t357 = -sin_pitch * cos_steer * rF - cos_pitch * c + t127;
+    let t358 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + cos_lean
+            * (t90 - cos_pitch * cos_steer * rF
+                + cos_lam
+                    * (t199 + cos_pitch * sin_lam * c * t37
+                        + cos_lam * (sin_pitch * c * t37 + t201)));
+    let t359 = sin_lean
+        * (t92 + cos_pitch * cos_steer * rF
+            + cos_lam
+                * (t38 + cos_pitch * sin_lam * c * t40
+                    + cos_lam * (sin_pitch * c * t40 + t41))) + t44 + t45;
+    let t360 = -t357 * t302 + t359 * t301;
+    let t361 = -t359 * t305 + t358 * t302;
+    let t362 = t292 + t357 * t295 - t358 * t300 - t301 * t360 + t305 * t361;
+    let t363 = -mF * t362;
+    let t364 = t357 * t305 - t358 * t301;
+    let t365 = t309 - t357 * t312 + t359 * t300 + t301 * t364 - t302 * t361;
+    let t366 = mF * (g - t365);
+    let t367 = IFxx * t322;
+    let t368 = IFyy * (t318 + t319 + t320 + front_wheel_rate);
+    let t369 = IFxx * t316 + t321 * t367 - t322 * t368;
+    let t370 = IFxx * t324;
+    let t371 = IFyy * t332 - t324 * t367 + t322 * t370;
+    let t372 = IFxx * t317 + t324 * t368 - t321 * t370;
+    let t373 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t374 = t373 - t287 * t274 + t290 * t284 + t269 * t289 - t278 * t308;
+    let t375 = -mH * (t374 - t303 * t295 + t298 * t312 + t302 * t304 - t305 * t313);
+    let t376 = -mL * (t374 - t338 * t295 + t337 * t312 + t302 * t339 - t305 * t342);
+    let t377 = t374 - t359 * t295 + t358 * t312 + t302 * t360 - t305 * t364;
+    let t378 = -mF * t377;
+    let t379 = -mB * (t373 - t268 * t274 + t275 * t284 + t269 * t270 - t278 * t281);
+    let t380 = -mC * (t373 - t350 * t274 + t352 * t284 + t269 * t351 - t278 * t355);
+    let t381 = -mR * t373;
+    let t382 = cos_lean * lean_rate * yaw_rate;
+    let t383 = -(IRyy * t382 - t248 * t266 + t253 * t260);
+    let t384 = -(IByy * t382 - t248 * t262 + t253 * t254);
+    let t385 = -(ICyy * t382 - t248 * t264 + t253 * t257);
+    let t386 = -t371;
+    let t387 = cos_lam * cos_lam;
+    let t388 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t387));
+    let t389 = -t387;
+    let t390 = cos_steer * cos_steer;
+    let t391 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t387));
+    let t392 = 1.0
+        + cos_lean
+            * (cos_lean * (t388 + t389 + t390 * (1.0 + t391 + t387))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t390;
+    let t393 = 1.0 / t392.sqrt();
+    let t394 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t395 = sin_lean * cos_steer * front_wheel_rate + t277
+        + cos_lean
+            * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
+                + front_wheel_rate * t394) + yaw_rate;
+    let t396 = sin_lean * sin_steer * t294 + cos_lean * cos_steer;
+    let t397 = -cos_lean * pitch_rate * t75 + lean_rate * t396
+        + steer_rate * (sin_lean * t75 * t299 + t396 * t143);
+    let t398 = t395 * t396 * t397;
+    let t399 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t400 = sin_lean
+        * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
+            + front_wheel_rate * t399) + cos_lean * cos_steer * front_wheel_rate + t269;
+    let t401 = -lean_rate * t144 + steer_rate * (cos_lean * t75 * t299 + t144 * t294)
+        + t75 * t278;
+    let t402 = t393 * t393;
+    let t403 = rF * t393
+        * (cos_lean
+            * (sin_lean * (t391 + t387 + t390 * (-1.0 + t388 + t389))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t394);
+    let t404 = sin_lean * lean_rate * steer_rate * t74
+        + cos_lean
+            * (lean_rate * pitch_rate
+                + steer_rate
+                    * (-sin_pitch * cos_lam * pitch_rate
+                        - cos_pitch * sin_lam * pitch_rate)
+                + front_wheel_rate
+                    * (-sin_pitch * sin_lam * sin_steer * pitch_rate
+                        + cos_pitch * cos_lam * sin_steer * pitch_rate
+                        + cos_steer * lean_rate + steer_rate * t331))
+        + front_wheel_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t399);
+    let t405 = rF * t393 * t392;
+    let t406 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+        + steer_rate
+            * (t311 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+                + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
+        + front_wheel_rate
+            * (sin_lean
+                * (sin_pitch * sin_lam * sin_steer * pitch_rate
+                    - cos_pitch * cos_lam * sin_steer * pitch_rate
+                    - cos_steer * lean_rate)
+                + sin_pitch
+                    * (-cos_lean * cos_lam * sin_steer * lean_rate
+                        + sin_lam * sin_steer * yaw_rate)
+                + cos_pitch
+                    * (-cos_lean * sin_lam * sin_steer * lean_rate
+                        - cos_lam * sin_steer * yaw_rate)
+                + steer_rate
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t71)
+                        - cos_lean * sin_steer));
+    let t407 = -t395 * t75 * t397;
+    let t408 = sin_pitch
+        * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
+        + cos_pitch * (t323 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t409 = cos_lean * pitch_rate * t144
+        + steer_rate * (sin_lean * t144 * t74 + cos_lean * t396 * t74)
+        + t396 * (t283 - yaw_rate);
+    let t410 = rF * t393
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t138 + sin_pitch * t390
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t390)
+                        + t387 * (2.0 * sin_pitch - 2.0 * sin_pitch * t390))
+                    + cos_lam * (-sin_lam + sin_lam * t390)));
+    let t411 = t276
+        + steer_rate
+            * (t328 + t329
+                + yaw_rate
+                    * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
+        + front_wheel_rate
+            * (sin_pitch * cos_lam * sin_steer * pitch_rate
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t330
+                + yaw_rate
+                    * (sin_lean * sin_pitch * cos_lam * sin_steer
+                        + sin_lean * cos_pitch * sin_lam * sin_steer
+                        - cos_lean * cos_steer));
+    let t412 = -t408 * t396 + t400 * t75;
+    let t413 = 1.0 / cos_lean;
+    let t414 = -sin_lean * lean_rate;
+    let t415 = cos_lean * lean_rate;
+    let t416 = t413 * t413;
+    let t417 = cos_lean * cos_lean;
+    let t418 = -cos_lean * yaw_rate;
+    Dynamics {
+        mass_matrix: [
+            [
+                sin_pitch * (t0 + t1 + t2) + cos_pitch * (t3 + t4 + t5)
+                    + mR * (t6 * t6 + t7 * t7) + mB * (t13 * t13 + t14 * t14)
+                    + mH * (t29 * t29 + t34 * t34) + mF * (t43 * t43 + t46 * t46)
+                    + mL * (t57 * t57 + t60 * t60) + mC * (t65 * t65 + t66 * t66)
+                    + t67 * t73 + t75 * t76 + t72 * t77 + t67 * t78 + t75 * t79
+                    + t72 * t80 + t67 * t81 + t75 * t82 + t72 * t83,
+                t89 + t94 + t100 + t67 * t101 + t72 * t102 + t67 * t103 + t72 * t104
+                    + t67 * t105 + t72 * t106,
+                0.0,
+                sin_pitch * (t109 + t110 + t111) + cos_pitch * (t112 + t113 + t114)
+                    + t117 + t122 + t129 + t134 + t137 + t67 * t141 + t75 * t145
+                    + t72 * t146 + t67 * t147 + t75 * t148 + t72 * t149 + t67 * t150
+                    + t75 * t151 + t72 * t152,
+                t155 + t160 + t165 + t170 + t173 + t67 * t176 + t75 * t177 + t72 * t178
+                    + t67 * t179 + t75 * t180 + t72 * t181 + t67 * t182 + t75 * t183
+                    + t72 * t184,
+                t82,
+            ],
+            [
+                sin_lam * (t73 + t78 + t81) + cos_lam * (t77 + t80 + t83) + t89 + t94
+                    + t100,
+                sin_lam * (t101 + t103 + t105) + cos_lam * (t102 + t104 + t106)
+                    + mH * (t185 * t185 + t86 * t86 + t88 * t88)
+                    + mF * (t186 * t186 + t91 * t91 + t93 * t93)
+                    + mL * (t187 * t187 + t97 * t97 + t99 * t99),
+                t188,
+                sin_lam * (t141 + t147 + t150) + cos_lam * (t146 + t149 + t152) + t196
+                    + t203 + t209,
+                sin_lam * (t176 + t179 + t182) + cos_lam * (t178 + t181 + t184) + t211
+                    + t213 + t215,
+                0.0,
+            ],
+            [
+                0.0,
+                t188,
+                mR * (t9 * t9) + IRyy + mB * (t9 * t9) + mH * (t9 * t9) + mF * (t9 * t9)
+                    + mL * (t9 * t9) + mC * (t9 * t9),
+                t217 + t222 + t223 + t224 + t225 + t230 + t231,
+                t232,
+                0.0,
+            ],
+            [
+                t117 + t122 + t129 + t134 + t137 + t3 * t108 + t0 * t107 + t73 * t139
+                    + t76 * t144 + t77 * t140 + t78 * t139 + t79 * t144 + t80 * t140
+                    + t4 * t108 + t1 * t107 + t5 * t108 + t2 * t107 + t81 * t139
+                    + t82 * t144 + t83 * t140,
+                t196 + t203 + t209 + t101 * t139 + t102 * t140 + t103 * t139
+                    + t104 * t140 + t105 * t139 + t106 * t140,
+                t231 + t217 + t222 + t223 + t224 + t225 + t230,
+                sin_lean * (t233 + t234 + t231) + mR * (t216 * t216)
+                    + mB * (t221 * t221 + t116 * t116) + mH * (t195 * t195 + t121 * t121)
+                    + mF * (t202 * t202 + t128 * t128) + mL * (t208 * t208 + t133 * t133)
+                    + mC * (t229 * t229 + t136 * t136) + t108 * t112 + t107 * t109
+                    + t139 * t141 + t144 * t145 + t140 * t146 + t139 * t147 + t144 * t148
+                    + t140 * t149 + t108 * t113 + t107 * t110 + t108 * t114 + t107 * t111
+                    + t139 * t150 + t144 * t151 + t140 * t152,
+                sin_lean * (IRyy + IByy + ICyy) + t235 + t236 + t237 + t238 + t239 + t240
+                    + t139 * t176 + t144 * t177 + t140 * t178 + t139 * t179 + t144 * t180
+                    + t140 * t181 + t139 * t182 + t144 * t183 + t140 * t184,
+                t151,
+            ],
+            [
+                cos_steer * (t76 + t79 + t82) + t155 + t160 + t165 + t170 + t173
+                    + t73 * t174 + t77 * t175 + t78 * t174 + t80 * t175 + t81 * t174
+                    + t83 * t175,
+                t211 + t213 + t215 + t101 * t174 + t102 * t175 + t103 * t174
+                    + t104 * t175 + t105 * t174 + t106 * t175,
+                t232,
+                cos_steer * (t145 + t148 + t151) + t235 + t236 + t237 + t238 + t239
+                    + t240 + t233 + t141 * t174 + t146 * t175 + t147 * t174 + t149 * t175
+                    + t234 + t231 + t150 * t174 + t152 * t175,
+                cos_steer * (t177 + t180 + t183) + mR * (t9 * t9) + IRyy
+                    + mB * (t220 * t220 + t153 * t153 + t154 * t154) + IByy
+                    + mH * (t210 * t210 + t156 * t156 + t159 * t159)
+                    + mF * (t212 * t212 + t161 * t161 + t164 * t164)
+                    + mL * (t214 * t214 + t166 * t166 + t169 * t169)
+                    + mC * (t228 * t228 + t171 * t171 + t172 * t172) + ICyy + t174 * t176
+                    + t175 * t178 + t174 * t179 + t175 * t181 + t174 * t182
+                    + t175 * t184,
+                t183,
+            ],
+            [t82, 0.0, 0.0, t151, t183, IFyy],
+        ],
+        forcing: [
+            sin_pitch * (-t255 - t258 - t261) + cos_pitch * (-t263 - t265 - t267)
+                + lean_torque + t13 * t280 + t14 * t285 + t29 * t307 + t34 * t314
+                - t67 * t327 - t75 * t334 - t72 * t335 + t57 * t341 + t60 * t343
+                - t67 * t346 - t75 * t348 - t72 * t349 + t65 * t354 + t66 * t356
+                + t6 * (-mR * t273) + t7 * (mR * (g - t282)) + t43 * t363 + t46 * t366
+                - t67 * t369 - t75 * t371 - t72 * t372,
+            sin_lam * (-t327 - t346 - t369) + cos_lam * (-t335 - t349 - t372)
+                + steer_torque + t185 * t375 + t86 * t307 + t88 * t314 + t187 * t376
+                + t97 * t341 + t99 * t343 + t186 * t378 + t91 * t363 + t93 * t366,
+            t9 * t379 + t9 * t375 + t9 * t376 + t9 * t380 + t9 * t381 + t383 + t9 * t378,
+            sin_lean * (t384 + t385 + t383) + t221 * t379 + t116 * t280 - t108 * t263
+                - t107 * t255 + t195 * t375 + t121 * t307 - t139 * t327 - t144 * t334
+                - t140 * t335 + t208 * t376 + t133 * t341 - t139 * t346 - t144 * t348
+                - t140 * t349 + t229 * t380 + t136 * t354 - t108 * t265 - t107 * t258
+                + t216 * t381 - t108 * t267 - t107 * t261 + t202 * t378 + t128 * t363
+                - t139 * t369 - t144 * t371 - t140 * t372,
+            cos_steer * (-t334 - t348 + t386) + t220 * t379 + t153 * t280 + t154 * t285
+                + t384 + t210 * t375 + t156 * t307 + t159 * t314 - t174 * t327
+                - t175 * t335 + t214 * t376 + t166 * t341 + t169 * t343 - t174 * t346
+                - t175 * t349 + t228 * t380 + t171 * t354 + t172 * t356 + t385
+                + t9 * t381 + t383 + t212 * t378 + t161 * t363 + t164 * t366
+                - t174 * t369 - t175 * t372,
+            t386,
+        ],
+        constraint_bias: [
+            rF * t393
+                * (t398 + t144 * (-2.0 * t400 * t397 + t395 * t401)
+                    + t402 * t144 * (t400 * t397 + t144 * (-t400 * t144 * t397 + t398)))
+                + t377 - t403 * t404 + t405 * t406,
+            rF * t393
+                * (t407 + t144 * (2.0 * t408 * t397 - t395 * t409)
+                    + t402 * t144 * (-t408 * t397 + t144 * (t408 * t144 * t397 + t407)))
+                + t362 + t410 * t404 - t405 * t411,
+            rF * t393
+                * (t144 * (-t408 * t401 + t400 * t409) + t397 * t412
+                    + t402 * (t144 * t144) * t397 * t412) + t365 - t410 * t406
+                + t403 * t411,
+        ],
+        contact_velocity: [
+            rR
+                * (sin_yaw
+                    * (-cos_lean * lean_rate
+                        + t413
+                            * (sin_lean * t414 + cos_lean * t415
+                                + cos_lean * t416 * (t415 - t417 * t415)))
+                    - cos_yaw * sin_lean * t418 * t413 + cos_yaw * t272),
+            rR
+                * (-sin_yaw * sin_lean * t418 * t413 + sin_yaw * t272
+                    + cos_yaw
+                        * (t415
+                            + t413
+                                * (-sin_lean * t414 - cos_lean * t415
+                                    + cos_lean * t416 * (-t415 + t417 * t415)))),
+            sin_lean * rR * (lean_rate + t415 * t413 * (-2.0 + t417 * t416)),
+        ],
+    }
+}
+/// The constrained wheels' contact heights and their Jacobian in q.
+#[allow(non_snake_case, clippy::all)]
+pub fn contact(p: &[f64; 40usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_steer * cos_steer;
+    let t2 = 1.0
+        / (1.0
+            + cos_lean
+                * (cos_lean
+                    * (cos_pitch
+                        * (-2.0 * sin_pitch * sin_lam * cos_lam
+                            + cos_pitch * (-1.0 + 2.0 * t0)) - t0
+                        + t1
+                            * (1.0
+                                + cos_pitch
+                                    * (2.0 * sin_pitch * sin_lam * cos_lam
+                                        + cos_pitch * (1.0 - 2.0 * t0)) + t0))
+                    + cos_steer
+                        * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                            - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t1)
+            .sqrt();
+    let t3 = -t2;
+    let t4 = cos_pitch * cos_pitch;
+    let t5 = t1 * t2;
+    let t6 = 2.0 * sin_lean * t4;
+    let t7 = -2.0 * sin_lean;
+    let t8 = -2.0 * sin_lean * t4;
+    let t9 = 4.0 * sin_lean * t4;
+    let t10 = t2 * t2;
+    let t11 = cos_pitch * cos_pitch * cos_pitch * cos_pitch;
+    let t12 = -12.0 * sin_pitch * t4 * sin_steer;
+    let t13 = cos_pitch * cos_pitch * cos_pitch;
+    let t14 = 4.0 * sin_pitch * sin_steer;
+    let t15 = 12.0 * sin_pitch * t4 * sin_steer;
+    let t16 = -8.0 * sin_lean * sin_pitch * t4 * sin_lam;
+    let t17 = cos_lam
+        * (cos_pitch * (4.0 * sin_lean * sin_pitch * sin_lam + t16)
+            + cos_lam * (sin_lean + t4 * (-8.0 * sin_lean + 8.0 * sin_lean * t4)));
+    let t18 = 6.0 * sin_lean;
+    let t19 = -8.0 * sin_lean * t4;
+    let t20 = -6.0 * sin_lean;
+    let t21 = -sin_lean;
+    let t22 = t2 * t2 * t2;
+    let t23 = cos_steer * cos_steer * cos_steer * cos_steer;
+    let t24 = -8.0 * sin_pitch;
+    let t25 = -4.0 * sin_pitch;
+    let t26 = 8.0 * sin_pitch;
+    let t27 = -8.0 * sin_lam;
+    let t28 = 8.0 * sin_lam;
+    let t29 = -4.0 * sin_lam;
+    let t30 = -9.0 * sin_lean * sin_steer + 9.0 * sin_lean * sin_steer * t1;
+    let t31 = 3.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+        - 3.0 * sin_lean * sin_pitch * sin_lam * sin_steer * t1;
+    let t32 = 2.0 * sin_pitch;
+    let t33 = 2.0 * sin_lam;
+    let t34 = -sin_steer;
+    let t35 = -8.0 * t4 * sin_steer;
+    let t36 = -3.0 * sin_steer;
+    let t37 = 6.0 * sin_steer;
+    let t38 = -6.0 * sin_steer;
+    let t39 = 4.0 * sin_lean * sin_pitch;
+    let t40 = -2.0 * sin_steer;
+    let t41 = 4.0 * t4 * sin_steer;
+    let t42 = t1
+        * (-4.0 * sin_lean * sin_pitch * cos_lam - 4.0 * sin_lean * cos_pitch * sin_lam);
+    Contact {
+        residual: [
+            -sin_lean * cos_lam * sin_steer * c
+                + cos_lean
+                    * (cos_lean * rF
+                        * (cos_lam
+                            * (cos_pitch
+                                * (-2.0 * sin_pitch * sin_lam * t2
+                                    + 2.0 * sin_pitch * sin_lam * t1 * t2)
+                                + cos_lam * (t3 + t4 * (2.0 * t2 - 2.0 * t1 * t2) + t5))
+                            + t4 * (t3 + t5) + t5) - sin_pitch * w + cos_pitch * rR
+                        + cos_lam
+                            * (cos_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                                + cos_lam * (sin_pitch * cos_steer * c - sin_pitch * c))
+                        - rR
+                        + rF
+                            * (cos_pitch * cos_steer
+                                * (-1.0 - 2.0 * sin_lean * sin_lam * sin_steer * t2)
+                                + cos_lam
+                                    * (sin_pitch * sin_lam
+                                        + cos_pitch * cos_lam * (-1.0 + cos_steer)
+                                        + cos_steer
+                                            * (-2.0 * sin_lean * sin_pitch * sin_steer * t2
+                                                - sin_pitch * sin_lam))))
+                + rF * (sin_lean * sin_lam * sin_steer + t2 - t1 * t2),
+        ],
+        jacobian: [
+            [
+                0.0,
+                -sin_lean * cos_pitch * rR + sin_lean * (sin_pitch * w + rR)
+                    - cos_lean * cos_lam * sin_steer * c
+                    + cos_lam * cos_steer
+                        * (-sin_lean * sin_pitch * cos_lam * c
+                            - sin_lean * cos_pitch * sin_lam * c)
+                    + cos_lam
+                        * (sin_lean * sin_pitch * cos_lam * c
+                            + sin_lean * cos_pitch * sin_lam * c)
+                    + rF
+                        * (cos_lean * sin_lam * sin_steer
+                            + cos_lam
+                                * (-sin_lean * sin_pitch * sin_lam
+                                    + sin_lean * cos_pitch * cos_lam)
+                            + cos_steer
+                                * (sin_lean * cos_pitch
+                                    + cos_lam
+                                        * (sin_lean * sin_pitch * sin_lam
+                                            - sin_lean * cos_pitch * cos_lam))
+                            + t2
+                                * (cos_lean
+                                    * (t6
+                                        + cos_lean * cos_steer
+                                            * (-4.0 * sin_pitch * cos_lam * sin_steer
+                                                - 4.0 * cos_pitch * sin_lam * sin_steer)
+                                        + cos_lam
+                                            * (4.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                + cos_lam * (2.0 * sin_lean - 4.0 * sin_lean * t4))
+                                        + t1
+                                            * (t7 + t8
+                                                + cos_lam
+                                                    * (-4.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                        + cos_lam * (t7 + t9))))
+                                    + cos_steer
+                                        * (2.0 * sin_pitch * cos_lam * sin_steer
+                                            + 2.0 * cos_pitch * sin_lam * sin_steer)
+                                    + t10
+                                        * (cos_lean
+                                            * (-sin_lean * t4
+                                                + cos_lean
+                                                    * (cos_lean
+                                                        * (sin_lean * t11
+                                                            + cos_lean * cos_steer
+                                                                * (cos_lam
+                                                                    * (t12
+                                                                        + cos_lam
+                                                                            * (cos_pitch
+                                                                                * (-12.0 * sin_lam * sin_steer
+                                                                                    + 16.0 * t4 * sin_lam * sin_steer)
+                                                                                + cos_lam
+                                                                                    * (-4.0 * sin_pitch * sin_steer
+                                                                                        + 16.0 * sin_pitch * t4 * sin_steer)))
+                                                                    - 4.0 * t13 * sin_lam * sin_steer
+                                                                    + t1
+                                                                        * (cos_pitch
+                                                                            * (4.0 * sin_lam * sin_steer
+                                                                                + 4.0 * t4 * sin_lam * sin_steer)
+                                                                            + cos_lam
+                                                                                * (t14 + t15
+                                                                                    + cos_lam
+                                                                                        * (cos_pitch
+                                                                                            * (12.0 * sin_lam * sin_steer
+                                                                                                - 16.0 * t4 * sin_lam * sin_steer)
+                                                                                            + cos_lam * (t14 - 16.0 * sin_pitch * t4 * sin_steer)))))
+                                                            + cos_lam
+                                                                * (4.0 * sin_lean * sin_pitch * t13 * sin_lam
+                                                                    + cos_lam * (t17 + t4 * (t18 + t19)))
+                                                            + t1
+                                                                * (cos_lam
+                                                                    * (cos_pitch
+                                                                        * (-12.0 * sin_lean * sin_pitch * sin_lam + t16)
+                                                                        + cos_lam
+                                                                            * (t20 + 16.0 * sin_lean * t11
+                                                                                + cos_lam
+                                                                                    * (cos_pitch
+                                                                                        * (-8.0 * sin_lean * sin_pitch * sin_lam
+                                                                                            + 16.0 * sin_lean * sin_pitch * t4 * sin_lam)
+                                                                                        + cos_lam
+                                                                                            * (t7 + t4 * (16.0 * sin_lean - 16.0 * sin_lean * t4)))))
+                                                                    + t4 * (t20 + t8)
+                                                                    + t1
+                                                                        * (sin_lean
+                                                                            + cos_lam
+                                                                                * (cos_pitch
+                                                                                    * (12.0 * sin_lean * sin_pitch * sin_lam
+                                                                                        + 4.0 * sin_lean * sin_pitch * t4 * sin_lam)
+                                                                                    + cos_lam * (t18 + t17 + t4 * (t20 + t19)))
+                                                                            + t4 * (t18 + sin_lean * t4))))
+                                                        + cos_steer
+                                                            * (cos_pitch
+                                                                * (2.0 * sin_lam * sin_steer
+                                                                    + 3.0 * t4 * sin_lam * sin_steer)
+                                                                + cos_lam
+                                                                    * (2.0 * sin_pitch * sin_steer
+                                                                        + 9.0 * sin_pitch * t4 * sin_steer
+                                                                        + cos_lam
+                                                                            * (cos_pitch
+                                                                                * (9.0 * sin_lam * sin_steer
+                                                                                    - 12.0 * t4 * sin_lam * sin_steer)
+                                                                                + cos_lam * (3.0 * sin_pitch * sin_steer + t12)))
+                                                                + t1
+                                                                    * (cos_pitch
+                                                                        * (-5.0 * sin_lam * sin_steer
+                                                                            - 3.0 * t4 * sin_lam * sin_steer)
+                                                                        + cos_lam
+                                                                            * (-5.0 * sin_pitch * sin_steer
+                                                                                - 9.0 * sin_pitch * t4 * sin_steer
+                                                                                + cos_lam
+                                                                                    * (cos_pitch
+                                                                                        * (-9.0 * sin_lam * sin_steer
+                                                                                            + 12.0 * t4 * sin_lam * sin_steer)
+                                                                                        + cos_lam * (-3.0 * sin_pitch * sin_steer + t15))))))
+                                                + cos_lam
+                                                    * (-2.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                        + cos_lam * (t21 + t6))
+                                                + t1
+                                                    * (sin_lean + t9
+                                                        + cos_lam
+                                                            * (8.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                                + cos_lam * (4.0 * sin_lean + t19))
+                                                        + t1
+                                                            * (t21 - 3.0 * sin_lean * t4
+                                                                + cos_lam
+                                                                    * (-6.0 * sin_lean * sin_pitch * cos_pitch * sin_lam
+                                                                        + cos_lam * (-3.0 * sin_lean + 6.0 * sin_lean * t4)))))
+                                            + cos_steer
+                                                * (-sin_pitch * cos_lam * sin_steer
+                                                    - cos_pitch * sin_lam * sin_steer
+                                                    + t1
+                                                        * (sin_pitch * cos_lam * sin_steer
+                                                            + cos_pitch * sin_lam * sin_steer))))),
+                cos_lean
+                    * (cos_lean
+                        * (cos_lean
+                            * (cos_lean * rF * t22
+                                * (cos_pitch
+                                    * (t4
+                                        * (sin_pitch + t1 * (-2.0 * sin_pitch + sin_pitch * t1))
+                                        + t1 * (-3.0 * sin_pitch + 3.0 * sin_pitch * t1))
+                                    + cos_lam
+                                        * (cos_lam
+                                            * (cos_pitch
+                                                * (3.0 * sin_pitch - 3.0 * sin_pitch * t23
+                                                    + t4
+                                                        * (t24 + t1 * (16.0 * sin_pitch - 8.0 * sin_pitch * t1)))
+                                                + cos_lam
+                                                    * (cos_pitch * cos_lam
+                                                        * (t25
+                                                            + t4
+                                                                * (t26 + t1 * (-16.0 * sin_pitch + 8.0 * sin_pitch * t1))
+                                                            + t1 * (t26 - 4.0 * sin_pitch * t1)) + sin_lam
+                                                        + t4
+                                                            * (t27
+                                                                + t4 * (t28 + t1 * (-16.0 * sin_lam + 8.0 * sin_lam * t1))
+                                                                + t1 * (16.0 * sin_lam - 8.0 * sin_lam * t1))
+                                                        + t1 * (-2.0 * sin_lam + sin_lam * t1)))
+                                            + t4
+                                                * (3.0 * sin_lam - 3.0 * sin_lam * t23
+                                                    + t4 * (t29 + t1 * (t28 - 4.0 * sin_lam * t1)))
+                                            + t1 * (-3.0 * sin_lam + 3.0 * sin_lam * t1)))
+                                + rF * t22
+                                    * (-sin_lean * sin_pitch * sin_lam * sin_steer
+                                        * (cos_steer * cos_steer * cos_steer)
+                                        + cos_lam
+                                            * (cos_pitch
+                                                * (cos_steer
+                                                    * (6.0 * sin_lean * sin_steer
+                                                        - 5.0 * sin_lean * sin_steer * t1) + t4 * cos_steer * t30)
+                                                + cos_lam
+                                                    * (cos_pitch * cos_lam
+                                                        * (cos_steer * t30
+                                                            + t4 * cos_steer
+                                                                * (12.0 * sin_lean * sin_steer
+                                                                    - 12.0 * sin_lean * sin_steer * t1)) + cos_steer * t31
+                                                        + t4 * cos_steer
+                                                            * (-12.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+                                                                + 12.0 * sin_lean * sin_pitch * sin_lam * sin_steer * t1)))
+                                        + t4 * cos_steer * t31))
+                            + rF * t2
+                                * (cos_pitch * (t32 - 2.0 * sin_pitch * t1)
+                                    + cos_lam
+                                        * (cos_pitch * cos_lam * (t25 + 4.0 * sin_pitch * t1) + t33
+                                            - 2.0 * sin_lam * t1 + t4 * (t29 + 4.0 * sin_lam * t1))
+                                    + t10
+                                        * (cos_pitch
+                                            * (-sin_pitch
+                                                + t1 * (4.0 * sin_pitch - 3.0 * sin_pitch * t1))
+                                            + cos_lam
+                                                * (cos_pitch * cos_lam
+                                                    * (t32 + t1 * (t24 + 6.0 * sin_pitch * t1)) - sin_lam
+                                                    + t4 * (t33 + t1 * (t27 + 6.0 * sin_lam * t1))
+                                                    + t1 * (4.0 * sin_lam - 3.0 * sin_lam * t1)))))
+                        - sin_pitch * rR - cos_pitch * w
+                        + cos_lam
+                            * (-sin_pitch * sin_lam * cos_steer * c
+                                + sin_pitch * sin_lam * c
+                                + cos_pitch * cos_lam * (cos_steer * c - c))
+                        + rF
+                            * (sin_pitch * cos_steer
+                                + cos_lam
+                                    * (cos_pitch * (sin_lam - sin_lam * cos_steer)
+                                        + cos_lam * (sin_pitch - sin_pitch * cos_steer))
+                                + t2
+                                    * (2.0 * sin_lean * sin_pitch * sin_lam * sin_steer
+                                        * cos_steer
+                                        - 2.0 * sin_lean * cos_pitch * cos_lam * sin_steer
+                                            * cos_steer
+                                        + t10
+                                            * (cos_pitch * cos_lam * cos_steer
+                                                * (sin_lean * sin_steer - sin_lean * sin_steer * t1)
+                                                + cos_steer
+                                                    * (-sin_lean * sin_pitch * sin_lam * sin_steer
+                                                        + sin_lean * sin_pitch * sin_lam * sin_steer * t1))))),
+                -sin_lean * cos_lam * cos_steer * c
+                    + cos_lean * cos_lam
+                        * (-sin_pitch * cos_lam * sin_steer * c
+                            - cos_pitch * sin_lam * sin_steer * c)
+                    + rF
+                        * (sin_lean * sin_lam * cos_steer
+                            + cos_lean
+                                * (cos_lean
+                                    * (cos_lean
+                                        * (cos_lean * cos_steer * t22
+                                            * (cos_lam
+                                                * (cos_pitch
+                                                    * (-6.0 * sin_pitch * sin_lam * sin_steer
+                                                        - 4.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                    + cos_lam
+                                                        * (cos_lam
+                                                            * (cos_pitch
+                                                                * (-4.0 * sin_pitch * sin_lam * sin_steer
+                                                                    + 8.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                                + cos_lam * (t34 + t4 * (8.0 * sin_steer + t35))) + t36
+                                                            + 8.0 * t11 * sin_steer)) + t4 * (t36 - t4 * sin_steer)
+                                                + t1
+                                                    * (cos_lam
+                                                        * (cos_pitch
+                                                            * (12.0 * sin_pitch * sin_lam * sin_steer
+                                                                + 4.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                            + cos_lam
+                                                                * (cos_lam
+                                                                    * (cos_pitch
+                                                                        * (4.0 * sin_pitch * sin_lam * sin_steer
+                                                                            - 8.0 * sin_pitch * t4 * sin_lam * sin_steer)
+                                                                        + cos_lam
+                                                                            * (sin_steer
+                                                                                + t4 * (-8.0 * sin_steer + 8.0 * t4 * sin_steer))) + t37
+                                                                    + t4 * (t38 + t35))) + sin_steer
+                                                        + t4 * (t37 + t4 * sin_steer)))
+                                            + t22
+                                                * (sin_lean * t13 * sin_lam
+                                                    + cos_lam
+                                                        * (3.0 * sin_lean * sin_pitch * t4
+                                                            + cos_lam
+                                                                * (cos_pitch
+                                                                    * (3.0 * sin_lean * sin_lam - 4.0 * sin_lean * t4 * sin_lam)
+                                                                    + cos_lam
+                                                                        * (sin_lean * sin_pitch - 4.0 * sin_lean * sin_pitch * t4)))
+                                                    + t1
+                                                        * (cos_pitch
+                                                            * (-3.0 * sin_lean * sin_lam
+                                                                - 5.0 * sin_lean * t4 * sin_lam)
+                                                            + cos_lam
+                                                                * (-3.0 * sin_lean * sin_pitch
+                                                                    - 15.0 * sin_lean * sin_pitch * t4
+                                                                    + cos_lam
+                                                                        * (cos_pitch
+                                                                            * (-15.0 * sin_lean * sin_lam
+                                                                                + 20.0 * sin_lean * t4 * sin_lam)
+                                                                            + cos_lam
+                                                                                * (-5.0 * sin_lean * sin_pitch
+                                                                                    + 20.0 * sin_lean * sin_pitch * t4)))
+                                                            + t1
+                                                                * (cos_pitch
+                                                                    * (4.0 * sin_lean * sin_lam + 4.0 * sin_lean * t4 * sin_lam)
+                                                                    + cos_lam
+                                                                        * (t39 + 12.0 * sin_lean * sin_pitch * t4
+                                                                            + cos_lam
+                                                                                * (cos_pitch
+                                                                                    * (12.0 * sin_lean * sin_lam
+                                                                                        - 16.0 * sin_lean * t4 * sin_lam)
+                                                                                    + cos_lam * (t39 - 16.0 * sin_lean * sin_pitch * t4)))))))
+                                        + t2
+                                            * (cos_steer
+                                                * (cos_lam
+                                                    * (-4.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                        + cos_lam * (t40 + t41)) + t40 - 2.0 * t4 * sin_steer)
+                                                + cos_steer * t10
+                                                    * (cos_lam
+                                                        * (8.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                            + cos_lam * (4.0 * sin_steer + t35)) + sin_steer + t41
+                                                        + t1
+                                                            * (cos_lam
+                                                                * (-12.0 * sin_pitch * cos_pitch * sin_lam * sin_steer
+                                                                    + cos_lam * (t38 + 12.0 * t4 * sin_steer)) + t40
+                                                                - 6.0 * t4 * sin_steer)))) + cos_pitch * sin_steer
+                                    + cos_lam
+                                        * (sin_pitch * sin_lam * sin_steer
+                                            - cos_pitch * cos_lam * sin_steer)
+                                    + t2
+                                        * (2.0 * sin_lean * sin_pitch * cos_lam
+                                            + 2.0 * sin_lean * cos_pitch * sin_lam + t42
+                                            + t10
+                                                * (-sin_lean * sin_pitch * cos_lam
+                                                    - sin_lean * cos_pitch * sin_lam
+                                                    + t1
+                                                        * (5.0 * sin_lean * sin_pitch * cos_lam
+                                                            + 5.0 * sin_lean * cos_pitch * sin_lam + t42))))
+                            + t2
+                                * (2.0 * sin_steer * cos_steer
+                                    + cos_steer * t10 * (t34 + sin_steer * t1))),
+                0.0,
+                0.0,
+            ],
+        ],
+    }
+}
+/// The potential energy of gravity and the joint springs (J).
+#[allow(non_snake_case, clippy::all)]
+pub fn potential_energy(p: &[f64; 40usize], q: &[f64; 6usize]) -> f64 {
+    let [w, c, lam, g, rR, mR, _, _, xB, zB, mB, _, _, _, _, xH, zH, mH, _, _, _, _, rF,
+    mF, _, _, mL, xL, zL, _, _, _, _, mC, xC, zC, _, _, _, _] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_steer * rF * mF;
+    let t1 = -cos_steer * zH;
+    let t2 = -rR;
+    let t3 = -cos_steer * zL;
+    let t4 = -w;
+    let t5 = -c;
+    let t6 = cos_steer * (t4 + t5 + xH) + w + c - xH;
+    let t7 = cos_steer * (t4 + t5 + xL) + w + c - xL;
+    let t8 = -cos_steer * c * mF;
+    let t9 = c * mF;
+    let t10 = sin_lean * sin_steer * w;
+    let t11 = sin_lean * sin_steer * c;
+    g
+        * (sin_lean * sin_lam * sin_steer * zH * mH
+            - sin_lean * sin_lam * sin_steer * rF * mF
+            + sin_lean * sin_lam * sin_steer * mL * zL
+            + cos_lean
+                * (sin_pitch * (w * mF + xB * mB + xH * mH + mL * xL + mC * xC)
+                    + cos_pitch
+                        * (t0 - rR * mF + rR * (-mB - mC) - zB * mB + mH * (t1 + t2)
+                            + mL * (t3 + t2) - mC * zC)
+                    + cos_lam
+                        * (sin_pitch
+                            * (sin_lam * mH * (t1 + zH) + sin_lam * mL * (t3 + zL)
+                                + sin_lam * (t0 - rF * mF))
+                            + cos_pitch
+                                * (sin_lam * mH * t6 + sin_lam * mL * t7
+                                    + sin_lam * (t8 + t9))
+                            + cos_lam
+                                * (sin_pitch * (t8 + t9 + mH * t6 + mL * t7)
+                                    + cos_pitch
+                                        * (-cos_steer * rF * mF + mH * (cos_steer * zH - zH)
+                                            + rF * mF + mL * (cos_steer * zL - zL)))) + rR * mH
+                    + rR * mF + rR * mL + rR * (mR + mB + mC))
+            + cos_lam
+                * (sin_lean * sin_steer * c * mF
+                    + mH * (t10 + t11 - sin_lean * sin_steer * xH)
+                    + mL * (t10 + t11 - sin_lean * sin_steer * xL)))
+}
+/// The independent speeds of the steady motion at forward speed `v`.
+#[allow(non_snake_case, clippy::all)]
+pub fn steady_speeds(p: &[f64; 40usize], v: f64) -> [f64; 3usize] {
+    let [_, _, _, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _] = *p;
+    [0.0, 0.0, -(1.0 / rR) * v]
+}
+fn canonical_into(p: &[f64], out: &mut [f64]) {
+    canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+}
+fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let a = velocity_constraints(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
+        *slot = *value;
+    }
+}
+fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
+    dynamics(
+            p.try_into().expect("one value per parameter"),
+            q.try_into().expect("one value per coordinate"),
+            u.try_into().expect("one value per speed"),
+            inputs.try_into().expect("one value per input"),
+        )
+        .write_into(out);
+}
+fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    contact(
+            p.try_into().expect("one value per parameter"),
+            q.try_into().expect("one value per coordinate"),
+        )
+        .write_into(out);
+}
+fn potential_energy_of(p: &[f64], q: &[f64]) -> f64 {
+    potential_energy(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    )
+}
+fn steady_speeds_into(p: &[f64], v: f64, out: &mut [f64]) {
+    for (slot, value) in out
+        .iter_mut()
+        .zip(steady_speeds(p.try_into().expect("one value per parameter"), v))
+    {
+        *slot = value;
+    }
+}
+/// This model's entry in [`crate::MODELS`].
+pub const MODEL: crate::Model = crate::Model {
+    name: NAME,
+    description: DESCRIPTION,
+    parameters: &PARAMETERS,
+    gravity: GRAVITY,
+    bodies: &BODIES,
+    wheels: &WHEELS,
+    joint_springs: &JOINT_SPRINGS,
+    roles: ROLES,
+    coordinates: &CANONICAL_COORDINATES,
+    canonical_into,
+    nonlinear: Nonlinear {
+        coordinates: &COORDINATES,
+        speeds: &SPEEDS,
+        independent_speeds: 3usize,
+        inputs: &INPUTS,
+        constraints: 3usize,
+        holonomic: 1usize,
+        velocity_constraints_into,
+        dynamics_into,
+        contact_into,
+        potential_energy: potential_energy_of,
+        steady_speeds_into,
+    },
+};
