@@ -132,7 +132,7 @@ impl EntryPolynomial {
 }
 
 /// n, after checking every matrix is n×n and finite and g is finite.
-fn checked_dof(form: &CanonicalForm) -> Result<usize, AnalysisError> {
+pub(super) fn checked_dof(form: &CanonicalForm) -> Result<usize, AnalysisError> {
     let dof = form.m.nrows();
     if dof == 0 || dof > MAX_DOF {
         return Err(AnalysisError::UnsupportedDof { dof });

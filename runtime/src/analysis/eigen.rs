@@ -36,7 +36,7 @@ pub fn eigenvalue_sweep(form: &CanonicalForm, speeds: &[f64]) -> Result<Vec<Vec<
     Ok(CharacteristicPolynomial::new(form)?.sweep(speeds))
 }
 
-fn check_speed(v: f64) -> Result<(), AnalysisError> {
+pub(super) fn check_speed(v: f64) -> Result<(), AnalysisError> {
     if !v.is_finite() {
         Err(AnalysisError::InvalidSpeed { what: "speed", expected: "finite", value: v })
     } else if v.abs() > MAX_SPEED {

@@ -11,6 +11,7 @@
 //! - [`eigen`]: eigenvalues at a speed and over a sweep of speeds.
 //! - [`critical`]: weave, capsize and weave-birth speeds and the self-stable intervals.
 //! - [`modes`]: names (weave, capsize, caster, …) for the eigenvalues at a speed.
+//! - [`shapes`]: the eigenvector (mode shape) of each eigenvalue.
 //! - [`grid`]: the `START:STOP:STEP` speed grid.
 
 pub mod characteristic;
@@ -18,6 +19,7 @@ pub mod critical;
 pub mod eigen;
 pub mod grid;
 pub mod modes;
+pub mod shapes;
 
 pub(crate) mod linalg;
 #[cfg(test)]
@@ -30,6 +32,7 @@ pub use critical::{DEFAULT_MAX_SPEED, MAX_SPEED, Stability, stability};
 pub use eigen::{Eigenvalue, eigenvalue_sweep, eigenvalues};
 pub use grid::{SpeedGrid, SpeedGridError};
 pub use modes::{Mode, ModeName, modes, named_modes};
+pub use shapes::{ModeShape, mode_shape, mode_shapes};
 
 /// Why a canonical form or a speed cannot be analysed.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,6 +52,9 @@ pub enum AnalysisError {
     /// A coefficient of the characteristic polynomial is not finite: the canonical matrices'
     /// entries are too large for their products.
     CoefficientOverflow,
+    /// No eigenvector for the eigenvalue `re + im i`: it is not finite, `M λ² + C(v) λ + K(v)`
+    /// overflows there, or its singular value decomposition does not converge.
+    NoEigenvector { re: f64, im: f64 },
 }
 
 impl fmt::Display for AnalysisError {
@@ -79,6 +85,11 @@ impl fmt::Display for AnalysisError {
             AnalysisError::CoefficientOverflow => f.write_str(
                 "the characteristic polynomial det(M s² + C(v) s + K(v)) overflows: \
                  the canonical matrices' entries are too large to analyse",
+            ),
+            AnalysisError::NoEigenvector { re, im } => write!(
+                f,
+                "no eigenvector for the eigenvalue {re} {im:+}i (1/s): it is not finite, \
+                 M λ² + C(v) λ + K(v) overflows there, or its singular value decomposition does not converge"
             ),
         }
     }
