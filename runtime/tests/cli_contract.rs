@@ -163,7 +163,13 @@ fn empty_files_and_directories_are_refused_with_their_name() {
 
     let dir = std::env::temp_dir();
     let dir = dir.to_str().unwrap();
-    for args in [["stability", "--params", dir], ["estimate", "--geometry", dir], ["eig", "--plot", dir]] {
+    let cases = [
+        ["stability", "--params", dir],
+        ["estimate", "--geometry", dir],
+        ["eig", "--plot", dir],
+        ["eig", "--plot-modes", dir],
+    ];
+    for args in cases {
         let stderr = fails(&args);
         assert!(stderr.starts_with(&format!("error: {dir}: cannot ")), "{args:?}: {stderr}");
         assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
@@ -241,4 +247,94 @@ fn matrices_of_a_model_with_joint_springs_show_its_full_equation() {
     assert!(text.contains("\nC0:\n") && text.contains("\nKs:\n"), "{text}");
     let text = String::from_utf8(bikedyn(&["matrices"]).stdout).unwrap();
     assert!(text.contains("M q̈ + v C1 q̇ + (g K0 + v² K2) q = T") && !text.contains("C0"), "{text}");
+}
+
+/// `‖P(λ) x‖ / (‖P(λ)‖_F ‖x‖)` for P(λ) = M λ² + v C1 λ + g K0 + v² K2 from `matrices --json`
+/// (the benchmark: g = 9.81 m/s², no C0 or Ks).
+fn eigenproblem_residual(matrices: &Value, v: f64, (re, im): (f64, f64), x: &[(f64, f64)]) -> f64 {
+    let entry = |name: &str, i: usize, j: usize| matrices[name][i][j].as_f64().unwrap();
+    let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let square = mul((re, im), (re, im));
+    let n = x.len();
+    let (mut residual, mut norm, mut length) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        let mut row = (0.0, 0.0);
+        for (j, &xj) in x.iter().enumerate() {
+            let m = entry("M", i, j);
+            let c = v * entry("C1", i, j);
+            let k = 9.81 * entry("K0", i, j) + v * v * entry("K2", i, j);
+            let p = (m * square.0 + c * re + k, m * square.1 + c * im);
+            norm += p.0 * p.0 + p.1 * p.1;
+            let px = mul(p, xj);
+            row = (row.0 + px.0, row.1 + px.1);
+        }
+        residual += row.0 * row.0 + row.1 * row.1;
+        length += x[i].0 * x[i].0 + x[i].1 * x[i].1;
+    }
+    (residual / (norm * length)).sqrt()
+}
+
+#[test]
+fn eigenvectors_come_with_the_eigenvalues_when_asked() {
+    let args = ["eig", "--speeds", "0:10:2.5", "--json"];
+    let plain = json(&args);
+    let with = json(&[&args[..], &["--vectors"]].concat());
+    assert!(plain.get("eigenvectors").is_none(), "{plain}");
+    assert_eq!((&with["speeds"], &with["eigenvalues"]), (&plain["speeds"], &plain["eigenvalues"]));
+    let matrices = json(&["matrices", "--json"]);
+    let vectors = with["eigenvectors"].as_array().expect("an array of speeds");
+    assert_eq!(vectors.len(), 5);
+    for (s, (at_speed, values)) in vectors.iter().zip(plain["eigenvalues"].as_array().unwrap()).enumerate() {
+        let v = plain["speeds"][s].as_f64().unwrap();
+        let (at_speed, values) = (at_speed.as_array().unwrap(), values.as_array().unwrap());
+        assert_eq!(at_speed.len(), values.len(), "one eigenvector per eigenvalue");
+        for (vector, value) in at_speed.iter().zip(values) {
+            let pair = |p: &Value| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+            let x: Vec<(f64, f64)> = vector.as_array().unwrap().iter().map(pair).collect();
+            assert_eq!(x.len(), 2, "lean and steer: {vector}");
+            assert!(x.contains(&(1.0, 0.0)) && x.iter().all(|a| a.0.hypot(a.1) <= 1.0 + 1e-15), "{vector}");
+            let residual = eigenproblem_residual(&matrices, v, pair(value), &x);
+            assert!(residual <= 1e-10, "v = {v}, λ = {value}: residual {residual:e}");
+        }
+    }
+
+    let path = file("rider-vectors.toml", &rider_lean_toml());
+    let e = json(&[
+        "eig",
+        "--model",
+        "rider_lean",
+        "--params",
+        path.to_str().unwrap(),
+        "--speeds",
+        "5:5:1",
+        "--json",
+        "--vectors",
+    ]);
+    assert!(e["eigenvectors"][0].as_array().unwrap().iter().all(|x| x.as_array().unwrap().len() == 3), "{e}");
+
+    let csv = String::from_utf8(bikedyn(&["eig", "--speeds", "0:10:5", "--csv", "--vectors"]).stdout).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 1 + 4 * 2 + 4 * 2 * 2, "{csv}");
+    assert_eq!(header[9..13], ["v1_lean_re", "v1_lean_im", "v1_steer_re", "v1_steer_im"], "{csv}");
+    assert!(csv.lines().skip(1).all(|row| row.split(',').count() == header.len()), "{csv}");
+    let table = String::from_utf8(bikedyn(&["eig", "--speeds", "5:5:1", "--vectors"]).stdout).unwrap();
+    assert_eq!(table.lines().filter(|line| line.contains("lean") && line.contains("steer 1.0000∠   0.0°")).count(), 3);
+}
+
+#[test]
+fn mode_shapes_are_plotted_with_the_mode_names() {
+    let dir = std::env::temp_dir().join(format!("bikedyn-cli-{}-modes", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("modes.svg");
+    let _ = std::fs::remove_file(&path);
+    let out = bikedyn(&["eig", "--speeds", "0:10:1", "--plot-modes", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let svg = std::fs::read_to_string(&path).expect("the plot is written");
+    assert!(svg.starts_with("<svg"), "{}", &svg[..100.min(svg.len())]);
+    // Each label is the text of an SVG <text> element, on a line of its own.
+    for label in ["weave", "capsize", "caster", "lean (solid)", "steer (dashed)"] {
+        assert!(svg.lines().any(|line| line == label), "no label `{label}` in the plot");
+    }
+    let stderr = fails(&["eig", "--speeds", "5:5:1", "--plot-modes", path.to_str().unwrap()]);
+    assert!(stderr.contains("--plot-modes") && stderr.contains("range of speeds"), "{stderr}");
 }

@@ -1,5 +1,6 @@
-//! SVG plots: the eigenvalues against speed (Meijaard et al. 2007, Fig. 3) and the critical
-//! speeds of a parametric study (Moore & Hubbard 2008, Figs. 6–9).
+//! SVG plots: the eigenvalues against speed (Meijaard et al. 2007, Fig. 3), the mode shapes
+//! against speed, and the critical speeds of a parametric study (Moore & Hubbard 2008,
+//! Figs. 6–9).
 //!
 //! Text is written as SVG `<text>` elements in a generic sans-serif family, so drawing needs
 //! no fonts; label widths are estimated from their length.
@@ -7,7 +8,7 @@
 use std::ops::Range;
 use std::path::Path;
 
-use bikedyn::analysis::{Mode, ModeName, Stability};
+use bikedyn::analysis::{Mode, ModeName, ModeShape, Stability};
 use bikedyn::simulation::Trajectory;
 use bikedyn::study::{Study, StudyPoint};
 use plotters::coord::Shift;
@@ -16,8 +17,14 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-/// Size of every plot (px).
+/// Size of every plot with one chart (px).
 const SIZE: (u32, u32) = (960, 620);
+/// Size of the mode shape plot, two charts one above the other (px).
+const TWO_CHART_SIZE: (u32, u32) = (960, 1000);
+/// Height of a legend drawn as a row above charts (px).
+const LEGEND_ROW: u32 = 36;
+/// Estimated width of a character of a 15 px label (px).
+const LABEL_CHAR_WIDTH: f64 = 7.5;
 const FONT: &str = "sans-serif";
 
 const WEAVE: RGBColor = RGBColor(31, 119, 180);
@@ -44,10 +51,10 @@ pub fn eigenvalues(
         return Err("nothing to plot: no speeds".to_string());
     };
     let mut real_parts = Tracks::collect(speeds, modes, |mode| {
-        mode.eigenvalues.iter().enumerate().map(|(k, &(re, _))| (k, re)).collect()
+        (mode.name, mode.eigenvalues.iter().enumerate().map(|(k, &(re, _))| (k, re)).collect())
     });
     let mut imaginary_parts = Tracks::collect(speeds, modes, |mode| {
-        mode.eigenvalues.iter().filter(|&&(_, im)| im > 0.0).map(|&(_, im)| (0, im)).collect()
+        (mode.name, mode.eigenvalues.iter().filter(|&&(_, im)| im > 0.0).map(|&(_, im)| (0, im)).collect())
     });
     let top = real_parts.values().chain(imaginary_parts.values()).fold(0.0_f64, f64::max);
     // Symmetric about zero: crossings of the axis are what the figure is about.
@@ -104,6 +111,112 @@ pub fn eigenvalues(
             .legend(|(x, y)| DashedPathElement::new([(x, y), (x + 24, y)], 7, 5, BLACK.stroke_width(2)));
         legend(&mut chart, SeriesLabelPosition::UpperLeft)
     })
+}
+
+/// Draws the mode shapes against speed: above, the modulus and below, the phase (degrees) of
+/// the amplitudes of the two coordinates `shown` (index in [`ModeShape::amplitudes`] and
+/// name; the first solid, the second dashed) in the weave, capsize and caster, one colour
+/// per mode. `modes[i]` are the modes at `speeds[i]` (m/s, increasing), each with the shape
+/// of each of its eigenvalues; of a conjugate pair the upper one is drawn (the lower one's
+/// phases are the negatives). Phases break where they jump: the largest coordinate, which
+/// has phase 0, changes, a phase wraps past ±180°, or a real mode's amplitude changes sign.
+pub fn mode_shapes(
+    path: &Path,
+    title: &str,
+    speeds: &[f64],
+    modes: &[Vec<(ModeName, Vec<ModeShape>)>],
+    shown: [(usize, &str); 2],
+) -> Result<(), String> {
+    let (Some(&first), Some(&last)) = (speeds.first(), speeds.last()) else {
+        return Err("nothing to plot: no speeds".to_string());
+    };
+    // Tracks of `value` of coordinate `index`, per mode and eigenvalue.
+    let tracks = |index: usize, value: fn(&ModeShape, usize) -> Option<f64>| {
+        Tracks::collect(speeds, modes, |(name, shapes)| {
+            let points = match name {
+                ModeName::Other { .. } => Vec::new(),
+                _ => shapes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, shape)| shape.eigenvalue.1 >= 0.0)
+                    .filter_map(|(k, shape)| Some((k, value(shape, index)?)))
+                    .collect(),
+            };
+            (*name, points)
+        })
+    };
+    let moduli = shown.map(|(index, _)| tracks(index, ModeShape::modulus));
+    let phases = shown.map(|(index, _)| {
+        let mut phases = tracks(index, ModeShape::phase_degrees);
+        // Continuous changes over one step of the plotted speeds stay well below this.
+        phases.split_at_jumps(90.0);
+        phases
+    });
+
+    // Every mode that has a curve, in the order of the first speed's modes.
+    let mut names: Vec<ModeName> = Vec::new();
+    for track in moduli.iter().flat_map(|tracks| &tracks.0) {
+        if !names.contains(&track.mode) {
+            names.push(track.mode);
+        }
+    }
+    let [(_, solid), (_, dashed)] = shown;
+    let entries: Vec<(String, ShapeStyle, bool)> = names
+        .iter()
+        .map(|&name| (name.to_string(), mode_colour(name).stroke_width(2), false))
+        .chain([(format!("{solid} (solid)"), BLACK.stroke_width(2), false)])
+        .chain([(format!("{dashed} (dashed)"), BLACK.stroke_width(2), true)])
+        .collect();
+
+    draw_sized(path, TWO_CHART_SIZE, |root| {
+        let root = root.titled(title, (FONT, 22))?;
+        // The legend goes in a row of its own: the curves fill both charts.
+        let (legend, charts) = root.split_vertically(LEGEND_ROW);
+        legend_row(&legend, &entries)?;
+        let panels = charts.split_evenly((2, 1));
+        let charts = [
+            (&panels[0], "modulus (largest coordinate 1)", "modulus", padded(0.0, 1.0), &moduli),
+            (&panels[1], "phase relative to the largest coordinate", "phase (°)", padded(-180.0, 180.0), &phases),
+        ];
+        for (area, caption, y_desc, y_range, coordinates) in charts {
+            let axes = Axes { x: first..last, y: y_range, x_desc: "forward speed v (m/s)", y_desc };
+            let mut chart = chart(area, caption, axes)?;
+            for (k, tracks) in coordinates.iter().enumerate() {
+                for track in &tracks.0 {
+                    let style = mode_colour(track.mode).stroke_width(2);
+                    for segment in &track.segments {
+                        let points = segment.iter().copied();
+                        if k == 0 {
+                            chart.draw_series(LineSeries::new(points, style))?;
+                        } else {
+                            chart.draw_series(DashedLineSeries::new(points, 7, 5, style))?;
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Draws a legend in one row across `area`: per entry a line sample, dashed or not, and its
+/// label.
+fn legend_row(area: &DrawingArea<SVGBackend, Shift>, entries: &[(String, ShapeStyle, bool)]) -> DrawResult {
+    let style = TextStyle::from((FONT, 15)).pos(Pos::new(HPos::Left, VPos::Center));
+    let y = area.dim_in_pixel().1 as i32 / 2;
+    // From the left edge of the charts' plotting areas.
+    let mut x = 90;
+    for (label, line, dashed) in entries {
+        let ends = [(x, y), (x + 24, y)];
+        if *dashed {
+            area.draw(&DashedPathElement::new(ends, 7, 5, *line))?;
+        } else {
+            area.draw(&PathElement::new(ends, *line))?;
+        }
+        area.draw(&Text::new(label.clone(), (x + 32, y), style.clone()))?;
+        x += 32 + (LABEL_CHAR_WIDTH * label.chars().count() as f64) as i32 + 28;
+    }
+    Ok(())
 }
 
 /// Draws the weave and capsize speeds against the varied quantity, the self-stable band
@@ -187,22 +300,25 @@ pub fn time_series(path: &Path, title: &str, trajectory: &Trajectory) -> Result<
             vertical_line(&mut chart, fall, &y_range, BLACK.mix(0.7))?;
             label_at(&mut chart, (fall, y_range.end), format!("fell at {fall:.2} s"))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, 15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .draw()
+        series_labels(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 type DrawResult<T = ()> = Result<T, DrawingAreaErrorKind<std::io::Error>>;
 
-/// Writes an SVG drawn by `paint` to `path`.
+/// Writes an SVG of one chart drawn by `paint` to `path`.
 fn draw(path: &Path, paint: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> DrawResult) -> Result<(), String> {
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
+    draw_sized(path, SIZE, paint)
+}
+
+/// Writes an SVG of `size` (px) drawn by `paint` to `path`.
+fn draw_sized(
+    path: &Path,
+    size: (u32, u32),
+    paint: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> DrawResult,
+) -> Result<(), String> {
+    let root = SVGBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE)
         .and_then(|()| paint(&root))
         .and_then(|()| root.present())
@@ -264,6 +380,11 @@ fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) 
         .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
         .label("self-stable")
         .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], stable_shade()));
+    series_labels(chart, position)
+}
+
+/// Draws the legend of the series labelled so far.
+fn series_labels<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> DrawResult {
     chart
         .configure_series_labels()
         .position(position)
@@ -327,15 +448,17 @@ impl Track {
 struct Tracks(Vec<Track>);
 
 impl Tracks {
-    /// The curves that `pick` chooses from each mode at each speed: `(index, value)` pairs.
-    fn collect(speeds: &[f64], modes: &[Vec<Mode>], pick: impl Fn(&Mode) -> Vec<(usize, f64)>) -> Self {
+    /// The curves that `pick` chooses from each mode at each speed: the mode's name and
+    /// `(index, value)` pairs.
+    fn collect<T>(speeds: &[f64], modes: &[Vec<T>], pick: impl Fn(&T) -> (ModeName, Vec<(usize, f64)>)) -> Self {
         let mut tracks: Vec<Track> = Vec::new();
         for (i, (&speed, at_speed)) in speeds.iter().zip(modes).enumerate() {
             for mode in at_speed {
-                for (index, value) in pick(mode) {
+                let (name, points) = pick(mode);
+                for (index, value) in points {
                     let position =
-                        tracks.iter().position(|t| t.mode == mode.name && t.index == index).unwrap_or_else(|| {
-                            tracks.push(Track { mode: mode.name, index, segments: Vec::new(), last_speed: i });
+                        tracks.iter().position(|t| t.mode == name && t.index == index).unwrap_or_else(|| {
+                            tracks.push(Track { mode: name, index, segments: Vec::new(), last_speed: i });
                             tracks.len() - 1
                         });
                     tracks[position].add(i, (speed, value));
@@ -343,6 +466,19 @@ impl Tracks {
             }
         }
         Self(tracks)
+    }
+
+    /// Cuts the curves between consecutive points whose values differ by more than
+    /// `max_jump`, so that a jump is not drawn as a steep line.
+    fn split_at_jumps(&mut self, max_jump: f64) {
+        for track in &mut self.0 {
+            track.segments = std::mem::take(&mut track.segments)
+                .iter()
+                .flat_map(|segment| {
+                    segment.chunk_by(|a, b| (b.1 - a.1).abs() <= max_jump).map(<[_]>::to_vec).collect::<Vec<_>>()
+                })
+                .collect();
+        }
     }
 
     /// Cuts the curves where they leave `y_range`, ending each part on the boundary.
