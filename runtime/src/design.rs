@@ -19,7 +19,7 @@
 
 use std::fmt;
 
-use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, Stability};
+use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, ModeShape, Stability};
 use crate::models::{self, Model, ModelError};
 use crate::params::{self, ParamError, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
@@ -148,6 +148,12 @@ impl Design {
     /// The named modes (weave, capsize, caster, …) at forward speed `v` (m/s).
     pub fn modes(&self, v: f64) -> Vec<Mode> {
         analysis::named_modes(&self.form, v, &self.eigenvalues(v))
+    }
+
+    /// The eigenvectors (mode shapes) of the eigenvalues at forward speed `v` (m/s), in their
+    /// order: complex amplitudes of the canonical coordinates, the largest 1.
+    pub fn mode_shapes(&self, v: f64) -> Result<Vec<ModeShape>, AnalysisError> {
+        analysis::mode_shapes(&self.form, v, &self.eigenvalues(v))
     }
 
     /// The critical speeds and self-stable intervals on `[0, max_speed]` (m/s).
