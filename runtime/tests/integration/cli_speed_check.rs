@@ -1,12 +1,10 @@
 //! `bikedyn stability --check-speed`: is a speed inside the self-stable range, for one
 //! bicycle and for the whole library.
 
-mod common;
-
+use crate::common::{json, number, success as bikedyn};
 use bikedyn::analysis::eigenvalues;
 use bikedyn::params::library;
 use bikedyn::{CanonicalForm, models};
-use common::{json, number, success as bikedyn};
 use serde_json::Value;
 
 /// The published weave and capsize speeds of the benchmark bicycle (m/s).

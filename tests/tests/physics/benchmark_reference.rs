@@ -8,7 +8,7 @@ use bikedyn_tests::appendix_a::CanonicalMatrices;
 use serde_json::Value;
 
 fn published() -> Value {
-    serde_json::from_str(include_str!("../data/meijaard2007.json")).expect("the reference file is JSON")
+    serde_json::from_str(include_str!("../../data/meijaard2007.json")).expect("the reference file is JSON")
 }
 
 fn generated_benchmark() -> CanonicalForm {

@@ -1,9 +1,7 @@
 //! `bikedyn eom` and `bikedyn simulate`: the JSON and CSV contracts, and bad input refused
 //! with the reason.
 
-mod common;
-
-use common::{failure, json, number, rider_lean_toml, success};
+use crate::common::{failure, json, number, rider_lean_toml, success};
 use serde_json::Value;
 
 const COLUMNS: [&str; 11] =

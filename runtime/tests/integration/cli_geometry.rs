@@ -1,15 +1,13 @@
 //! The geometry commands of the `bikedyn` binary: `estimate`, `--geometry` on the analysis
 //! commands, `sweep`, and the SVG plots.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 
+use crate::common::{bikedyn, failure, json, success};
 use bikedyn::analysis::CharacteristicPolynomial;
 use bikedyn::geometry::Geometry;
 use bikedyn::models;
 use bikedyn::params::BENCHMARK_PARAMETERS;
-use common::{bikedyn, failure, json, success};
 use serde_json::Value;
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");

@@ -1,10 +1,8 @@
 //! `bikedyn design`: the command line of the inverse design.
 
-mod common;
-
+use crate::common::{bikedyn, success as stdout};
 use bikedyn::inverse_design::{self, DesignInput, Outcome, Target};
 use bikedyn::{geometry, models};
-use common::{bikedyn, success as stdout};
 use serde_json::Value;
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");

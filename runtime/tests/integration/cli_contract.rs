@@ -3,9 +3,7 @@
 
 use std::path::PathBuf;
 
-mod common;
-
-use common::{benchmark_toml, bikedyn, json, rejected as fails, rider_lean_toml};
+use crate::common::{benchmark_toml, bikedyn, json, rejected as fails, rider_lean_toml};
 use serde_json::Value;
 
 /// A parameter file in a fresh temporary directory.

@@ -1,6 +1,6 @@
 //! Running the built `bikedyn` binary from the CLI tests.
 
-#![allow(dead_code)] // each test file uses its own subset
+#![allow(dead_code)] // each test module uses its own subset
 
 use std::process::{Command, Output};
 
@@ -49,6 +49,14 @@ pub fn number(value: &Value, key: &str) -> f64 {
 
 pub fn benchmark_toml() -> String {
     std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/benchmark.toml")).expect("benchmark.toml")
+}
+
+/// A `cargo_bike` parameter file: the benchmark bicycle with a 30 kg load box on the front
+/// frame and a 20 kg child with seat on the rear frame.
+pub fn cargo_bike_toml() -> String {
+    benchmark_toml()
+        + "mL = 30.0\nxL = 1.1\nzL = -0.6\nILxx = 0.9\nILyy = 0.8\nILzz = 0.7\nILxz = 0.1\n"
+        + "mC = 20.0\nxC = -0.1\nzC = -1.1\nICxx = 0.6\nICyy = 0.6\nICzz = 0.3\nICxz = 0.05\n"
 }
 
 /// A `rider_lean` parameter file: the rider's upper body split off the benchmark's rear
