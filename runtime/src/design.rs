@@ -1,7 +1,7 @@
 //! The one entry point for analysing a design: a model with a parameter set, validated once.
 //!
 //! [`Design::new`] checks the parameter set against the model's description (see
-//! [`params::validate`](crate::params::validate)), evaluates the canonical form and expands the
+//! [`params::validate`]), evaluates the canonical form and expands the
 //! characteristic polynomial; every analysis — eigenvalues and mode shapes, critical speeds,
 //! the speed check, the nonlinear equations — is then a method. The CLI, the web page, sweeps,
 //! inverse design and the tests all go through it.

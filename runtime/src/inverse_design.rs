@@ -58,17 +58,22 @@ const FIRST_TURN: f64 = 0.25;
 /// A geometry input that the design may change; in JSON, its geometry key.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum DesignInput {
+    /// The trail, `frame.trail` (m).
     #[serde(rename = "trail")]
     Trail,
+    /// The head tube angle from the horizontal, `frame.head_tube_angle_deg` (degrees).
     #[serde(rename = "head_tube_angle_deg")]
     HeadTubeAngle,
+    /// The front wheel's diameter, `frame.front_wheel_diameter` (m).
     #[serde(rename = "front_wheel_diameter")]
     FrontWheelDiameter,
+    /// The wheelbase, `frame.wheelbase` (m).
     #[serde(rename = "wheelbase")]
     Wheelbase,
 }
 
 impl DesignInput {
+    /// Every design input, in the order of the geometry file.
     pub const ALL: [DesignInput; 4] =
         [DesignInput::Trail, DesignInput::HeadTubeAngle, DesignInput::FrontWheelDiameter, DesignInput::Wheelbase];
 
@@ -88,6 +93,7 @@ impl DesignInput {
         DesignInput::ALL.into_iter().find(|input| input.key() == bare)
     }
 
+    /// The input's unit: `deg` for the head tube angle, `m` for the others.
     pub fn unit(self) -> &'static str {
         match self {
             DesignInput::HeadTubeAngle => "deg",
@@ -164,6 +170,7 @@ impl Target {
         })
     }
 
+    /// Whether `stability` meets the target: it has a stable range and no shortfall.
     pub fn is_met_by(&self, stability: &Stability) -> bool {
         self.shortfall(stability).is_some_and(|shortfall| shortfall <= 0.0)
     }
@@ -172,8 +179,11 @@ impl Target {
 /// One varied input's value before and after the design.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DesignedInput {
+    /// The input.
     pub input: DesignInput,
+    /// Its value in the given geometry ([`DesignInput::unit`]).
     pub original: f64,
+    /// Its value in the design ([`DesignInput::unit`]).
     pub designed: f64,
     /// (designed − original) / sᵢ, see the module documentation.
     pub relative_change: f64,
@@ -182,11 +192,14 @@ pub struct DesignedInput {
 /// A geometry and its stability, as the search found it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Design {
+    /// The geometry with the designed inputs.
     #[serde(skip)]
     pub geometry: Geometry,
+    /// Each varied input before and after, in the order given.
     pub inputs: Vec<DesignedInput>,
     /// ‖u‖, the objective.
     pub relative_change: f64,
+    /// The geometry's stability under the model.
     pub stability: Stability,
 }
 
@@ -196,31 +209,49 @@ pub struct Design {
 #[serde(tag = "result", rename_all = "snake_case")]
 pub enum Outcome {
     /// The given geometry already meets the target.
-    AlreadyMet { stability: Stability },
+    AlreadyMet {
+        /// The given geometry's stability.
+        stability: Stability,
+    },
     /// The nearest geometry found that meets it.
     Met(Design),
     /// No geometry within the bounds that the search tried meets it. `closest` is the
     /// tried geometry with the smallest [`Target::shortfall`], if any was self-stable.
-    NoDesignWithinBounds { closest: Option<Design>, shortfall: Option<f64> },
+    NoDesignWithinBounds {
+        /// The self-stable tried geometry that came nearest to the target, if any.
+        closest: Option<Design>,
+        /// Its [`Target::shortfall`] (m/s), positive; `None` when `closest` is.
+        shortfall: Option<f64>,
+    },
 }
 
 /// Why a design problem cannot be solved.
 #[derive(Debug, Clone, PartialEq)]
 pub enum DesignError {
+    /// A target speed that is not finite or not in its range.
     TargetSpeed {
+        /// Which bound: `the weave speed bound` or `the capsize speed bound`.
         what: &'static str,
+        /// The value given (m/s).
         value: f64,
+        /// What it must be.
         expected: String,
     },
+    /// No input to vary was given.
     NoInputs,
+    /// An input is listed more than once among those to vary.
     RepeatedInput(DesignInput),
     /// The given geometry's value lies outside the input's bounds.
     OutsideBounds {
+        /// The input.
         input: DesignInput,
+        /// The given geometry's value ([`DesignInput::unit`]).
         value: f64,
     },
     /// The given geometry cannot be analysed.
     Unanalysable {
+        /// Why: the geometry cannot be built, its parameters are not valid, or its
+        /// stability cannot be computed.
         reason: String,
     },
 }

@@ -1,6 +1,8 @@
 //! bikedyn: linear stability of the Whipple bicycle (and models built from the same
 //! spec format) on evaluators generated from `model-spec/`.
 
+#![warn(missing_docs)]
+
 pub mod analysis;
 pub mod canonical;
 pub mod design;

@@ -291,19 +291,43 @@ pub enum StudyError {
     /// The varied name is not an input of the geometry.
     UnknownInput(GeometryError),
     /// The varied name is not a parameter of the model (or the set lacks it).
-    UnknownParameter { name: String, model: &'static str, known: Vec<&'static str> },
+    UnknownParameter {
+        /// The varied name.
+        name: String,
+        /// The model's name.
+        model: &'static str,
+        /// The model's parameter names.
+        known: Vec<&'static str>,
+    },
     /// The baseline does not give every parameter of the model.
     Model(ModelError),
     /// A bound of the range is NaN or infinite.
-    NonFiniteBound { bound: &'static str, value: f64 },
+    NonFiniteBound {
+        /// Which bound: `start` or `end`.
+        bound: &'static str,
+        /// Its value, in the varied quantity's unit.
+        value: f64,
+    },
     /// The range starts and ends at the same value.
-    EmptyRange { value: f64 },
+    EmptyRange {
+        /// The value both bounds have, in the varied quantity's unit.
+        value: f64,
+    },
     /// Fewer than two points: a sweep includes both ends.
-    TooFewPoints { count: usize },
+    TooFewPoints {
+        /// The number of points asked for.
+        count: usize,
+    },
     /// More than [`MAX_POINTS`] points.
-    TooManyPoints { count: usize },
+    TooManyPoints {
+        /// The number of points asked for.
+        count: usize,
+    },
     /// The highest speed is not positive and at most [`MAX_SPEED`].
-    InvalidMaxSpeed { value: f64 },
+    InvalidMaxSpeed {
+        /// The highest speed given (m/s).
+        value: f64,
+    },
 }
 
 impl fmt::Display for StudyError {

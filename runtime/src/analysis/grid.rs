@@ -84,29 +84,45 @@ impl FromStr for SpeedGrid {
 pub enum SpeedGridError {
     /// Not three fields separated by `:`.
     Format {
+        /// The text given.
         text: String,
     },
+    /// A field that does not parse as a number.
     NotANumber {
+        /// Which field: `START`, `STOP` or `STEP`.
         field: &'static str,
+        /// The field's text.
         text: String,
     },
+    /// A field that is NaN or infinite.
     NotFinite {
+        /// Which field: `START`, `STOP` or `STEP`.
         field: &'static str,
+        /// Its value.
         value: f64,
     },
     /// START or STOP beyond ±[`MAX_SPEED`].
     AboveLimit {
+        /// Which field: `START` or `STOP`.
         field: &'static str,
+        /// Its value (m/s).
         value: f64,
     },
+    /// STEP is zero or negative.
     NonPositiveStep {
+        /// The step given (m/s).
         step: f64,
     },
+    /// STOP is below START.
     StopBeforeStart {
+        /// START (m/s).
         start: f64,
+        /// STOP (m/s).
         stop: f64,
     },
+    /// The grid would hold more than [`MAX_SPEEDS`] speeds.
     TooManySpeeds {
+        /// The number of speeds it would hold.
         count: f64,
     },
 }

@@ -10,7 +10,7 @@
 //! - [`characteristic`]: the expansion of `p(s, v)` and the checks on the canonical form.
 //! - [`eigen`]: eigenvalues at a speed and over a sweep of speeds.
 //! - [`critical`]: weave, capsize and weave-birth speeds and the self-stable intervals.
-//! - [`modes`]: names (weave, capsize, caster, …) for the eigenvalues at a speed.
+//! - [`modes`](mod@modes): names (weave, capsize, caster, …) for the eigenvalues at a speed.
 //! - [`shapes`]: the eigenvector (mode shape) of each eigenvalue.
 //! - [`grid`]: the `START:STOP:STEP` speed grid.
 
@@ -38,23 +38,62 @@ pub use shapes::{ModeShape, mode_shape, mode_shapes};
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnalysisError {
     /// A matrix is not n×n, with n the size of M.
-    MatrixShape { matrix: &'static str, rows: usize, columns: usize, dof: usize },
+    MatrixShape {
+        /// The matrix's name: `M`, `C0`, `C1`, `K0`, `K2` or `Ks`.
+        matrix: &'static str,
+        /// Its number of rows.
+        rows: usize,
+        /// Its number of columns.
+        columns: usize,
+        /// The degrees of freedom n, the number of rows of M.
+        dof: usize,
+    },
     /// A matrix entry (or g) is NaN or infinite.
-    NonFiniteEntry { matrix: &'static str, row: usize, column: usize },
+    NonFiniteEntry {
+        /// The matrix's name, or `gravity` for g.
+        matrix: &'static str,
+        /// The entry's row, from 0 (0 for g).
+        row: usize,
+        /// The entry's column, from 0 (0 for g).
+        column: usize,
+    },
     /// The model has no coordinates, or more than the expansion handles.
-    UnsupportedDof { dof: usize },
+    UnsupportedDof {
+        /// The model's degrees of freedom.
+        dof: usize,
+    },
     /// det M vanishes (relative to the size of M's rows): some eigenvalues are infinite.
-    SingularMassMatrix { determinant: f64 },
+    SingularMassMatrix {
+        /// det M.
+        determinant: f64,
+    },
     /// A speed that is NaN or infinite, or a maximum speed that is not positive.
-    InvalidSpeed { what: &'static str, expected: &'static str, value: f64 },
+    InvalidSpeed {
+        /// Which speed: `speed` or `maximum speed`.
+        what: &'static str,
+        /// What it must be, e.g. `positive and finite`.
+        expected: &'static str,
+        /// The value given (m/s).
+        value: f64,
+    },
     /// A speed (m/s) whose magnitude exceeds [`MAX_SPEED`].
-    SpeedAboveLimit { what: &'static str, value: f64 },
+    SpeedAboveLimit {
+        /// Which speed: `speed` or `maximum speed`.
+        what: &'static str,
+        /// The value given (m/s).
+        value: f64,
+    },
     /// A coefficient of the characteristic polynomial is not finite: the canonical matrices'
     /// entries are too large for their products.
     CoefficientOverflow,
     /// No eigenvector for the eigenvalue `re + im i`: it is not finite, `M λ² + C(v) λ + K(v)`
     /// overflows there, or its singular value decomposition does not converge.
-    NoEigenvector { re: f64, im: f64 },
+    NoEigenvector {
+        /// The eigenvalue's real part (1/s).
+        re: f64,
+        /// The eigenvalue's imaginary part (rad/s).
+        im: f64,
+    },
 }
 
 impl fmt::Display for AnalysisError {

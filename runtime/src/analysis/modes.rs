@@ -36,13 +36,19 @@ const FIRST_OTHER_NUMBER: usize = 4;
 /// What a mode is called.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModeName {
+    /// The oscillatory mode of lean and steer (or, below the weave birth speed, the two
+    /// real eigenvalues that merge into it).
     Weave,
+    /// The slow real mode that turns unstable at the capsize speed.
     Capsize,
+    /// The fast, strongly damped real mode of the steering.
     Caster,
     /// A mode beyond the Whipple three: `number` counts on from 4 in order of increasing
     /// real part.
     Other {
+        /// The mode's number, from 4.
         number: usize,
+        /// Whether the mode is a complex conjugate pair rather than one real eigenvalue.
         oscillatory: bool,
     },
 }
@@ -70,7 +76,9 @@ impl Serialize for ModeName {
 /// speed) two real eigenvalues; eigenvalues in 1/s, sorted.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
+    /// What the mode is called.
     pub name: ModeName,
+    /// Its eigenvalues `(re, im)` (1/s), in increasing order.
     pub eigenvalues: Vec<Eigenvalue>,
 }
 

@@ -36,39 +36,129 @@ impl GeometryError {
 #[derive(Debug, Clone, PartialEq)]
 pub enum GeometryErrorKind {
     /// The file could not be read.
-    Unreadable { message: String },
+    Unreadable {
+        /// The operating system's reason.
+        message: String,
+    },
     /// The text is not valid TOML, or a section has the wrong form.
-    Syntax { message: String },
+    Syntax {
+        /// The TOML parser's description of the problem.
+        message: String,
+    },
     /// A required section (`[frame]`, `[rider]`, `[[element]]`) is absent.
-    MissingSection { section: &'static str },
+    MissingSection {
+        /// The absent section's header, e.g. `[rider]`.
+        section: &'static str,
+    },
     /// A required key is absent from `table`.
-    MissingKey { table: String, key: String },
+    MissingKey {
+        /// The table as named in messages, e.g. `[frame]` or `element 6 (seat_tube_and_post)`.
+        table: String,
+        /// The absent key.
+        key: String,
+    },
     /// `table` has a key that the format does not define.
-    UnknownKey { table: String, key: String, known: Vec<String> },
+    UnknownKey {
+        /// The table as named in messages.
+        table: String,
+        /// The undefined key.
+        key: String,
+        /// The keys the table does define.
+        known: Vec<String>,
+    },
     /// A value of the wrong TOML type (`found` is the TOML type name).
-    WrongType { table: String, key: String, expected: &'static str, found: &'static str },
+    WrongType {
+        /// The table as named in messages.
+        table: String,
+        /// The key whose value has the wrong type.
+        key: String,
+        /// What the value must be, e.g. `a number`.
+        expected: &'static str,
+        /// The TOML type of the value given, e.g. `string`.
+        found: &'static str,
+    },
     /// A number outside its admissible range.
-    OutOfRange { table: String, key: String, value: f64, expected: &'static str },
+    OutOfRange {
+        /// The table as named in messages.
+        table: String,
+        /// The key whose value is out of range.
+        key: String,
+        /// The value given, in the file's units (SI, angles in degrees).
+        value: f64,
+        /// The admissible range with its unit, e.g. `a length > 0 (m)`.
+        expected: &'static str,
+    },
     /// A word that is not one of the admissible ones.
-    UnknownChoice { table: String, key: String, value: String, choices: Vec<&'static str> },
+    UnknownChoice {
+        /// The table as named in messages.
+        table: String,
+        /// The key whose value is not admissible.
+        key: String,
+        /// The word given.
+        value: String,
+        /// The admissible words.
+        choices: Vec<&'static str>,
+    },
     /// `get` or `with_input` was given a key that is not an input.
-    UnknownInput { key: String, known: Vec<String> },
+    UnknownInput {
+        /// The key given.
+        key: String,
+        /// Every input, as `table.key`.
+        known: Vec<String>,
+    },
     /// An element of the table is inconsistent: a repeated id, end points that do not suit
     /// the shape, a mass rule for another shape, a wall thicker than the tube's radius,
     /// local axes that cannot be formed, or a body without elements.
-    InvalidElement { element: String, message: String },
+    InvalidElement {
+        /// The element as named in messages, e.g. `element 6 (seat_tube_and_post)`, or
+        /// `the element table` when no single element is at fault.
+        element: String,
+        /// What is inconsistent.
+        message: String,
+    },
     /// No bottom bracket position: the chain stay cannot span the height from the rear
     /// hub to the bottom bracket (both in m).
-    ChainStayTooShort { chain_stay_length: f64, height_difference: f64 },
+    ChainStayTooShort {
+        /// The chain stay length (m).
+        chain_stay_length: f64,
+        /// The height of the rear hub above the bottom bracket, as a magnitude (m).
+        height_difference: f64,
+    },
     /// The fork offset is not shorter than the fork (both in m), so no fork crown exists.
-    ForkOffsetTooLong { fork_offset: f64, fork_length: f64 },
+    ForkOffsetTooLong {
+        /// The fork offset r_F cos α_H − c sin α_H (m).
+        fork_offset: f64,
+        /// The fork length r_F + Δ_F (m).
+        fork_length: f64,
+    },
     /// The closed chain of the legs or arms has no solution of the kind specified.
-    NoJointPosition { joint: Joint, failure: ChainFailure },
+    NoJointPosition {
+        /// The joint that cannot be placed.
+        joint: Joint,
+        /// Why the chain has no solution.
+        failure: ChainFailure,
+    },
     /// An element other than a torus or a sphere has coincident end points.
-    ZeroLengthElement { element: String, from: String, to: String },
+    ZeroLengthElement {
+        /// The element as named in messages.
+        element: String,
+        /// The start point, e.g. `point 10 (seat_cluster)`.
+        from: String,
+        /// The end point.
+        to: String,
+    },
     /// A wheel too small for its torus tube: the centre-circle radius would be less than
     /// the tube radius (radii in m; `key` is the diameter input to increase).
-    WheelTooSmall { element: String, wheel_radius: f64, tube_radius: f64, key: &'static str },
+    WheelTooSmall {
+        /// The torus element as named in messages.
+        element: String,
+        /// The wheel radius, half the wheel diameter input (m).
+        wheel_radius: f64,
+        /// The radius of the torus tube (m).
+        tube_radius: f64,
+        /// The wheel diameter input to increase, e.g. `frame.front_wheel_diameter`.
+        key: &'static str,
+    },
 }
 
 /// A joint found from a closed chain of two segments.
@@ -84,9 +174,19 @@ pub enum Joint {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ChainFailure {
     /// The chain's ends are further apart (m) than the two segments reach.
-    TooFar { distance: f64, reach: f64 },
+    TooFar {
+        /// The distance between the chain's ends in the side (x–z) plane (m).
+        distance: f64,
+        /// The sum of the two segment lengths (m).
+        reach: f64,
+    },
     /// The chain's ends are closer (m) than the difference of the two segment lengths.
-    TooClose { distance: f64, least: f64 },
+    TooClose {
+        /// The distance between the chain's ends in the side (x–z) plane (m).
+        distance: f64,
+        /// The magnitude of the difference of the two segment lengths (m).
+        least: f64,
+    },
     /// The specified root would put the joint below the chain's lower end (the knee below
     /// the bottom bracket, the elbow below the hand), outside the chain's parametrisation.
     BelowLowerEnd,

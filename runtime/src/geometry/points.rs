@@ -49,9 +49,19 @@ pub enum GeometryWarning {
     /// The fork crown is above the head tube top, whose height is pinned to the seat
     /// cluster's (spec §10, caveat 1): the head tube runs down from the crown and the
     /// steerer is shortened. Heights in m.
-    HeadTubeReversed { crown_height: f64, head_tube_top_height: f64 },
+    HeadTubeReversed {
+        /// The height of the fork crown above the ground (m).
+        crown_height: f64,
+        /// The height of the head tube top above the ground (m).
+        head_tube_top_height: f64,
+    },
     /// The fork crown is above even the handlebar centre: the steerer runs downward too.
-    SteererReversed { crown_height: f64, handlebar_height: f64 },
+    SteererReversed {
+        /// The height of the fork crown above the ground (m).
+        crown_height: f64,
+        /// The height of the handlebar centre above the ground (m).
+        handlebar_height: f64,
+    },
 }
 
 impl fmt::Display for GeometryWarning {

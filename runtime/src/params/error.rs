@@ -8,25 +8,101 @@ use std::path::PathBuf;
 #[derive(Debug)]
 pub enum ParamError {
     /// The file could not be read.
-    Io { path: PathBuf, error: std::io::Error },
+    Io {
+        /// The file's path.
+        path: PathBuf,
+        /// The operating system's error.
+        error: std::io::Error,
+    },
     /// The text is not in the file format.
-    Syntax { source: String, line: usize, message: String },
+    Syntax {
+        /// The file path or library name.
+        source: String,
+        /// The offending line.
+        line: usize,
+        /// What is malformed.
+        message: String,
+    },
     /// A key the model has no parameter for.
-    UnknownKey { source: String, line: usize, key: String, expected: Vec<String> },
+    UnknownKey {
+        /// The file path or library name.
+        source: String,
+        /// The line of the key.
+        line: usize,
+        /// The key as written, with its table (`uncertainty.`) prefix in TOML.
+        key: String,
+        /// The model's parameter names.
+        expected: Vec<String>,
+    },
     /// A key given twice.
-    DuplicateKey { source: String, line: usize, key: String, first_line: usize },
+    DuplicateKey {
+        /// The file path or library name.
+        source: String,
+        /// The line of the repetition.
+        line: usize,
+        /// The repeated key.
+        key: String,
+        /// The line where the key is first given.
+        first_line: usize,
+    },
     /// Parameters the model needs that the source does not give.
-    MissingKeys { source: String, missing: Vec<String> },
+    MissingKeys {
+        /// The file path or library name.
+        source: String,
+        /// The names of the absent parameters.
+        missing: Vec<String>,
+    },
     /// A value that is not what the key needs (`found` as written in the file).
-    BadValue { source: String, line: usize, key: String, found: String, expected: &'static str },
+    BadValue {
+        /// The file path or library name.
+        source: String,
+        /// The line of the value.
+        line: usize,
+        /// The key whose value is bad.
+        key: String,
+        /// The value as written in the file.
+        found: String,
+        /// What the value must be, e.g. `a finite number`.
+        expected: &'static str,
+    },
     /// A value the source gives for a quantity the model fixes by its assumptions.
-    Assumption { source: String, line: usize, key: String, value: f64, reason: String },
+    Assumption {
+        /// The file path or library name.
+        source: String,
+        /// The line of the value.
+        line: usize,
+        /// The key whose value is refused.
+        key: String,
+        /// The value given, in the key's SI unit.
+        value: f64,
+        /// The assumption the value contradicts.
+        reason: String,
+    },
     /// A value outside the physically possible range.
-    Invalid { source: String, parameter: String, value: f64, expected: String },
+    Invalid {
+        /// The file path or library name.
+        source: String,
+        /// The name of the parameter at fault.
+        parameter: String,
+        /// Its value, in the parameter's SI unit.
+        value: f64,
+        /// The condition the value violates.
+        expected: String,
+    },
     /// A name that is not in the library.
-    UnknownBicycle { name: String, known: Vec<String> },
+    UnknownBicycle {
+        /// The name asked for.
+        name: String,
+        /// The library names that can be asked for instead.
+        known: Vec<String>,
+    },
     /// A library entry that is not a valid bicycle.
-    UnusableBicycle { name: String, reason: String },
+    UnusableBicycle {
+        /// The entry's name.
+        name: String,
+        /// Why its parameters are not valid.
+        reason: String,
+    },
 }
 
 impl fmt::Display for ParamError {

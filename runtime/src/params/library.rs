@@ -31,6 +31,7 @@ const BENCHMARK_TOML: &str = include_str!("../../data/benchmark.toml");
 pub struct LibraryEntry {
     /// The name [`bicycle`] selects it by, e.g. `Browser` or `Browser+Jason`.
     pub name: &'static str,
+    /// A one-line description of the bicycle (and rider), e.g. `Batavus Browser city bicycle`.
     pub description: &'static str,
     /// `Err` says why the entry is not a usable bicycle ([`bicycle`] refuses it).
     pub valid: Result<(), String>,

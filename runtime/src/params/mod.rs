@@ -33,14 +33,17 @@ pub struct ParameterSet {
 }
 
 impl ParameterSet {
+    /// An empty set; `source` names where its values come from.
     pub fn new(source: impl Into<String>) -> Self {
         Self { source: source.into(), ..Self::default() }
     }
 
+    /// The value of the parameter `name` (SI units), if the set has it.
     pub fn get(&self, name: &str) -> Option<f64> {
         self.values.get(name).copied()
     }
 
+    /// Sets the parameter `name` to `value` (SI units), replacing any previous value.
     pub fn set(&mut self, name: impl Into<String>, value: f64) {
         self.values.insert(name.into(), value);
     }
@@ -50,10 +53,12 @@ impl ParameterSet {
         self.uncertainties.get(name).copied()
     }
 
+    /// Sets the standard uncertainty `sigma` of the parameter `name` (in the value's unit).
     pub fn set_uncertainty(&mut self, name: impl Into<String>, sigma: f64) {
         self.uncertainties.insert(name.into(), sigma);
     }
 
+    /// Removes the parameter `name` and its uncertainty; returns the value it had.
     pub fn remove(&mut self, name: &str) -> Option<f64> {
         self.uncertainties.remove(name);
         self.values.remove(name)

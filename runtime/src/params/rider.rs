@@ -21,12 +21,20 @@ const RIDER_LATERAL_TOLERANCE: f64 = 1e-6;
 /// `ixz` being the tensor's off-diagonal entry −∫ x z dm as in the benchmark's IBxz.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PlanarBody {
+    /// Mass (kg).
     pub mass: f64,
+    /// Forward coordinate of the centre of mass from the rear contact point (m).
     pub x: f64,
+    /// Downward coordinate of the centre of mass from the rear contact point (m); negative
+    /// above the ground.
     pub z: f64,
+    /// Moment of inertia about the x axis through the centre of mass (kg m²).
     pub ixx: f64,
+    /// Moment of inertia about the y axis through the centre of mass (kg m²).
     pub iyy: f64,
+    /// Moment of inertia about the z axis through the centre of mass (kg m²).
     pub izz: f64,
+    /// Product of inertia, the tensor's x–z entry −∫ x z dm about the centre of mass (kg m²).
     pub ixz: f64,
 }
 
@@ -34,7 +42,10 @@ pub struct PlanarBody {
 /// (a quantity without one then counts as exact).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MeasuredBody {
+    /// The measured values.
     pub value: PlanarBody,
+    /// The standard uncertainty of each value (0 for a value given without one), or `None`
+    /// when the source gave no uncertainty at all.
     pub sigma: Option<PlanarBody>,
 }
 

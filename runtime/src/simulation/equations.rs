@@ -19,24 +19,31 @@ use crate::models::{ModelError, parameter_vector};
 pub const CONTACT_TOLERANCE: f64 = 1e-12;
 const NEWTON_ITERATIONS: usize = 50;
 
+/// Why the equations of motion cannot be set up or evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EquationsError {
+    /// The parameter set lacks parameters the model needs.
     Model(ModelError),
     /// The model's generated equations cannot be eliminated as this module does.
     Unsupported {
+        /// The model's name.
         model: &'static str,
+        /// Which structural requirement the model does not meet.
         reason: String,
     },
     /// No configuration puts every wheel on the ground.
     NoContact {
+        /// Why Newton's method found no contact configuration.
         reason: String,
     },
     /// The velocity constraints or the reduced mass matrix are singular here.
     Singular {
+        /// The singular matrix, e.g. `velocity constraint matrix`.
         what: &'static str,
     },
     /// A value became non-finite.
     NonFinite {
+        /// What became non-finite, e.g. `equations of motion`.
         what: &'static str,
     },
 }
@@ -70,11 +77,13 @@ pub struct Rates {
     pub accelerations: Vec<f64>,
     /// The root wheel's contact point velocity in ground axes (m/s).
     pub contact_velocity: [f64; 3],
+    /// The kinetic energy ½ uᵀ M u (J).
     pub kinetic_energy: f64,
 }
 
 /// A model's equations of motion for one parameter set, with their workspace.
 pub struct Equations {
+    /// The model whose generated evaluators the equations use.
     pub model: &'static Model,
     parameters: Vec<f64>,
     dependent_coordinates: Vec<usize>,
@@ -96,6 +105,10 @@ pub struct Equations {
 }
 
 impl Equations {
+    /// The equations of `model` with the parameters of `set` (SI units). Fails when `set`
+    /// lacks a parameter of the model, or when the model's constraints and dependent
+    /// coordinates do not admit the elimination, or its steady speeds are not proportional
+    /// to the forward speed.
     pub fn new(model: &'static Model, set: &ParameterSet) -> Result<Self, EquationsError> {
         let unsupported = |reason: String| EquationsError::Unsupported { model: model.name, reason };
         let n = &model.nonlinear;
@@ -152,6 +165,7 @@ impl Equations {
         })
     }
 
+    /// The parameter values in the order the model's evaluators take them (SI units).
     pub fn parameters(&self) -> &[f64] {
         &self.parameters
     }

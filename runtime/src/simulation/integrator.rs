@@ -16,14 +16,18 @@ use serde::Serialize;
 /// Error tolerances: a component's local error must stay below absolute + relative·|y|.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Tolerances {
+    /// The error allowed per unit of |y| (dimensionless).
     pub relative: f64,
+    /// The error allowed at y = 0 (in the unit of each component of y).
     pub absolute: f64,
 }
 
 /// Work done by one integration.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Statistics {
+    /// Steps whose error estimate met the tolerances.
     pub accepted_steps: usize,
+    /// Steps attempted and retried with a smaller size because their error estimate did not.
     pub rejected_steps: usize,
     /// Calls of the right-hand side: one at t0 and one more to choose the first step, then six
     /// per attempted step.
@@ -34,12 +38,25 @@ pub struct Statistics {
 #[derive(Debug, Clone, PartialEq)]
 pub enum IntegrationError<E> {
     /// The right-hand side failed (its own error), at time t.
-    System { t: f64, error: E },
+    System {
+        /// The time of the failing evaluation (s).
+        t: f64,
+        /// The right-hand side's error.
+        error: E,
+    },
     /// The right-hand side, the solution (at any stage of a step, even one that would have
     /// been rejected) or the event function became non-finite at time t.
-    NonFinite { t: f64 },
+    NonFinite {
+        /// The time at which a value became non-finite (s).
+        t: f64,
+    },
     /// The step size fell below the resolution of t (stiff or singular problem).
-    StepTooSmall { t: f64, step: f64 },
+    StepTooSmall {
+        /// The time reached (s).
+        t: f64,
+        /// The step size that fell below the resolution of `t` (s).
+        step: f64,
+    },
     /// Invalid arguments (non-finite or non-positive tolerances, output times not increasing
     /// or before t0, y0 non-finite, ...), with a message saying what is expected.
     Invalid(String),
@@ -77,13 +94,18 @@ pub enum Outcome {
     Completed,
     /// The event function changed sign at time `t` (located on the dense output to ~1e-12
     /// relative in t, on the side where the sign has already changed); integration stopped there.
-    Event { t: f64 },
+    Event {
+        /// The time of the event (s).
+        t: f64,
+    },
 }
 
 /// How an integration ended and what it cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solution {
+    /// Whether every output time was reached or an event stopped the integration.
     pub outcome: Outcome,
+    /// The steps and evaluations the integration took.
     pub statistics: Statistics,
 }
 

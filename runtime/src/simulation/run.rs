@@ -24,10 +24,14 @@ pub const DEFAULT_TOLERANCES: Tolerances = Tolerances { relative: 1e-10, absolut
 pub enum SimulationError {
     /// An argument out of its domain: which one, and what it must be.
     Argument {
+        /// The argument, e.g. `step`, `pulse` or a coordinate's name.
         name: String,
+        /// What it must be, or why it is refused.
         message: String,
     },
+    /// The equations of motion cannot be set up or evaluated at the start.
     Equations(EquationsError),
+    /// The integration ended early.
     Integration(IntegrationError<EquationsError>),
 }
 
@@ -62,15 +66,20 @@ fn finite(name: &str, value: f64) -> Result<f64, SimulationError> {
 /// given twice). The dependent coordinates follow from the contact constraints.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Start {
+    /// Forward speed of the steady straight running (m/s).
     pub speed: f64,
+    /// Coordinates to set, by name (rad); dependent coordinates cannot be set.
     pub coordinates: Vec<(String, f64)>,
+    /// Independent speeds to set, by name (rad/s), replacing their steady values.
     pub speeds: Vec<(String, f64)>,
 }
 
 /// A configuration and motion: coordinates q (every coordinate) and independent speeds u_i.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
+    /// Every coordinate, in the model's order (rad).
     pub coordinates: Vec<f64>,
+    /// The independent speeds, in the model's order (rad/s).
     pub speeds: Vec<f64>,
 }
 
@@ -125,16 +134,22 @@ impl Start {
 /// Torques: constant ones on named inputs (N·m) and an optional steer torque pulse.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Loads {
+    /// Constant torques by input name (N·m); torques on the same input add up.
     pub constant: Vec<(String, f64)>,
+    /// A torque pulse on top of the constant torques, if any.
     pub pulse: Option<Pulse>,
 }
 
 /// A torque `amplitude` (N·m) on an input from `start` for `duration` (s).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Pulse {
+    /// The name of the input the pulse acts on, e.g. the steer torque.
     pub input: String,
+    /// The torque while the pulse is on (N·m).
     pub amplitude: f64,
+    /// When the pulse begins (s, ≥ 0).
     pub start: f64,
+    /// How long the pulse lasts (s, > 0); it is on over [start, start + duration).
     pub duration: f64,
 }
 
@@ -192,14 +207,19 @@ impl InputSchedule {
 /// The accelerations and dependent quantities at one state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Motion {
+    /// The state of the start, with its dependent coordinates solved from the contact.
     pub state: State,
-    /// Every speed (independent, then dependent) and its rate.
+    /// Every speed, independent then dependent (rad/s).
     pub speeds: Vec<f64>,
+    /// The rate of each speed in `speeds`, in the same order (rad/s²).
     pub accelerations: Vec<f64>,
     /// Rate of the forward speed (m/s²).
     pub speed_rate: f64,
+    /// The root wheel's contact point velocity in ground axes (m/s).
     pub contact_velocity: [f64; 3],
+    /// The kinetic energy (J).
     pub kinetic_energy: f64,
+    /// Gravity's and the joint springs' potential energy (J).
     pub potential_energy: f64,
 }
 
@@ -230,6 +250,7 @@ pub struct Settings {
     pub duration: f64,
     /// Output interval (s); the integrator chooses its own steps.
     pub step: f64,
+    /// The integrator's error tolerances.
     pub tolerances: Tolerances,
     /// |lean| beyond which the bicycle has fallen (rad).
     pub fall_lean: f64,
@@ -241,6 +262,8 @@ pub struct Settings {
 pub const MAX_SAMPLES: usize = 1_000_000;
 
 impl Settings {
+    /// `duration` (s) sampled every `step` (s), with [`DEFAULT_TOLERANCES`],
+    /// [`DEFAULT_FALL_LEAN`] and [`DEFAULT_STEER_LIMIT`].
     pub fn new(duration: f64, step: f64) -> Self {
         Self {
             duration,
@@ -312,22 +335,27 @@ pub enum FallCause {
 /// One sampled quantity.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Column {
+    /// The quantity's name, e.g. `t`, `x`, a coordinate's or a speed's name, `speed`, `energy`.
     pub name: String,
+    /// Its unit: `s`, `m`, `rad`, `rad/s`, `m/s` or `J`.
     pub unit: &'static str,
+    /// Its value at each sample time.
     pub values: Vec<f64>,
 }
 
 /// What happened over the whole simulation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// Whether |lean| or |steer| reached its limit.
     pub fell_over: bool,
     /// What made it fall: the lean coordinate reaching the fall lean or the steer reaching
     /// the steer limit (the front wheel turned across the bicycle); `lean` or `steer` in JSON.
     pub fall_cause: Option<FallCause>,
     /// When |lean| or |steer| reached its limit (s).
     pub fall_time: Option<f64>,
-    /// The fall limits (rad).
+    /// The |lean| limit of the fall (rad).
     pub fall_lean: f64,
+    /// The |steer| limit of the fall (rad).
     pub steer_limit: f64,
     /// The last time simulated (s): the duration, or the fall's time.
     pub end_time: f64,
@@ -340,14 +368,22 @@ pub struct Summary {
     /// Whether any input acted. E is kinetic energy plus the potential of gravity and the
     /// joint springs, so the drift measures conservation only without inputs or joint dampers.
     pub inputs_applied: bool,
+    /// The integrator's error tolerances.
     pub tolerances: Tolerances,
+    /// The integrator's work over the whole simulation.
     #[serde(flatten)]
     pub statistics: Statistics,
 }
 
+/// The sampled time series of a simulation and its summary.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
+    /// The sampled quantities, in order: time `t` (s); the root wheel's contact point `x`
+    /// and `y` (m); every coordinate but the wheel rotations (rad); the independent speeds
+    /// that are zero in steady running (rad/s); the forward `speed` (m/s); the `energy`,
+    /// kinetic plus potential (J).
     pub columns: Vec<Column>,
+    /// What happened over the whole simulation.
     pub summary: Summary,
 }
 
