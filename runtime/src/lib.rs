@@ -15,6 +15,10 @@ pub mod study;
 #[cfg(feature = "web")]
 pub mod web;
 
+/// The generated crate: per model its evaluators on arrays, its typed `Parameters` and its
+/// description (see [`models`] for the registry).
+pub use generated;
+
 pub use canonical::CanonicalForm;
 pub use design::{Design, DesignError};
 pub use params::ParameterSet;

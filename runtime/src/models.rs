@@ -107,3 +107,28 @@ impl fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::library;
+
+    #[test]
+    fn the_typed_parameters_are_the_slice_api_by_name() {
+        let set = library::benchmark();
+        let typed = generated::whipple::Parameters::from_set(&set).unwrap();
+        let model = find("whipple").unwrap();
+        assert_eq!(typed.to_array().to_vec(), parameter_vector(model, &set).unwrap());
+        assert_eq!((typed.w, typed.lam, typed.mB), (1.02, 0.3141592653589793, 85.0));
+        assert_eq!(generated::whipple::Parameters::from_array(&typed.to_array()), typed);
+        let form = canonical_form(model, &set).unwrap();
+        let canonical = typed.canonical();
+        for (i, j) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            assert_eq!((canonical.m[i][j], canonical.k0[i][j]), (form.m[(i, j)], form.k0[(i, j)]));
+        }
+        let mut partial = set.clone();
+        partial.remove("IHxz");
+        let missing = generated::whipple::Parameters::from_set(&partial).unwrap_err();
+        assert_eq!(missing.to_string(), "the model `whipple` needs the parameter `IHxz`, which is missing");
+    }
+}

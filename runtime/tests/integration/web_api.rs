@@ -154,6 +154,19 @@ fn analyses_match_the_library() {
     assert_eq!(browser["source"], "Browser+Jason");
     assert_eq!(browser["side_view"]["geometry"], Value::Null);
     assert_eq!(browser["speeds"].as_array().unwrap().last().and_then(Value::as_f64), Some(10.0));
+
+    // The speed check is the library's: without a speed none, with one `Stability::at`.
+    assert_eq!(browser["speed_check"], Value::Null);
+    let library = bikedyn::Design::new(whipple(), bikedyn::params::library::bicycle("Browser+Jason").unwrap()).unwrap();
+    for speed in [10.0 / 3.6, 5.0, 40.0_f64] {
+        let checked = post_json("/api/analyse", &json!({ "bicycle": "Browser+Jason", "check_speed": speed }));
+        let expected = library.stability(speed.max(20.0)).unwrap().at(speed);
+        assert_eq!(checked["speed_check"], serde_json::to_value(expected).unwrap(), "{speed} m/s");
+    }
+    assert_eq!(
+        post_json("/api/analyse", &json!({ "bicycle": "Browser+Jason", "check_speed": 5.0 }))["speed_check"]["self_stable"],
+        true
+    );
 }
 
 #[test]
