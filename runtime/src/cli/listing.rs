@@ -48,6 +48,13 @@ fn nonlinear_json(n: &models::Nonlinear) -> serde_json::Value {
     })
 }
 
+/// The roles a model declares, by their serde names.
+#[derive(serde::Serialize)]
+struct RolesJson {
+    lean: Option<&'static str>,
+    steer: Option<&'static str>,
+}
+
 /// What the model is made of: gravity, bodies, wheels, joint springs and roles, as JSON.
 fn structure_json(m: &models::Model) -> serde_json::Value {
     let bodies: Vec<_> = m
@@ -81,7 +88,7 @@ fn structure_json(m: &models::Model) -> serde_json::Value {
         "bodies": bodies,
         "wheels": wheels,
         "joint_springs": springs,
-        "roles": { "lean": m.roles.lean, "steer": m.roles.steer },
+        "roles": RolesJson { lean: m.roles.lean, steer: m.roles.steer },
     })
 }
 
