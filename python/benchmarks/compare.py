@@ -51,6 +51,9 @@ def main():
         data = pathlib.Path(bp.__file__).parent / "app-data"
         theirs_bike = bp.Bicycle("Benchmark", pathToData=str(data))
         theirs, (evals, _) = timed(lambda: theirs_bike.eig(speeds))
+        # BicycleParameters' copy of the benchmark rounds IHxx, IHzz, IHxz to 4 decimals:
+        # compare on its own parameters.
+        values = bikedyn.Bicycle.from_bicycleparameters(theirs_bike).eig(speeds)
         def canonical_order(z):
             # By real part (rounded, so that a conjugate pair's round-off cannot swap it),
             # then imaginary part.
