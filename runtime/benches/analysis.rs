@@ -44,5 +44,22 @@ fn stability_benches(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, eigenvalue_benches, stability_benches);
+/// The one entry point: validation against the model's description, the canonical form and
+/// the characteristic polynomial, and with the critical speeds, what each point of a sweep
+/// or of an inverse design costs.
+fn design_benches(c: &mut Criterion) {
+    let model = bikedyn::models::find(bikedyn::models::DEFAULT_MODEL).unwrap();
+    let set = bikedyn::params::library::benchmark();
+    c.bench_function("Design::new: validate, canonical form, polynomial (Whipple)", |b| {
+        b.iter(|| bikedyn::Design::new(model, black_box(set.clone())).unwrap())
+    });
+    c.bench_function("Design::new and stability on 0 to 20 m/s (Whipple)", |b| {
+        b.iter(|| bikedyn::Design::new(model, black_box(set.clone())).unwrap().stability(DEFAULT_MAX_SPEED).unwrap())
+    });
+    c.bench_function("params::validate alone (Whipple)", |b| {
+        b.iter(|| bikedyn::params::validate(model, black_box(&set), bikedyn::params::Strictness::Lenient).unwrap())
+    });
+}
+
+criterion_group!(benches, eigenvalue_benches, stability_benches, design_benches);
 criterion_main!(benches);
