@@ -74,7 +74,7 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
     }
     for rule in sign_rules(model) {
         if !rule.admits(value(rule.parameter)) {
-            return Err(invalid(rule.parameter, rule.expected()));
+            return Err(invalid(rule.parameter, rule.expected(model)));
         }
     }
 
@@ -108,23 +108,35 @@ fn written(unit: &str) -> String {
 
 /// What a parameter's declared bounds expect, when `value` is outside them.
 fn outside_bounds(p: &Parameter, value: f64) -> Option<String> {
-    let (what, unit) = (format!("the {} must", p.meaning), written(p.unit));
-    match (p.above, p.below) {
-        (Some(low), Some(high)) if !(value > low && value < high) => {
-            Some(format!("{what} lie in ({low}, {high}) {unit}"))
-        }
-        (Some(low), None) if value <= low => Some(format!("{what} be > {low} {unit}")),
-        (None, Some(high)) if value >= high => Some(format!("{what} be < {high} {unit}")),
-        _ => None,
+    let inside = p.above.is_none_or(|low| value > low) && p.below.is_none_or(|high| value < high);
+    if inside {
+        return None;
     }
+    let (what, unit) = (format!("the {} must", p.meaning), written(p.unit));
+    Some(match (p.above, p.below) {
+        (Some(low), Some(high)) => format!("{what} lie in ({low}, {high}) {unit}"),
+        (Some(low), None) => format!("{what} be > {low} {unit}"),
+        (_, high) => format!("{what} be < {} {unit}", high.unwrap_or(f64::INFINITY)),
+    })
+}
+
+/// What a scalar parameter is, for the message when its sign is wrong.
+#[derive(Clone, Copy)]
+enum Quantity {
+    /// A parameter named by its declared meaning (gravity, a spring, a damper).
+    Declared,
+    /// The radius of the wheel with this meaning.
+    Radius(&'static str),
+    /// The mass of the body or wheel with this meaning.
+    Mass(&'static str),
 }
 
 /// A scalar parameter that must be positive or, where zero is physical (no spring, no
-/// damper), non-negative.
+/// damper), non-negative. Messages are written only for a parameter that fails.
+#[derive(Clone, Copy)]
 struct SignRule {
     parameter: &'static str,
-    quantity: String,
-    unit: String,
+    quantity: Quantity,
     zero_allowed: bool,
 }
 
@@ -133,74 +145,78 @@ impl SignRule {
         if self.zero_allowed { value >= 0.0 } else { value > 0.0 }
     }
 
-    fn expected(&self) -> String {
+    fn expected(&self, model: &Model) -> String {
+        let declared = model.parameter(self.parameter);
+        let unit = declared.map_or(String::new(), |p| written(p.unit));
+        let quantity = match self.quantity {
+            Quantity::Declared => format!("the {}", declared.map_or("", |p| p.meaning)),
+            Quantity::Radius(of) => format!("the {of} radius"),
+            Quantity::Mass(of) => format!("the {of} mass"),
+        };
         let bound = if self.zero_allowed { "≥ 0" } else { "> 0" };
-        format!("{} must be {bound} {}", self.quantity, self.unit)
+        format!("{quantity} must be {bound} {unit}")
     }
 }
 
 /// Gravity, masses and wheel radii positive; joint stiffness and damping non-negative. Units
-/// come from the spec's parameter declarations.
-fn sign_rules(model: &Model) -> Vec<SignRule> {
-    let unit = |name: &str| model.parameter(name).map_or(String::new(), |p| written(p.unit));
-    let meaning = |name: &str| model.parameter(name).map_or(String::new(), |p| p.meaning.to_string());
-    let rule = |parameter: &'static str, quantity: String, zero_allowed: bool| SignRule {
-        parameter,
-        quantity,
-        unit: unit(parameter),
-        zero_allowed,
-    };
-    let mut rules = vec![rule(model.gravity, format!("the {}", meaning(model.gravity)), false)];
-    for wheel in model.wheels {
-        rules.push(rule(wheel.radius, format!("the {} radius", wheel.meaning), false));
-        rules.push(rule(wheel.mass, format!("the {} mass", wheel.meaning), false));
-    }
-    for body in model.bodies {
-        rules.push(rule(body.mass, format!("the {} mass", body.meaning), false));
-    }
-    for spring in model.joint_springs {
-        rules.push(rule(spring.stiffness, format!("the {}", meaning(spring.stiffness)), true));
-        rules.push(rule(spring.damping, format!("the {}", meaning(spring.damping)), true));
-    }
-    rules
+/// and meanings come from the spec's declarations.
+fn sign_rules(model: &Model) -> impl Iterator<Item = SignRule> + '_ {
+    let rule = |parameter, quantity, zero_allowed| SignRule { parameter, quantity, zero_allowed };
+    let gravity = rule(model.gravity, Quantity::Declared, false);
+    let wheels = model.wheels.iter().flat_map(move |w| {
+        [rule(w.radius, Quantity::Radius(w.meaning), false), rule(w.mass, Quantity::Mass(w.meaning), false)]
+    });
+    let bodies = model.bodies.iter().map(move |b| rule(b.mass, Quantity::Mass(b.meaning), false));
+    let springs = model
+        .joint_springs
+        .iter()
+        .flat_map(move |s| [rule(s.stiffness, Quantity::Declared, true), rule(s.damping, Quantity::Declared, true)]);
+    std::iter::once(gravity).chain(wheels).chain(bodies).chain(springs)
 }
 
 /// A body's inertia tensor about its mass centre, with the parameter behind each entry
-/// (`None`: a zero product).
+/// (`None`: a zero product). Descriptions for messages are written only on failure.
 struct InertiaTensor {
-    /// How messages name it: the body's meaning and its spec name.
-    described: String,
-    /// How messages list its entries, e.g. `(IBxx, IByy, IBzz, IBxz)`.
-    entries: String,
+    /// The body's or wheel's meaning.
+    of: &'static str,
+    /// Whether it is a wheel's diag(diametral, axial, diametral).
+    wheel: bool,
     names: [[Option<&'static str>; 3]; 3],
     matrix: Matrix3<f64>,
+    /// Ascending.
+    principal_moments: [f64; 3],
 }
 
 impl InertiaTensor {
     fn of_body(body: &Body, set: &ParameterSet) -> Self {
-        let names: [[Option<&'static str>; 3]; 3] =
-            std::array::from_fn(|i| std::array::from_fn(|j| body.inertia.entry(i, j)));
-        let listed: Vec<&str> =
-            [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].into_iter().filter_map(|(i, j)| names[i][j]).collect();
-        Self::new(format!("the {} inertia tensor", body.meaning), format!("({})", listed.join(", ")), names, set)
+        let names = std::array::from_fn(|i| std::array::from_fn(|j| body.inertia.entry(i, j)));
+        Self::new(body.meaning, false, names, set)
     }
 
     /// diag(diametral, axial, diametral): a wheel is axisymmetric about its axle.
     fn of_wheel(wheel: &Wheel, set: &ParameterSet) -> Self {
         let (d, a) = (Some(wheel.diametral_inertia), Some(wheel.axial_inertia));
-        let names = [[d, None, None], [None, a, None], [None, None, d]];
-        let entries =
-            format!("diag({}, {}, {})", wheel.diametral_inertia, wheel.axial_inertia, wheel.diametral_inertia);
-        Self::new(format!("the {} inertia tensor", wheel.meaning), entries, names, set)
+        Self::new(wheel.meaning, true, [[d, None, None], [None, a, None], [None, None, d]], set)
     }
 
-    fn new(described: String, entries: String, names: [[Option<&'static str>; 3]; 3], set: &ParameterSet) -> Self {
+    fn new(of: &'static str, wheel: bool, names: [[Option<&'static str>; 3]; 3], set: &ParameterSet) -> Self {
         let matrix = Matrix3::from_fn(|i, j| names[i][j].and_then(|n| set.get(n)).unwrap_or(0.0));
-        InertiaTensor { described, entries, names, matrix }
+        InertiaTensor { of, wheel, names, matrix, principal_moments: symmetric_eigenvalues(&matrix) }
     }
 
+    /// e.g. `the rear frame inertia tensor (IBxx, IByy, IBzz, IBxz)`.
     fn tensor(&self) -> String {
-        format!("{} {}", self.described, self.entries)
+        let entries = if self.wheel {
+            let [d, a] = [self.names[0][0], self.names[1][1]].map(|n| n.unwrap_or_default());
+            format!("diag({d}, {a}, {d})")
+        } else {
+            let listed: Vec<&str> = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
+                .into_iter()
+                .filter_map(|(i, j)| self.names[i][j])
+                .collect();
+            format!("({})", listed.join(", "))
+        };
+        format!("the {} inertia tensor {entries}", self.of)
     }
 
     fn slack(&self) -> f64 {
@@ -209,38 +225,32 @@ impl InertiaTensor {
 
     /// `Err` names the entry to blame and what is expected of it.
     fn positive_semi_definite(&self) -> Result<(), (&'static str, String)> {
-        let not_psd = format!("{} is not positive semi-definite", self.tensor());
+        let not_psd = || format!("{} is not positive semi-definite", self.tensor());
         let moment = |i: usize| self.names[i][i].expect("moments are declared");
         if let Some(i) = (0..3).find(|&i| self.matrix[(i, i)] < 0.0) {
-            return Err((moment(i), format!("{not_psd}: a moment of inertia must be ≥ 0 kg m²")));
+            return Err((moment(i), format!("{}: a moment of inertia must be ≥ 0 kg m²", not_psd())));
         }
         for (i, j) in [(0, 2), (0, 1), (1, 2)] {
             let Some(product) = self.names[i][j] else { continue };
             let bound = (self.matrix[(i, i)] * self.matrix[(j, j)]).sqrt();
             if self.matrix[(i, j)].abs() > bound + self.slack() {
                 let (a, b) = (moment(i), moment(j));
-                return Err((product, format!("{not_psd}: |{product}| must not exceed √({a}·{b}) = {bound} kg m²")));
+                let expected = format!("|{product}| must not exceed √({a}·{b}) = {bound} kg m²");
+                return Err((product, format!("{}: {expected}", not_psd())));
             }
         }
-        let smallest = self.principal_moments()[0];
+        let smallest = self.principal_moments[0];
         if smallest < -self.slack() {
             let blamed = [(0, 1), (0, 2), (1, 2)].into_iter().find_map(|(i, j)| self.names[i][j]).unwrap_or(moment(0));
-            return Err((blamed, format!("{not_psd}: its smallest principal moment is {smallest} kg m²")));
+            return Err((blamed, format!("{}: its smallest principal moment is {smallest} kg m²", not_psd())));
         }
         Ok(())
-    }
-
-    /// Ascending.
-    fn principal_moments(&self) -> [f64; 3] {
-        let mut moments: [f64; 3] = SymmetricEigen::new(self.matrix).eigenvalues.into();
-        moments.sort_by(f64::total_cmp);
-        moments
     }
 
     /// The entry to blame and the message when the largest principal moment exceeds the sum
     /// of the other two.
     fn triangle_violation(&self) -> Option<(&'static str, String)> {
-        let [low, middle, high] = self.principal_moments();
+        let [low, middle, high] = self.principal_moments;
         if high <= low + middle + self.slack() {
             return None;
         }
@@ -276,6 +286,21 @@ impl InertiaTensor {
             ),
         ))
     }
+}
+
+/// The eigenvalues of a symmetric 3×3 matrix, ascending. For a laterally symmetric tensor
+/// (y a principal axis: no xy, yz products), the usual case, in closed form: yy and the in-plane
+/// pair (xx + zz)/2 ± √(((xx − zz)/2)² + xz²), accurate to a few ulps even for repeated moments;
+/// otherwise by nalgebra's iterative decomposition.
+fn symmetric_eigenvalues(a: &Matrix3<f64>) -> [f64; 3] {
+    let mut values = if a[(0, 1)] == 0.0 && a[(1, 2)] == 0.0 {
+        let (mean, half_spread) = ((a[(0, 0)] + a[(2, 2)]) / 2.0, ((a[(0, 0)] - a[(2, 2)]) / 2.0).hypot(a[(0, 2)]));
+        [mean - half_spread, a[(1, 1)], mean + half_spread]
+    } else {
+        SymmetricEigen::new(*a).eigenvalues.into()
+    };
+    values.sort_by(f64::total_cmp);
+    values
 }
 
 #[cfg(test)]
@@ -431,6 +456,25 @@ mod tests {
         let [warning] =
             validate(&model, &ballast_set(&[("Jax", 0.13)]), Strictness::Lenient).unwrap().try_into().unwrap();
         assert_eq!(warning.parameter, "Jax", "{warning}");
+    }
+
+    #[test]
+    fn closed_form_principal_moments_equal_an_iterative_decomposition() {
+        let tensors = [
+            Matrix3::new(9.2, 0.0, 2.4, 0.0, 11.0, 0.0, 2.4, 0.0, 2.8),
+            Matrix3::new(1.0, 0.0, 1.0, 0.0, 2.0, 0.0, 1.0, 0.0, 1.0),
+            Matrix3::new(3.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0),
+            Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+            Matrix3::new(2.0, 0.3, -0.4, 0.3, 1.5, 0.2, -0.4, 0.2, 1.1),
+        ];
+        for tensor in tensors {
+            let mut expected: [f64; 3] = SymmetricEigen::new(tensor).eigenvalues.into();
+            expected.sort_by(f64::total_cmp);
+            let found = symmetric_eigenvalues(&tensor);
+            for (a, b) in found.iter().zip(expected) {
+                assert!((a - b).abs() <= 1e-14 * tensor.norm(), "{found:?} vs {expected:?}");
+            }
+        }
     }
 
     #[test]
