@@ -91,17 +91,29 @@ fn merging_the_fixed_bodies_gives_the_whipple_model_on_100_random_sets() {
 #[test]
 fn energy_is_conserved_over_10_s() {
     let model = models::find("cargo_bike").expect("generated model");
-    let set = random_sets(1, 7).remove(0);
-    let design = design("cargo_bike", set).expect("a valid cargo bicycle");
+    // The first random cargo bicycle that balances itself, pushed gently at the middle of its
+    // self-stable range (a load high on the front frame narrows the range the push must stay
+    // inside), so that it runs the whole 10 s.
+    let (design, speed) = random_sets(20, 7)
+        .into_iter()
+        .find_map(|set| {
+            let design = design("cargo_bike", set).expect("a valid cargo bicycle");
+            let (low, high) = design.stability(20.0).expect("analysable").stable_range?;
+            Some((design, 0.5 * (low + high.unwrap_or(low + 2.0))))
+        })
+        .expect("a self-stable cargo bicycle among 20");
     let mut equations = design.equations().expect("equations");
     let lean_rate = model.rate_of(model.roles.lean.expect("a lean role")).expect("a rate");
-    let start = Start { speed: 5.0, coordinates: vec![], speeds: vec![(lean_rate.to_string(), 0.5)] };
+    let start = Start { speed, coordinates: vec![], speeds: vec![(lean_rate.to_string(), 0.1)] };
     let t = simulate(&mut equations, &start, &Loads::default(), &Settings::new(10.0, 0.01)).expect("runs");
     let drift = t.summary.relative_energy_drift.expect("it moves");
-    eprintln!("cargo_bike, 5 m/s, lean rate 0.5 rad/s, 10 s: |ΔE|/KE0 = {drift:.2e}, fell: {}", t.summary.fell_over);
-    assert!(t.summary.end_time > 1.0, "{:?}", t.summary);
+    eprintln!("{} at {speed:.3} m/s, lean rate 0.1 rad/s, 10 s: |ΔE|/KE0 = {drift:.2e}", design.source());
+    assert!(!t.summary.fell_over && t.summary.end_time == 10.0, "{:?}", t.summary);
     assert!(drift <= 1e-9, "relative energy drift {drift:.3e}");
     assert!(t.summary.max_constraint_residual <= 1e-10, "{:?}", t.summary);
+    // The motion is not trivial: the push leans it measurably.
+    let lean = t.column(model.roles.lean.unwrap()).unwrap();
+    assert!(lean.iter().fold(0.0_f64, |m, x| m.max(x.abs())) > 0.005);
 }
 
 #[test]
