@@ -330,28 +330,7 @@ impl PyDesign {
             self.design.equations().map_err(|e| SimulationError::new_err(format!("{}: {e}", self.design.source())))?;
         let (start, loads) = start_and_loads(&equations, speed, angles, rates, torques, set, inputs)?;
         let motion = py.detach(|| motion_at(&mut equations, &start, &loads)).map_err(simulation_error)?;
-        let n = &equations.model.nonlinear;
-        let mut rows: Vec<(String, f64, &'static str)> = Vec::new();
-        for (c, &value) in n.coordinates.iter().zip(&motion.state.coordinates) {
-            if !c.wheel {
-                rows.push((c.name.to_string(), value, "rad"));
-            }
-        }
-        for (s, &value) in n.speeds.iter().zip(&motion.speeds) {
-            rows.push((s.to_string(), value, "rad/s"));
-        }
-        for (k, &value) in motion.accelerations.iter().enumerate().take(n.independent_speeds) {
-            if let Some(c) = n.coordinates.iter().find(|c| c.speed == k) {
-                rows.push((format!("{}_acc", c.name), value, "rad/s²"));
-            }
-        }
-        rows.push(("speed".into(), equations.forward_speed(&motion.state.speeds), "m/s"));
-        rows.push(("speed_rate".into(), motion.speed_rate, "m/s²"));
-        rows.push(("contact_x_rate".into(), motion.contact_velocity[0], "m/s"));
-        rows.push(("contact_y_rate".into(), motion.contact_velocity[1], "m/s"));
-        rows.push(("kinetic_energy".into(), motion.kinetic_energy, "J"));
-        rows.push(("potential_energy".into(), motion.potential_energy, "J"));
-        Ok(rows)
+        Ok(motion.quantities(&equations))
     }
 
     /// The nonlinear motion from a start: a list of (column, unit, values) and the summary

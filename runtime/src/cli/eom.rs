@@ -21,28 +21,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     let mut equations = args.start.equations()?;
     let (start, loads) = (args.start.start(&equations)?, args.start.loads()?);
     let motion = motion_at(&mut equations, &start, &loads).map_err(|e| e.to_string())?;
-    let n = &equations.model.nonlinear;
     // (name, value, unit), in the order shown.
-    let mut rows: Vec<(String, f64, &str)> = Vec::new();
-    for (c, &value) in n.coordinates.iter().zip(&motion.state.coordinates) {
-        if !c.wheel {
-            rows.push((c.name.to_string(), value, "rad"));
-        }
-    }
-    for (s, &value) in n.speeds.iter().zip(&motion.speeds) {
-        rows.push((s.to_string(), value, "rad/s"));
-    }
-    for (k, &value) in motion.accelerations.iter().enumerate().take(n.independent_speeds) {
-        if let Some(c) = n.coordinates.iter().find(|c| c.speed == k) {
-            rows.push((format!("{}_acc", c.name), value, "rad/s²"));
-        }
-    }
-    rows.push(("speed".into(), equations.forward_speed(&motion.state.speeds), "m/s"));
-    rows.push(("speed_rate".into(), motion.speed_rate, "m/s²"));
-    rows.push(("contact_x_rate".into(), motion.contact_velocity[0], "m/s"));
-    rows.push(("contact_y_rate".into(), motion.contact_velocity[1], "m/s"));
-    rows.push(("kinetic_energy".into(), motion.kinetic_energy, "J"));
-    rows.push(("potential_energy".into(), motion.potential_energy, "J"));
+    let rows = motion.quantities(&equations);
     if args.json {
         let mut map: Map<String, Value> = rows.iter().map(|(name, value, _)| (name.clone(), json!(value))).collect();
         let units: Map<String, Value> = rows.iter().map(|(name, _, unit)| (name.clone(), json!(unit))).collect();

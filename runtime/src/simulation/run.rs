@@ -223,6 +223,37 @@ pub struct Motion {
     pub potential_energy: f64,
 }
 
+impl Motion {
+    /// Every quantity of this state by name with its unit, in the order `bikedyn eom` shows
+    /// them: the coordinates (wheel angles left out), every speed, the accelerations of the
+    /// independent speeds' coordinates (`<coordinate>_acc`), the forward speed and its rate,
+    /// the root contact's ground velocity, and the energies.
+    pub fn quantities(&self, equations: &Equations) -> Vec<(String, f64, &'static str)> {
+        let n = &equations.model.nonlinear;
+        let mut rows: Vec<(String, f64, &'static str)> = Vec::new();
+        for (c, &value) in n.coordinates.iter().zip(&self.state.coordinates) {
+            if !c.wheel {
+                rows.push((c.name.to_string(), value, "rad"));
+            }
+        }
+        for (s, &value) in n.speeds.iter().zip(&self.speeds) {
+            rows.push((s.to_string(), value, "rad/s"));
+        }
+        for (k, &value) in self.accelerations.iter().enumerate().take(n.independent_speeds) {
+            if let Some(c) = n.coordinates.iter().find(|c| c.speed == k) {
+                rows.push((format!("{}_acc", c.name), value, "rad/s²"));
+            }
+        }
+        rows.push(("speed".into(), equations.forward_speed(&self.state.speeds), "m/s"));
+        rows.push(("speed_rate".into(), self.speed_rate, "m/s²"));
+        rows.push(("contact_x_rate".into(), self.contact_velocity[0], "m/s"));
+        rows.push(("contact_y_rate".into(), self.contact_velocity[1], "m/s"));
+        rows.push(("kinetic_energy".into(), self.kinetic_energy, "J"));
+        rows.push(("potential_energy".into(), self.potential_energy, "J"));
+        rows
+    }
+}
+
 /// The equations of motion at a start with constant loads.
 pub fn motion_at(equations: &mut Equations, start: &Start, loads: &Loads) -> Result<Motion, SimulationError> {
     let state = start.state(equations)?;
