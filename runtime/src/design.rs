@@ -140,9 +140,9 @@ impl Design {
         self.polynomial.eigenvalues(v)
     }
 
-    /// The eigenvalues at each of `speeds` (m/s).
+    /// The eigenvalues at each of `speeds` (m/s), on all cores.
     pub fn eigenvalue_sweep(&self, speeds: &[f64]) -> Vec<Vec<Eigenvalue>> {
-        self.polynomial.sweep(speeds)
+        self.polynomial.par_sweep(speeds)
     }
 
     /// The named modes (weave, capsize, caster, …) at forward speed `v` (m/s).

@@ -2,21 +2,24 @@
 
 mod cli;
 
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    match cli::run(cli::Cli::parse()) {
+    // Standard error that cannot be written to has no one to tell: its failures are ignored.
+    let mut stderr = std::io::stderr().lock();
+    match cli::run(cli::Cli::parse()).and_then(|()| cli::output::flush()) {
         Ok(()) => {
             for warning in cli::warnings::all() {
-                eprintln!("warning: {warning}");
+                let _ = writeln!(stderr, "warning: {warning}");
             }
             ExitCode::SUCCESS
         }
         Err(message) => {
-            eprintln!("error: {message}");
+            let _ = writeln!(stderr, "error: {message}");
             ExitCode::FAILURE
         }
     }

@@ -46,85 +46,141 @@ pub(super) fn check_speed(v: f64) -> Result<(), AnalysisError> {
     }
 }
 
+/// Speeds a sweep warm-starts in a row: each run of this many starts afresh, so that runs
+/// can go to different cores and every sweep of the same speeds gives the same eigenvalues,
+/// however it is split.
+pub const SWEEP_RUN: usize = 1024;
+
 impl CharacteristicPolynomial {
     /// The 2n eigenvalues at forward speed `v` (m/s), sorted by real part, then imaginary part.
     pub fn eigenvalues(&self, v: f64) -> Vec<Eigenvalue> {
         let mut coefficients = vec![0.0; self.degree() + 1];
         self.coefficients_at(v, &mut coefficients);
-        sorted_pairs(&polynomial_roots(&coefficients, None))
+        let mut finder = RootFinder::default();
+        finder.solve(&coefficients);
+        finder.sorted_pairs().to_vec()
     }
 
-    /// The eigenvalues at each of `speeds` (m/s), as by [`Self::eigenvalues`]; each set starts
-    /// the iteration for the next, which saves about half the work on a fine grid.
+    /// The eigenvalues at each of `speeds` (m/s), as by [`Self::eigenvalues`]; within each run
+    /// of [`SWEEP_RUN`] speeds each set starts the iteration for the next, which saves about
+    /// half the work on a fine grid.
     pub fn sweep(&self, speeds: &[f64]) -> Vec<Vec<Eigenvalue>> {
+        let mut rows = Vec::with_capacity(speeds.len());
+        self.sweep_with(speeds, |_, row| rows.push(row.to_vec()));
+        rows
+    }
+
+    /// [`Self::sweep`] on all cores, run by run; the same eigenvalues.
+    pub fn par_sweep(&self, speeds: &[f64]) -> Vec<Vec<Eigenvalue>> {
+        use rayon::prelude::*;
+        let runs: Vec<Vec<Vec<Eigenvalue>>> = speeds.par_chunks(SWEEP_RUN).map(|run| self.sweep(run)).collect();
+        runs.into_iter().flatten().collect()
+    }
+
+    /// Calls `visit(i, eigenvalues)` for each of `speeds` in order, with the eigenvalues of
+    /// [`Self::sweep`], without allocating a set per speed.
+    pub fn sweep_with(&self, speeds: &[f64], mut visit: impl FnMut(usize, &[Eigenvalue])) {
         let mut coefficients = vec![0.0; self.degree() + 1];
-        let mut previous: Option<Vec<Complex<f64>>> = None;
-        speeds
-            .iter()
-            .map(|&v| {
-                self.coefficients_at(v, &mut coefficients);
-                let roots = polynomial_roots(&coefficients, previous.as_deref());
-                let sorted = sorted_pairs(&roots);
-                previous = Some(roots);
-                sorted
-            })
-            .collect()
+        let mut finder = RootFinder::default();
+        for (i, &v) in speeds.iter().enumerate() {
+            if i % SWEEP_RUN == 0 {
+                finder.forget();
+            }
+            self.coefficients_at(v, &mut coefficients);
+            finder.solve(&coefficients);
+            visit(i, finder.sorted_pairs());
+        }
     }
 }
 
-fn sorted_pairs(roots: &[Complex<f64>]) -> Vec<Eigenvalue> {
-    let mut values: Vec<Eigenvalue> = roots.iter().map(|z| (z.re, z.im)).collect();
-    values.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    values
+/// Roots of one real polynomial after another, with its buffers allocated once; each
+/// iteration starts from the previous roots when there are as many and none is zero.
+#[derive(Default)]
+struct RootFinder {
+    /// The roots of the last polynomial solved.
+    z: Vec<Complex<f64>>,
+    converged: Vec<bool>,
+    /// Radius of a disc about each converged `z[i]` known to contain a root.
+    uncertainty: Vec<f64>,
+    sorted: Vec<Eigenvalue>,
+    /// The factors [`nudge`] moves each previous root by before the next iteration.
+    nudges: Vec<Complex<f64>>,
 }
 
-/// Roots of the real polynomial `Σ c[k] s^k` (`c` constant term first, last entry non-zero):
-/// real roots with a zero imaginary part, complex ones as exact conjugate pairs. When
-/// `nearby` holds the roots of a neighbouring polynomial (as many, none zero), the iteration
-/// starts from them.
-fn polynomial_roots(c: &[f64], nearby: Option<&[Complex<f64>]>) -> Vec<Complex<f64>> {
-    // Exact zero roots (a coordinate without stiffness) are split off: the Newton polygon
-    // needs a non-zero constant term.
-    let zero_roots = c.iter().take_while(|&&a| a == 0.0).count();
-    let c = &c[zero_roots..];
-    let degree = c.len() - 1;
-    let mut z = match nearby {
-        Some(roots) if roots.len() == degree && roots.iter().all(|z| z.norm_sqr() > 0.0) => perturbed(roots),
-        _ => newton_polygon_guesses(c),
-    };
-    let mut converged = vec![false; degree];
-    // Radius of a disc about each converged z[i] known to contain a root.
-    let mut uncertainty = vec![f64::INFINITY; degree];
-    for _ in 0..MAX_ITERATIONS {
-        let mut moved = false;
-        for i in 0..degree {
-            if converged[i] {
-                continue;
+impl RootFinder {
+    /// Starts the next polynomial afresh, not from the last one's roots.
+    fn forget(&mut self) {
+        self.z.clear();
+    }
+
+    /// Roots of the real polynomial `Σ c[k] s^k` (`c` constant term first, last entry
+    /// non-zero): real roots with a zero imaginary part, complex ones as exact conjugate pairs.
+    fn solve(&mut self, c: &[f64]) -> &[Complex<f64>] {
+        // Exact zero roots (a coordinate without stiffness) are split off: the Newton polygon
+        // needs a non-zero constant term.
+        let zero_roots = c.iter().take_while(|&&a| a == 0.0).count();
+        let c = &c[zero_roots..];
+        let degree = c.len() - 1;
+        let z = &mut self.z;
+        if z.len() == degree && z.iter().all(|z| z.norm_sqr() > 0.0) {
+            if self.nudges.len() != degree {
+                self.nudges = nudges(degree);
             }
-            let horner = Horner::at(c, z[i]);
-            let Some(step) = aberth_step(&horner, &z, i) else {
-                converged[i] = true;
-                uncertainty[i] = horner.inclusion_radius(degree);
-                continue;
-            };
-            z[i] -= step;
-            moved = true;
-            // A step below the last bit of z cannot be improved on.
-            if step.norm_sqr() <= (f64::EPSILON * f64::EPSILON) * z[i].norm_sqr() {
-                converged[i] = true;
-                uncertainty[i] = horner.inclusion_radius(degree) + step.norm_sqr().sqrt();
+            z.iter_mut().zip(&self.nudges).for_each(|(z, nudge)| *z *= nudge);
+        } else {
+            *z = newton_polygon_guesses(c);
+        }
+        let converged = &mut self.converged;
+        converged.clear();
+        converged.resize(degree, false);
+        let uncertainty = &mut self.uncertainty;
+        uncertainty.clear();
+        uncertainty.resize(degree, f64::INFINITY);
+        for _ in 0..MAX_ITERATIONS {
+            let mut moved = false;
+            for i in 0..degree {
+                if converged[i] {
+                    continue;
+                }
+                let horner = Horner::at(c, z[i]);
+                let Some(step) = aberth_step(&horner, z, i) else {
+                    converged[i] = true;
+                    uncertainty[i] = horner.inclusion_radius(degree);
+                    continue;
+                };
+                z[i] -= step;
+                moved = true;
+                // A step below the last bit of z cannot be improved on.
+                if step.norm_sqr() <= (f64::EPSILON * f64::EPSILON) * z[i].norm_sqr() {
+                    converged[i] = true;
+                    uncertainty[i] = horner.inclusion_radius(degree) + step.norm_sqr().sqrt();
+                }
+            }
+            if !moved {
+                break;
             }
         }
-        if !moved {
-            break;
+        for i in (0..degree).filter(|&i| !converged[i]) {
+            uncertainty[i] = Horner::at(c, z[i]).inclusion_radius(degree);
         }
+        make_conjugate_symmetric(z, uncertainty);
+        z.extend(std::iter::repeat_n(Complex::new(0.0, 0.0), zero_roots));
+        z
     }
-    for i in (0..degree).filter(|&i| !converged[i]) {
-        uncertainty[i] = Horner::at(c, z[i]).inclusion_radius(degree);
+
+    /// The last roots as eigenvalues sorted by real part, then imaginary part.
+    fn sorted_pairs(&mut self) -> &[Eigenvalue] {
+        self.sorted.clear();
+        self.sorted.extend(self.z.iter().map(|z| (z.re, z.im)));
+        self.sorted.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        &self.sorted
     }
-    make_conjugate_symmetric(&mut z, &uncertainty);
-    z.extend(std::iter::repeat_n(Complex::new(0.0, 0.0), zero_roots));
-    z
+}
+
+/// The roots of `Σ c[k] s^k` by a fresh [`RootFinder`].
+#[cfg(test)]
+fn polynomial_roots(c: &[f64]) -> Vec<Complex<f64>> {
+    RootFinder::default().solve(c).to_vec()
 }
 
 /// The correction to `z[i]`, from `p` and `p'` there: Newton's step `p / p'` corrected for
@@ -213,15 +269,12 @@ fn newton_polygon_guesses(c: &[f64]) -> Vec<Complex<f64>> {
     guesses
 }
 
-/// `roots` moved by 0.1 % in distinct directions (multiples of the golden angle): exactly
-/// conjugate or coincident starts would stay so, and could not follow a pair that splits.
-fn perturbed(roots: &[Complex<f64>]) -> Vec<Complex<f64>> {
+/// Factors that move the previous roots by 0.1 % in distinct directions (multiples of the
+/// golden angle): exactly conjugate or coincident starts would stay so, and could not follow
+/// a pair that splits.
+fn nudges(count: usize) -> Vec<Complex<f64>> {
     const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
-    roots
-        .iter()
-        .enumerate()
-        .map(|(k, &z)| z * (1.0 + Complex::from_polar(1e-3, GOLDEN_ANGLE * (k + 1) as f64)))
-        .collect()
+    (1..=count).map(|k| 1.0 + Complex::from_polar(1e-3, GOLDEN_ANGLE * k as f64)).collect()
 }
 
 /// Makes the converged approximations of a real polynomial's roots exactly
@@ -315,6 +368,17 @@ mod tests {
     }
 
     #[test]
+    fn a_sweep_on_all_cores_is_the_sweep_on_one() {
+        let polynomial = CharacteristicPolynomial::new(&benchmark_form()).unwrap();
+        let speeds: Vec<f64> = (0..5 * SWEEP_RUN + 17).map(|i| 0.003 * i as f64).collect();
+        let one = polynomial.sweep(&speeds);
+        assert_eq!(polynomial.par_sweep(&speeds), one);
+        let mut visited = Vec::new();
+        polynomial.sweep_with(&speeds, |i, row| visited.push((i, row.to_vec())));
+        assert!(visited.iter().enumerate().all(|(k, (i, row))| k == *i && *row == one[k]));
+    }
+
+    #[test]
     fn real_eigenvalues_are_exactly_real_and_pairs_exactly_conjugate() {
         let polynomial = CharacteristicPolynomial::new(&benchmark_form()).unwrap();
         for v in [0.0, 0.5, 1.0, 4.3, 6.0, 10.0] {
@@ -357,7 +421,7 @@ mod tests {
     #[test]
     fn exact_zero_roots_are_split_off() {
         // s²(s - 1)(s² + 2s + 5) = s⁵ + s⁴ + 3s³ - 5s²
-        let roots = polynomial_roots(&[0.0, 0.0, -5.0, 3.0, 1.0, 1.0], None);
+        let roots = polynomial_roots(&[0.0, 0.0, -5.0, 3.0, 1.0, 1.0]);
         let got = sorted(roots.iter().map(|z| (z.re, z.im)).collect());
         let expected = [(-1.0, -2.0), (-1.0, 2.0), (0.0, 0.0), (0.0, 0.0), (1.0, 0.0)];
         assert!(max_distance(&got, &expected) <= 1e-14, "{got:?}");
@@ -366,7 +430,7 @@ mod tests {
     #[test]
     fn double_root_is_found_to_square_root_accuracy() {
         // (s - 2)²(s + 3)
-        let roots = polynomial_roots(&[12.0, -8.0, -1.0, 1.0], None);
+        let roots = polynomial_roots(&[12.0, -8.0, -1.0, 1.0]);
         let got = sorted(roots.iter().map(|z| (z.re, z.im)).collect());
         assert!(max_distance(&got, &[(-3.0, 0.0), (2.0, 0.0), (2.0, 0.0)]) <= 1e-7, "{got:?}");
     }

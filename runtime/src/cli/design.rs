@@ -87,15 +87,15 @@ fn print_outcome(
         }
         None => format!("from {} or lower", speed_text(target.weave_below)),
     };
-    println!("Wanted: self-stable {wanted}.");
-    println!("{} is {}.", start.source(), range_text(start_stability));
+    outln!("Wanted: self-stable {wanted}.");
+    outln!("{} is {}.", start.source(), range_text(start_stability));
     match outcome {
-        Outcome::AlreadyMet { .. } => println!("It meets the target as it is: nothing to change."),
+        Outcome::AlreadyMet { .. } => outln!("It meets the target as it is: nothing to change."),
         Outcome::Met(design) => {
-            println!("Nearest design (relative change {:.2} %):", 100.0 * design.relative_change);
+            outln!("Nearest design (relative change {:.2} %):", 100.0 * design.relative_change);
             for input in &design.inputs {
                 let unit = input.input.unit();
-                println!(
+                outln!(
                     "  {:<28} {:>10.6} {unit:<3} -> {:>10.6} {unit:<3} ({:+.2} %)",
                     input.input.to_string(),
                     input.original,
@@ -103,7 +103,7 @@ fn print_outcome(
                     100.0 * input.relative_change
                 );
             }
-            println!("It is {}.", range_text(&design.stability));
+            outln!("It is {}.", range_text(&design.stability));
         }
         Outcome::NoDesignWithinBounds { closest, shortfall } => {
             let bounds: Vec<String> = vary
@@ -113,14 +113,14 @@ fn print_outcome(
                     format!("{input} {low}–{high} {}", input.unit())
                 })
                 .collect();
-            println!("No design within bounds: no geometry tried with {} meets the target.", bounds.join(", "));
+            outln!("No design within bounds: no geometry tried with {} meets the target.", bounds.join(", "));
             if let (Some(closest), Some(shortfall)) = (closest, shortfall) {
                 let values: Vec<String> = closest
                     .inputs
                     .iter()
                     .map(|input| format!("{} = {:.6} {}", input.input, input.designed, input.input.unit()))
                     .collect();
-                println!(
+                outln!(
                     "The closest tried, {}, is {}: short by {shortfall:.3} m/s.",
                     values.join(", "),
                     range_text(&closest.stability)

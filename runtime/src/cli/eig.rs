@@ -1,13 +1,15 @@
 //! `bikedyn eig`: eigenvalues, and optionally eigenvectors, against forward speed.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use bikedyn::analysis::{self, CharacteristicPolynomial, Eigenvalue, Mode, ModeName, ModeShape, SpeedGrid};
-use serde_json::json;
-
-use super::plot;
-use super::print_json;
 use bikedyn::Design;
+use bikedyn::analysis::eigen::SWEEP_RUN;
+use bikedyn::analysis::{self, CharacteristicPolynomial, Eigenvalue, Mode, ModeName, ModeShape, SpeedGrid};
+use rayon::prelude::*;
+
+use super::output::{self, JsonLayout, JsonNumbers};
+use super::{plot, warnings};
 
 use super::source::Source;
 
@@ -51,60 +53,211 @@ pub fn run(args: &Args) -> Result<(), String> {
     let design = args.source.load()?;
     let speeds = args.speeds.parse::<SpeedGrid>().map_err(|e| format!("--speeds `{}`: {e}", args.speeds))?.speeds();
     let polynomial = design.polynomial();
-    let table: Vec<Vec<Eigenvalue>> = polynomial.sweep(&speeds);
     if let Some(path) = &args.plot {
         draw(path, &design, polynomial, &speeds)?;
     }
     if let Some(path) = &args.plot_modes {
         draw_modes(path, &design, polynomial, &speeds)?;
     }
-    let shapes = if args.vectors { Some(shape_table(&design, &speeds, &table)?) } else { None };
-    let coordinates = &design.canonical().coordinates;
+    let table = Table { design: &design, speeds: &speeds, vectors: args.vectors };
     if args.json {
-        let eigenvalues: Vec<Vec<[f64; 2]>> =
-            table.iter().map(|row| row.iter().map(|&(re, im)| [re, im]).collect()).collect();
-        return print_json(&match &shapes {
-            None => json!({ "speeds": speeds, "eigenvalues": eigenvalues }),
-            Some(shapes) => {
-                let eigenvectors: Vec<Vec<&[[f64; 2]]>> =
-                    shapes.iter().map(|row| row.iter().map(|shape| &shape.amplitudes[..]).collect()).collect();
-                json!({ "speeds": speeds, "eigenvalues": eigenvalues, "eigenvectors": eigenvectors })
-            }
-        });
+        table.write_json(output::json_layout())
+    } else if args.csv {
+        table.write_csv()
+    } else {
+        outln!("Eigenvalues (1/s) of {} ({}), sorted by real part:", design.model().name, design.source());
+        if args.vectors {
+            outln!(
+                "Under each speed, each eigenvalue's eigenvector: modulus∠phase (degrees) of each coordinate, \
+                 the largest 1∠0°."
+            );
+        }
+        table.write_text()
     }
-    if args.csv {
-        let n = table.first().map_or(0, Vec::len);
+}
+
+/// Speeds a wave of blocks spans: the blocks of a wave are computed and formatted on all
+/// cores, then written in order, so that memory stays bounded however long the grid.
+const WAVE: usize = 16 * SWEEP_RUN;
+
+/// About the bytes a number takes in the output, for sizing a block's buffer.
+const BYTES_PER_NUMBER: usize = 24;
+
+/// What a pass over the speeds computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Needs {
+    Speeds,
+    Eigenvalues,
+    /// Eigenvalues and eigenvectors.
+    Shapes,
+}
+
+/// The eigenvalues (and eigenvectors) of a design at each of a grid of speeds, streamed to
+/// standard output as they are computed.
+struct Table<'a> {
+    design: &'a Design,
+    speeds: &'a [f64],
+    vectors: bool,
+}
+
+impl Table<'_> {
+    /// What a pass that writes every speed's eigenvalues (and eigenvectors) needs.
+    fn needs(&self) -> Needs {
+        if self.vectors { Needs::Shapes } else { Needs::Eigenvalues }
+    }
+
+    /// Writes `format(first, speeds, eigenvalues, shapes)` of each block of [`SWEEP_RUN`]
+    /// speeds (`first` the index of its first speed), with what `needs` asks for computed
+    /// (and the rest empty).
+    fn stream<F>(&self, needs: Needs, format: F) -> Result<(), String>
+    where
+        F: Fn(usize, &[f64], &[Vec<Eigenvalue>], &[Vec<ModeShape>], &mut Vec<u8>) + Sync,
+    {
+        let n = self.design.canonical().coordinates.len();
+        for (w, wave) in self.speeds.chunks(WAVE).enumerate() {
+            let blocks: Vec<Result<Vec<u8>, String>> = wave
+                .par_chunks(SWEEP_RUN)
+                .enumerate()
+                .map(|(b, block)| {
+                    let eigenvalues =
+                        if needs == Needs::Speeds { Vec::new() } else { self.design.polynomial().sweep(block) };
+                    let shapes = if needs == Needs::Shapes {
+                        shape_table(self.design, block, &eigenvalues)?
+                    } else {
+                        Vec::new()
+                    };
+                    let mut out = Vec::with_capacity(BYTES_PER_NUMBER * (1 + 4 * n) * block.len());
+                    format(w * WAVE + b * SWEEP_RUN, block, &eigenvalues, &shapes, &mut out);
+                    Ok(out)
+                })
+                .collect();
+            for block in blocks {
+                output::write_bytes(&block?)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// `{"eigenvalues": [...], "eigenvectors": [...], "speeds": [...]}` (keys in the order
+    /// `serde_json` writes them, and the command's `"warnings"` last).
+    fn write_json(&self, layout: JsonLayout) -> Result<(), String> {
+        let key = |index: usize, name: &str| {
+            let mut out = if index == 0 { b"{".to_vec() } else { Vec::new() };
+            layout.key(&mut out, index, 1, name);
+            out.push(b'[');
+            output::write_bytes(&out)
+        };
+        let end = |count: usize| {
+            let mut out = Vec::new();
+            layout.close(&mut out, count, 1, b']');
+            output::write_bytes(&out)
+        };
+        let count = self.speeds.len();
+        key(0, "eigenvalues")?;
+        self.stream(Needs::Eigenvalues, |first, _, eigenvalues, _, out| {
+            for (i, row) in eigenvalues.iter().enumerate() {
+                layout.element(out, first + i, 2);
+                row.write_json(out, layout, 2);
+            }
+        })?;
+        end(count)?;
+        let mut members = 1;
+        if self.vectors {
+            key(members, "eigenvectors")?;
+            self.stream(Needs::Shapes, |first, _, _, shapes, out| {
+                for (i, row) in shapes.iter().enumerate() {
+                    layout.element(out, first + i, 2);
+                    row.write_json(out, layout, 2);
+                }
+            })?;
+            end(count)?;
+            members += 1;
+        }
+        key(members, "speeds")?;
+        self.stream(Needs::Speeds, |first, speeds, _, _, out| {
+            for (i, v) in speeds.iter().enumerate() {
+                layout.element(out, first + i, 2);
+                v.write_json(out, layout, 2);
+            }
+        })?;
+        end(count)?;
+        members += 1;
+        let mut out = Vec::new();
+        let warned = warnings::all();
+        if !warned.is_empty() {
+            layout.key(&mut out, members, 1, "warnings");
+            out.push(b'[');
+            for (i, warning) in warned.iter().enumerate() {
+                layout.element(&mut out, i, 2);
+                out.extend_from_slice(serde_json::to_string(warning).map_err(|e| e.to_string())?.as_bytes());
+            }
+            layout.close(&mut out, warned.len(), 1, b']');
+            members += 1;
+        }
+        layout.close(&mut out, members, 0, b'}');
+        out.push(b'\n');
+        output::write_bytes(&out)
+    }
+
+    /// A header line, then the speed and `re`, `im` of each eigenvalue a line (and with
+    /// `--vectors` the amplitudes of each eigenvector).
+    fn write_csv(&self) -> Result<(), String> {
+        let n = 2 * self.design.canonical().coordinates.len();
         let mut header: Vec<String> = (1..=n).flat_map(|k| [format!("re{k}_per_s"), format!("im{k}_per_s")]).collect();
-        if shapes.is_some() {
+        if self.vectors {
+            let coordinates = &self.design.canonical().coordinates;
             header.extend(
                 (1..=n).flat_map(|k| {
                     coordinates.iter().flat_map(move |c| [format!("v{k}_{c}_re"), format!("v{k}_{c}_im")])
                 }),
             );
         }
-        println!("speed_m_per_s,{}", header.join(","));
-        for (i, (v, row)) in speeds.iter().zip(&table).enumerate() {
-            let mut cells: Vec<String> = row.iter().flat_map(|(re, im)| [re.to_string(), im.to_string()]).collect();
-            if let Some(shapes) = &shapes {
-                let amplitudes = shapes[i].iter().flat_map(|shape| shape.amplitudes.iter().flatten());
-                cells.extend(amplitudes.map(f64::to_string));
+        outln!("speed_m_per_s,{}", header.join(","));
+        self.stream(self.needs(), |_, speeds, eigenvalues, shapes, out| {
+            for (i, (&v, row)) in speeds.iter().zip(eigenvalues).enumerate() {
+                output::write_number(out, v);
+                for &(re, im) in row {
+                    for part in [re, im] {
+                        out.push(b',');
+                        output::write_number(out, part);
+                    }
+                }
+                for amplitude in shapes.get(i).into_iter().flatten().flat_map(|shape| shape.amplitudes.iter().flatten())
+                {
+                    out.push(b',');
+                    output::write_number(out, *amplitude);
+                }
+                out.push(b'\n');
             }
-            println!("{v},{}", cells.join(","));
-        }
-        return Ok(());
+        })
     }
-    println!("Eigenvalues (1/s) of {} ({}), sorted by real part:", design.model().name, design.source());
-    match &shapes {
-        None => print_table(&speeds, &table),
-        Some(shapes) => {
-            println!(
-                "Under each speed, each eigenvalue's eigenvector: modulus∠phase (degrees) of each coordinate, \
-                 the largest 1∠0°."
-            );
-            print_table_with_shapes(&speeds, &table, shapes, coordinates);
-        }
+
+    /// A fixed-width table, with `--vectors` a line per eigenvalue under each speed's row:
+    /// the eigenvalue and `name modulus∠phase°` of each coordinate in its eigenvector.
+    fn write_text(&self) -> Result<(), String> {
+        outln!("{:>9}  eigenvalues", "v (m/s)");
+        let coordinates = &self.design.canonical().coordinates;
+        self.stream(self.needs(), |_, speeds, eigenvalues, shapes, out| {
+            for (i, (&v, row)) in speeds.iter().zip(eigenvalues).enumerate() {
+                write_row(out, v, row);
+                for shape in shapes.get(i).into_iter().flatten() {
+                    let _ = write!(out, "{:>11}", "");
+                    write_cell(out, shape.eigenvalue);
+                    for (k, name) in coordinates.iter().enumerate() {
+                        let (modulus, phase) = (shape.modulus(k).unwrap_or(0.0), shape.phase_degrees(k).unwrap_or(0.0));
+                        let _ = write!(out, "  {name} {modulus:.4}∠{phase:>6.1}°");
+                    }
+                    out.push(b'\n');
+                }
+            }
+        })
     }
-    Ok(())
+}
+
+impl JsonNumbers for ModeShape {
+    fn write_json(&self, out: &mut Vec<u8>, layout: JsonLayout, depth: usize) {
+        self.amplitudes.write_json(out, layout, depth);
+    }
 }
 
 /// The eigenvectors of the eigenvalues in `table`, speed by speed.
@@ -192,38 +345,32 @@ fn draw(path: &Path, design: &Design, polynomial: &CharacteristicPolynomial, spe
 
 /// Speeds and eigenvalues as a fixed-width table.
 pub fn print_table(speeds: &[f64], table: &[Vec<Eigenvalue>]) {
-    println!("{:>9}  eigenvalues", "v (m/s)");
+    let mut out = format!("{:>9}  eigenvalues\n", "v (m/s)").into_bytes();
     for (v, row) in speeds.iter().zip(table) {
-        print_row(*v, row);
+        write_row(&mut out, *v, row);
     }
+    // A failure is kept and reported by `output::flush`.
+    let _ = output::write_bytes(&out);
 }
 
-/// [`print_table`] with, under each speed's row, a line per eigenvalue: the eigenvalue and
-/// `name modulus∠phase°` of each of `coordinates` in its eigenvector.
-fn print_table_with_shapes(speeds: &[f64], table: &[Vec<Eigenvalue>], shapes: &[Vec<ModeShape>], coordinates: &[&str]) {
-    println!("{:>9}  eigenvalues", "v (m/s)");
-    for ((v, row), shapes) in speeds.iter().zip(table).zip(shapes) {
-        print_row(*v, row);
-        for shape in shapes {
-            let amplitudes: Vec<String> = coordinates
-                .iter()
-                .enumerate()
-                .map(|(k, name)| {
-                    let (modulus, phase) = (shape.modulus(k).unwrap_or(0.0), shape.phase_degrees(k).unwrap_or(0.0));
-                    format!("{name} {modulus:.4}∠{phase:>6.1}°")
-                })
-                .collect();
-            println!("{:>11}{}  {}", "", cell(shape.eigenvalue), amplitudes.join("  "));
-        }
+fn write_row(out: &mut Vec<u8>, v: f64, row: &[Eigenvalue]) {
+    output::write_fixed(out, v, 3, 9, false);
+    out.push(b' ');
+    for &eigenvalue in row {
+        out.push(b' ');
+        write_cell(out, eigenvalue);
     }
-}
-
-fn print_row(v: f64, row: &[Eigenvalue]) {
-    let cells: Vec<String> = row.iter().map(|&e| cell(e)).collect();
-    println!("{v:>9.3}  {}", cells.join(" "));
+    out.push(b'\n');
 }
 
 /// An eigenvalue in a column 20 characters wide.
-fn cell((re, im): Eigenvalue) -> String {
-    if im == 0.0 { format!("{re:>10.4}          ") } else { format!("{re:>10.4} {:>+8.4}i", im) }
+fn write_cell(out: &mut Vec<u8>, (re, im): Eigenvalue) {
+    output::write_fixed(out, re, 4, 10, false);
+    if im == 0.0 {
+        out.extend_from_slice(&[b' '; 10]);
+    } else {
+        out.push(b' ');
+        output::write_fixed(out, im, 4, 8, true);
+        out.push(b'i');
+    }
 }

@@ -29,10 +29,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         map.insert("units".into(), Value::Object(units));
         return print_json(&Value::Object(map));
     }
-    println!("{} at this state: independent speeds set, the rest from the constraints", equations.model.name);
+    outln!("{} at this state: independent speeds set, the rest from the constraints", equations.model.name);
     let width = rows.iter().map(|(name, _, _)| name.len()).max().unwrap_or(0);
     for (name, value, unit) in rows {
-        println!("  {name:<width$}  {value:>22.15e} {unit}");
+        outln!("  {name:<width$}  {value:>22.15e} {unit}");
     }
     Ok(())
 }

@@ -42,34 +42,40 @@ pub fn run(args: &Args) -> Result<(), String> {
             .collect();
         return print_json(&json!({ "source": geometry.source(), "benchmark": benchmark, "bodies": bodies }));
     }
-    println!("Bodies generated from {}", geometry.source());
-    println!("(frame G: origin at the rear contact point, x forward, y to the rider's left, z up)\n");
+    outln!("Bodies generated from {}", geometry.source());
+    outln!("(frame G: origin at the rear contact point, x forward, y to the rider's left, z up)\n");
     print_bodies(&bodies);
-    println!("\nBenchmark parameters (Meijaard et al. 2007; axes x forward, y right, z down):");
+    outln!("\nBenchmark parameters (Meijaard et al. 2007; axes x forward, y right, z down):");
     // The Whipple model declares the benchmark parameters with their units and meanings.
     let model = models::find(models::DEFAULT_MODEL).map_err(|e| e.to_string())?;
     for declared in model.parameters {
         if let Some(value) = parameters.get(declared.name) {
-            println!("  {:<5} = {value:>14.8} {:<7} {}", declared.name, declared.unit, declared.meaning);
+            outln!("  {:<5} = {value:>14.8} {:<7} {}", declared.name, declared.unit, declared.meaning);
         }
     }
     Ok(())
 }
 
 fn print_bodies(bodies: &[BodySummary]) {
-    println!("{:<22} {:>9}   {:>26}", "body", "mass (kg)", "centre of mass x, y, z (m)");
+    outln!("{:<22} {:>9}   {:>26}", "body", "mass (kg)", "centre of mass x, y, z (m)");
     for body in bodies {
         let [x, y, z] = body.centre_of_mass;
-        println!("{:<22} {:>9.4}   {x:>8.4} {y:>8.4} {z:>8.4}", body.name, body.mass);
+        outln!("{:<22} {:>9.4}   {x:>8.4} {y:>8.4} {z:>8.4}", body.name, body.mass);
     }
     // Off-diagonal entries as the benchmark's IBxz: entries of the tensor, not ∫xz dm.
-    println!("\nInertia tensors about the centres of mass, G axes (kg m^2), entries (x, x), (y, y), …:");
-    println!("{:<22} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}", "body", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz");
+    outln!("\nInertia tensors about the centres of mass, G axes (kg m^2), entries (x, x), (y, y), …:");
+    outln!("{:<22} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}", "body", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz");
     for body in bodies {
         let i = body.inertia;
-        println!(
+        outln!(
             "{:<22} {:>9.5} {:>9.5} {:>9.5} {:>9.5} {:>9.5} {:>9.5}",
-            body.name, i[0][0], i[1][1], i[2][2], i[0][1], i[0][2], i[1][2]
+            body.name,
+            i[0][0],
+            i[1][1],
+            i[2][2],
+            i[0][1],
+            i[0][2],
+            i[1][2]
         );
     }
 }

@@ -115,13 +115,13 @@ pub fn models(args: &ModelsArgs) -> Result<(), String> {
     }
     for m in all {
         let default = if m.name == models::DEFAULT_MODEL { " (default)" } else { "" };
-        println!("{}{default}: {}", m.name, m.description);
-        println!("  q = ({}); {} parameters", m.coordinates.join(", "), m.parameters.len());
+        outln!("{}{default}: {}", m.name, m.description);
+        outln!("  q = ({}); {} parameters", m.coordinates.join(", "), m.parameters.len());
         let n = &m.nonlinear;
         let names = |role_wanted: Role| {
             n.coordinates.iter().filter(|c| c.role == role_wanted).map(|c| c.name).collect::<Vec<_>>().join(", ")
         };
-        println!(
+        outln!(
             "  nonlinear: state ({}), from the contact ({}), ignorable ({}); inputs ({})",
             names(Role::Independent),
             names(Role::Dependent),
@@ -131,7 +131,7 @@ pub fn models(args: &ModelsArgs) -> Result<(), String> {
         let bodies: Vec<String> = m.bodies.iter().map(|b| format!("{} ({})", b.name, b.mass)).collect();
         let wheels: Vec<String> =
             m.wheels.iter().map(|w| format!("{} ({}, radius {})", w.name, w.mass, w.radius)).collect();
-        println!("  bodies: {}; wheels: {}; gravity {}", bodies.join(", "), wheels.join(", "), m.gravity);
+        outln!("  bodies: {}; wheels: {}; gravity {}", bodies.join(", "), wheels.join(", "), m.gravity);
     }
     Ok(())
 }
@@ -147,8 +147,8 @@ pub fn bicycles(args: &BicyclesArgs) -> Result<(), String> {
     }
     for e in &entries {
         match &e.valid {
-            Ok(()) => println!("{:<22} {}", e.name, e.description),
-            Err(problem) => println!("{:<22} {} — not usable: {problem}", e.name, e.description),
+            Ok(()) => outln!("{:<22} {}", e.name, e.description),
+            Err(problem) => outln!("{:<22} {} — not usable: {problem}", e.name, e.description),
         }
     }
     Ok(())

@@ -35,13 +35,13 @@ pub fn run(args: &Args) -> Result<(), String> {
         let map: serde_json::Map<String, Value> = named.iter().map(|(n, m)| (n.to_string(), rows(m))).collect();
         return print_json(&Value::Object(map));
     }
-    println!("{} ({}), q = ({})", design.model().name, design.source(), f.coordinates.join(", "));
-    println!("{equation}, g = {} m/s²", f.g);
+    outln!("{} ({}), q = ({})", design.model().name, design.source(), f.coordinates.join(", "));
+    outln!("{equation}, g = {} m/s²", f.g);
     for (name, m) in named {
-        println!("\n{name}:");
+        outln!("\n{name}:");
         for i in 0..m.nrows() {
             let row: Vec<String> = (0..m.ncols()).map(|j| format!("{:>22.14}", m[(i, j)])).collect();
-            println!("{}", row.join(""));
+            outln!("{}", row.join(""));
         }
     }
     Ok(())

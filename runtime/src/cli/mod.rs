@@ -1,5 +1,9 @@
 //! The `bikedyn` command line.
 
+// First, so that its `outln!` is in scope in the commands.
+#[macro_use]
+pub mod output;
+
 mod design;
 mod eig;
 mod eom;
@@ -18,6 +22,8 @@ pub mod warnings;
 
 use clap::{Parser, Subcommand};
 
+use output::print_json;
+
 /// Self-stability of bicycles from the linearised Whipple model (Meijaard et al. 2007).
 ///
 /// Without a command, prints the benchmark bicycle's self-stable speed range and its
@@ -28,6 +34,10 @@ use clap::{Parser, Subcommand};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Lay JSON out indented even when standard output is not a terminal (it is compact
+    /// there, for scripts)
+    #[arg(long, global = true)]
+    pub pretty: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -71,6 +81,7 @@ pub enum Command {
 
 /// Runs the command line; `Err` carries the message for stderr.
 pub fn run(cli: Cli) -> Result<(), String> {
+    output::force_pretty(cli.pretty);
     match cli.command {
         None => stability::summary(),
         Some(Command::Matrices(args)) => matrices::run(&args),
@@ -85,19 +96,4 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Some(Command::Eom(args)) => eom::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
     }
-}
-
-/// Formats a JSON value for stdout; an object gains the command's `"warnings"`, when there
-/// are any.
-fn print_json(value: &serde_json::Value) -> Result<(), String> {
-    let warned = warnings::all();
-    let with_warnings = value.as_object().filter(|_| !warned.is_empty()).map(|object| {
-        let mut object = object.clone();
-        object.insert("warnings".into(), serde_json::json!(warned));
-        serde_json::Value::Object(object)
-    });
-    let text = serde_json::to_string_pretty(with_warnings.as_ref().unwrap_or(value))
-        .map_err(|e| format!("cannot write JSON: {e}"))?;
-    println!("{text}");
-    Ok(())
 }

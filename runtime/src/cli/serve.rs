@@ -1,6 +1,5 @@
 //! `bikedyn serve`: the designer page on a local web server.
 
-use std::io::Write;
 use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 
 use bikedyn::web;
@@ -32,8 +31,8 @@ pub fn run(args: &Args) -> Result<(), String> {
             eprintln!("warning: listening on {bound}: other computers on the network can reach the page");
         }
         // The first line of stdout is the address, for scripts that start the server on port 0.
-        println!("Serving the bicycle designer on http://{bound}/ (stop with Ctrl-C)");
-        std::io::stdout().flush().map_err(|e| e.to_string())?;
+        outln!("Serving the bicycle designer on http://{bound}/ (stop with Ctrl-C)");
+        super::output::flush()?;
         web::serve(listener).await.map_err(|e| format!("the server stopped: {e}"))
     })
 }

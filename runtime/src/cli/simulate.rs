@@ -140,16 +140,16 @@ fn number(x: f64) -> String {
 
 fn print_csv(t: &Trajectory) {
     let names: Vec<&str> = t.columns.iter().map(|c| c.name.as_str()).collect();
-    println!("{}", names.join(","));
+    outln!("{}", names.join(","));
     let rows = t.columns.first().map_or(0, |c| c.values.len());
     for i in 0..rows {
         let cells: Vec<String> = t.columns.iter().map(|c| number(c.values[i])).collect();
-        println!("{}", cells.join(","));
+        outln!("{}", cells.join(","));
     }
     let units: Vec<String> = t.columns.iter().map(|c| format!("{} {}", c.name, c.unit)).collect();
-    println!("# units: {}", units.join(", "));
+    outln!("# units: {}", units.join(", "));
     for line in summary_lines(t) {
-        println!("# {line}");
+        outln!("# {line}");
     }
 }
 
@@ -157,15 +157,15 @@ fn print_table(t: &Trajectory) {
     let titles: Vec<String> = t.columns.iter().map(|c| format!("{} ({})", c.name, c.unit)).collect();
     let widths: Vec<usize> = titles.iter().map(|h| h.chars().count().max(11) + 2).collect();
     let header: Vec<String> = titles.iter().zip(&widths).map(|(h, &w)| format!("{h:>w$}")).collect();
-    println!("{}", header.join(""));
+    outln!("{}", header.join(""));
     let rows = t.columns.first().map_or(0, |c| c.values.len());
     for i in 0..rows {
         let cells: Vec<String> =
             t.columns.iter().zip(&widths).map(|(c, &w)| format!("{:>w$.6}", c.values[i])).collect();
-        println!("{}", cells.join(""));
+        outln!("{}", cells.join(""));
     }
-    println!();
+    outln!();
     for line in summary_lines(t) {
-        println!("{line}");
+        outln!("{line}");
     }
 }

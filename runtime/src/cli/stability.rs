@@ -83,8 +83,8 @@ pub fn run(args: &Args) -> Result<(), String> {
             map.insert("speed".into(), json!(speed));
             return print_json(&Value::Object(map));
         }
-        println!("{}", check_sentence(&s, speed));
-        println!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
+        outln!("{}", check_sentence(&s, speed));
+        outln!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
         return Ok(());
     }
     if args.json {
@@ -96,14 +96,14 @@ pub fn run(args: &Args) -> Result<(), String> {
 
 fn print_stability(design: &Design, s: &Stability) {
     let speed = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.6} m/s ({:.2} km/h)", v * 3.6));
-    println!("{} ({}):", design.model().name, design.source());
-    println!("  weave speed        {}", speed(s.weave_speed));
-    println!("  capsize speed      {}", speed(s.capsize_speed));
-    println!("  weave born at      {}", speed(s.weave_birth_speed));
-    println!("  {}", range_text(s));
+    outln!("{} ({}):", design.model().name, design.source());
+    outln!("  weave speed        {}", speed(s.weave_speed));
+    outln!("  capsize speed      {}", speed(s.capsize_speed));
+    outln!("  weave born at      {}", speed(s.weave_birth_speed));
+    outln!("  {}", range_text(s));
     if s.stable_intervals.len() > 1 {
         let list: Vec<String> = s.stable_intervals.iter().map(|(lo, hi)| format!("[{lo:.4}, {hi:.4}]")).collect();
-        println!("  stable intervals   {} m/s", list.join(", "));
+        outln!("  stable intervals   {} m/s", list.join(", "));
     }
 }
 
@@ -131,12 +131,12 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
             .collect();
         return print_json(&json!({ "speed": speed, "bicycles": bicycles }));
     }
-    println!("Is {speed:.3} m/s ({:.1} km/h) self-stable?", speed * 3.6);
-    println!("{:<22} {:>12} {:>14} {:>15}  self-stable", "bicycle", "weave (m/s)", "capsize (m/s)", "below weave by");
+    outln!("Is {speed:.3} m/s ({:.1} km/h) self-stable?", speed * 3.6);
+    outln!("{:<22} {:>12} {:>14} {:>15}  self-stable", "bicycle", "weave (m/s)", "capsize (m/s)", "below weave by");
     let number = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
     for (name, s) in &rows {
         let c = s.at(speed);
-        println!(
+        outln!(
             "{name:<22} {:>12} {:>14} {:>15}  {}",
             number(s.weave_speed),
             number(s.capsize_speed),
@@ -153,12 +153,12 @@ pub fn summary() -> Result<(), String> {
         Source { model: models::DEFAULT_MODEL.to_string(), params: None, bicycle: None, geometry: None, strict: false };
     let design = source.load()?;
     let s = analyse(&design, analysis::DEFAULT_MAX_SPEED)?;
-    println!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");
+    outln!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");
     print_stability(&design, &s);
-    println!();
+    outln!();
     let speeds: Vec<f64> = (0..=10).map(f64::from).collect();
     let table = design.polynomial().sweep(&speeds);
-    println!("Eigenvalues (1/s):");
+    outln!("Eigenvalues (1/s):");
     super::eig::print_table(&speeds, &table);
     Ok(())
 }

@@ -112,7 +112,7 @@ fn intervals_text(point: &StudyPoint, format: fn(f64, f64) -> String, separator:
 }
 
 fn print_csv(study: &Study, points: &[StudyPoint]) {
-    println!("{},weave_speed_m_per_s,capsize_speed_m_per_s,stable_intervals_m_per_s,error", study.parameter());
+    outln!("{},weave_speed_m_per_s,capsize_speed_m_per_s,stable_intervals_m_per_s,error", study.parameter());
     let number = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
     for point in points {
         let error = point
@@ -120,7 +120,7 @@ fn print_csv(study: &Study, points: &[StudyPoint]) {
             .as_ref()
             .err()
             .map_or(String::new(), |e| format!("\"{}\"", e.to_string().replace('"', "\"\"")));
-        println!(
+        outln!(
             "{},{},{},{},{error}",
             point.value,
             number(point.weave_speed()),
@@ -131,7 +131,7 @@ fn print_csv(study: &Study, points: &[StudyPoint]) {
 }
 
 fn print_table(study: &Study, points: &[StudyPoint]) {
-    println!(
+    outln!(
         "Weave and capsize speeds of {} as {} varies (nominal {} {}):",
         study.source(),
         study.parameter(),
@@ -139,21 +139,21 @@ fn print_table(study: &Study, points: &[StudyPoint]) {
         study.unit()
     );
     let value_header = format!("{} ({})", study.parameter(), study.unit());
-    println!("{value_header:>24} {:>12} {:>14}  stable intervals (m/s)", "weave (m/s)", "capsize (m/s)");
+    outln!("{value_header:>24} {:>12} {:>14}  stable intervals (m/s)", "weave (m/s)", "capsize (m/s)");
     let number = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
     for point in points {
         let rest = match &point.outcome {
             Ok(_) => intervals_text(point, |lower, upper| format!("[{lower:.4}, {upper:.4}]"), ", "),
             Err(error) => format!("invalid: {error}"),
         };
-        println!(
+        outln!(
             "{:>24} {:>12} {:>14}  {rest}",
             format!("{:.6}", point.value),
             number(point.weave_speed()),
             number(point.capsize_speed())
         );
         for warning in &point.warnings {
-            println!("{:>24} warning: {warning}", "");
+            outln!("{:>24} warning: {warning}", "");
         }
     }
 }

@@ -7,6 +7,7 @@ mod cli_contract;
 mod cli_design;
 mod cli_geometry;
 mod cli_models;
+mod cli_output;
 mod cli_simulate;
 mod cli_speed_check;
 mod web_api;
