@@ -9,7 +9,7 @@ use bikedyn::analysis::{self, CharacteristicPolynomial, Eigenvalue, Mode, ModeNa
 use rayon::prelude::*;
 
 use super::output::{self, JsonLayout, JsonNumbers};
-use super::{plot, warnings};
+use super::plot;
 
 use super::source::Source;
 
@@ -181,22 +181,7 @@ impl Table<'_> {
             }
         })?;
         end(count)?;
-        members += 1;
-        let mut out = Vec::new();
-        let warned = warnings::all();
-        if !warned.is_empty() {
-            layout.key(&mut out, members, 1, "warnings");
-            out.push(b'[');
-            for (i, warning) in warned.iter().enumerate() {
-                layout.element(&mut out, i, 2);
-                out.extend_from_slice(serde_json::to_string(warning).map_err(|e| e.to_string())?.as_bytes());
-            }
-            layout.close(&mut out, warned.len(), 1, b']');
-            members += 1;
-        }
-        layout.close(&mut out, members, 0, b'}');
-        out.push(b'\n');
-        output::write_bytes(&out)
+        output::close_json_document(layout, members + 1)
     }
 
     /// A header line, then the speed and `re`, `im` of each eigenvalue a line (and with

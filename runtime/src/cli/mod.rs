@@ -4,6 +4,7 @@
 #[macro_use]
 pub mod output;
 
+mod batch;
 mod design;
 mod eig;
 mod eom;

@@ -183,6 +183,15 @@ impl<T: JsonNumbers, const N: usize> JsonNumbers for [T; N] {
     }
 }
 
+impl JsonNumbers for Option<f64> {
+    fn write_json(&self, out: &mut Vec<u8>, layout: JsonLayout, depth: usize) {
+        match self {
+            Some(value) => value.write_json(out, layout, depth),
+            None => out.extend_from_slice(b"null"),
+        }
+    }
+}
+
 impl JsonNumbers for (f64, f64) {
     fn write_json(&self, out: &mut Vec<u8>, layout: JsonLayout, depth: usize) {
         [self.0, self.1].write_json(out, layout, depth);
@@ -193,6 +202,31 @@ impl<T: JsonNumbers> JsonNumbers for Vec<T> {
     fn write_json(&self, out: &mut Vec<u8>, layout: JsonLayout, depth: usize) {
         self[..].write_json(out, layout, depth);
     }
+}
+
+/// Appends `text` as a JSON string.
+pub fn write_json_string(out: &mut Vec<u8>, text: &str) {
+    // Serialising a string into a vector cannot fail.
+    let _ = serde_json::to_writer(&mut *out, text);
+}
+
+/// Ends a JSON object written piece by piece at the top level, after its first `members`
+/// members: the command's `"warnings"` when there are any, `}` and a newline.
+pub fn close_json_document(layout: JsonLayout, members: usize) -> Result<(), String> {
+    let mut out = Vec::new();
+    let warned = warnings::all();
+    if !warned.is_empty() {
+        layout.key(&mut out, members, 1, "warnings");
+        out.push(b'[');
+        for (i, warning) in warned.iter().enumerate() {
+            layout.element(&mut out, i, 2);
+            write_json_string(&mut out, warning);
+        }
+        layout.close(&mut out, warned.len(), 1, b']');
+    }
+    layout.close(&mut out, members + usize::from(!warned.is_empty()), 0, b'}');
+    out.push(b'\n');
+    write_bytes(&out)
 }
 
 /// Appends `value` in the shortest form that reads back exactly, for CSV cells.

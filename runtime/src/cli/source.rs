@@ -48,10 +48,14 @@ impl Source {
 
     /// `parameters` validated for `model` as this source's options say.
     pub fn design(&self, model: &'static Model, parameters: ParameterSet) -> Result<Design, String> {
-        let strictness = if self.strict { Strictness::Strict } else { Strictness::Lenient };
-        let design = Design::with_strictness(model, parameters, strictness).map_err(|e| e.to_string())?;
+        let design = Design::with_strictness(model, parameters, self.strictness()).map_err(|e| e.to_string())?;
         design.warnings().iter().for_each(warnings::warn);
         Ok(design)
+    }
+
+    /// Whether `--strict` makes warnings errors.
+    pub fn strictness(&self) -> Strictness {
+        if self.strict { Strictness::Strict } else { Strictness::Lenient }
     }
 
     fn parameters(&self, model: &Model) -> Result<ParameterSet, String> {

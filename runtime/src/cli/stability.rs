@@ -5,10 +5,13 @@ use bikedyn::models;
 use bikedyn::params::library;
 use serde_json::{Value, json};
 
-use super::print_json;
+use std::path::{Path, PathBuf};
+
 use bikedyn::Design;
 
-use super::source::Source;
+use super::batch::{Batch, Columns};
+use super::output::{self, print_json};
+use super::source::{Source, load_geometry};
 use super::speed::{SpeedRange, parse_speed};
 
 #[derive(Debug, clap::Args)]
@@ -24,9 +27,24 @@ pub struct Args {
     /// With --check-speed: check every usable bicycle of the library
     #[arg(long, requires = "check_speed", conflicts_with_all = ["params", "bicycle", "geometry"])]
     pub all_bicycles: bool,
-    /// Print JSON (speeds in m/s)
-    #[arg(long)]
+    /// Print JSON (speeds in m/s); with --batch `{"rows": [...]}`
+    #[arg(long, conflicts_with = "csv")]
     pub json: bool,
+    /// The critical speeds of many designs: a CSV file (or `-` for standard input) with a
+    /// header naming the columns — every parameter of the model, or geometry inputs that
+    /// override those of the --geometry file — and a design a row. Prints, in input order,
+    /// each row's inputs, then weave_speed, capsize_speed, weave_birth_speed (m/s; empty
+    /// where there is none), self_stable_at (with --check-speed) and error (empty, or why
+    /// the row is not a design; an invalid row does not stop the batch)
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["params", "bicycle", "all_bicycles"])]
+    pub batch: Option<PathBuf>,
+    /// With --batch: print CSV (the default)
+    #[arg(long, requires = "batch")]
+    pub csv: bool,
+    /// With --batch: leave out the CSV header line, for outputs of parts of a file that are
+    /// concatenated
+    #[arg(long, requires = "batch")]
+    pub no_header: bool,
 }
 
 fn analyse(design: &Design, max_speed: f64) -> Result<Stability, String> {
@@ -74,6 +92,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     // clap makes --all-bicycles require --check-speed.
     if let Some(speed) = args.check_speed.filter(|_| args.all_bicycles) {
         return all_bicycles(args, speed);
+    }
+    if let Some(path) = &args.batch {
+        return batch(args, path);
     }
     let design = args.source.load()?;
     let s = analyse(&design, analysed_up_to(args))?;
@@ -145,6 +166,24 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
         );
     }
     Ok(())
+}
+
+fn batch(args: &Args, path: &Path) -> Result<(), String> {
+    let columns = match &args.source.geometry {
+        Some(base) => Columns::Geometry(Box::new(load_geometry(base)?)),
+        None => Columns::Parameters,
+    };
+    Batch {
+        model: args.source.model()?,
+        columns,
+        strictness: args.source.strictness(),
+        max_speed: analysed_up_to(args),
+        check_speed: args.check_speed,
+        json: args.json.then(output::json_layout),
+        header: !args.no_header,
+        path,
+    }
+    .run()
 }
 
 /// The main job: the benchmark bicycle's stable range and eigenvalue table.

@@ -3,6 +3,7 @@
 
 mod common;
 
+mod cli_batch;
 mod cli_contract;
 mod cli_design;
 mod cli_geometry;
