@@ -109,3 +109,35 @@ fn streamed_json_carries_the_warnings_of_the_command() {
     assert!(warnings[0].as_str().unwrap().contains("triangle inequality"), "{warnings:?}");
     assert_eq!(document["speeds"].as_array().unwrap().len(), fine_grid().len());
 }
+
+/// Peak resident memory (bytes) of one run of the binary with standard output discarded.
+#[cfg(target_os = "linux")]
+fn peak_memory(args: &[&str]) -> u64 {
+    let child = Command::new(BIN).args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let pid = child.id() as libc::pid_t;
+    let mut status = 0;
+    // SAFETY: `rusage` is plain data, written by wait4 for the child just spawned, which
+    // nothing else waits for.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let waited = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
+    assert_eq!(waited, pid, "wait4 failed");
+    assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0, "{args:?} failed");
+    // ru_maxrss is in KiB on Linux.
+    usage.ru_maxrss as u64 * 1024
+}
+
+#[test]
+#[cfg(target_os = "linux")]
+fn the_largest_eigenvalue_output_stays_within_64_mib() {
+    let path = std::env::temp_dir().join(format!("bikedyn-output-rider-lean-{}.toml", std::process::id()));
+    std::fs::write(&path, super::common::rider_lean_toml()).unwrap();
+    let rider_lean = path.to_str().unwrap();
+    let largest = bikedyn::analysis::grid::MAX_SPEEDS;
+    let speeds = format!("0:{}:0.0001", (largest - 1) as f64 * 1e-4);
+    // The largest output: every eigenvalue and eigenvector of the three-coordinate model.
+    for format in [&["--json", "--pretty"][..], &["--csv"]] {
+        let args = [&["eig", "--model", "rider_lean", "--params", rider_lean, "--vectors", "--speeds", &speeds], format].concat();
+        let peak = peak_memory(&args);
+        assert!(peak <= 64 << 20, "{args:?}: peak memory {:.1} MiB", peak as f64 / (1 << 20) as f64);
+    }
+}
