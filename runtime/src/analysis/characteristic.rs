@@ -9,6 +9,7 @@
 use crate::CanonicalForm;
 
 use super::AnalysisError;
+use super::polynomial::Polynomial;
 
 /// Most degrees of freedom the expansion by minors accepts (its table has 2ⁿ entries).
 pub const MAX_DOF: usize = 10;
@@ -85,6 +86,12 @@ impl CharacteristicPolynomial {
     pub fn coefficient(&self, k: usize, v: f64) -> f64 {
         let width = self.degree() + 1;
         self.coefficients[k..].iter().step_by(width).rev().fold(0.0, |sum, &a| sum * v + a)
+    }
+
+    /// The coefficient of `s^k` as a polynomial in `v`.
+    pub(super) fn speed_polynomial(&self, k: usize) -> Polynomial {
+        let width = self.degree() + 1;
+        Polynomial::new(self.coefficients[k..].iter().step_by(width).copied())
     }
 
     /// Writes the coefficients of `p(s, v)` in `s` at speed `v` (m/s), constant term first,

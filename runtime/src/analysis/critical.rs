@@ -14,12 +14,19 @@
 //! discriminant of `p`, the resultant of `p` and `p'` up to a constant factor. Both
 //! resultants are determinants of Bézout matrices (order n and 2n).
 //!
-//! Each function is sampled on a grid of [`BRACKET_STEP`], every sign change is refined by
-//! Brent's method to a few ulps, and the intervals between consecutive crossings are
-//! classified at their midpoints by the Liénard–Chipart criterion. Which function vanished
-//! tells how the stability changed: a `det K` root is a real crossing, a `Δ` root that
-//! bounds a stable interval is an oscillatory one (a real pair ±a cannot bound one: a > 0 is
-//! unstable).
+//! The coefficients of `p` are polynomials in `v`, so both functions and the discriminant are
+//! too: det K(v) a polynomial in v², the resultants polynomials in v expanded once per design
+//! (products and sums of the coefficient polynomials, see [`polynomial`](super::polynomial)).
+//! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
+//! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
+//! takes the closed form. Where a polynomial's degree is too high for that to be accurate
+//! (many coordinates), the function is sampled instead on a grid of [`BRACKET_STEP`] and each
+//! sign change refined by Brent's method.
+//!
+//! The intervals between consecutive crossings are classified at their midpoints by the
+//! Liénard–Chipart criterion. Which function vanished tells how the stability changed: a
+//! `det K` root is a real crossing, a `Δ` root that bounds a stable interval is an
+//! oscillatory one (a real pair ±a cannot bound one: a > 0 is unstable).
 
 use std::iter;
 
@@ -27,17 +34,23 @@ use serde::Serialize;
 
 use crate::CanonicalForm;
 
-use super::linalg::{bezout_determinant, determinant};
+use super::linalg::{bezout_determinant, bezout_terms, determinant};
+use super::polynomial::{Polynomial, PolynomialMatrix};
 use super::{AnalysisError, CharacteristicPolynomial};
 
 /// Upper end (m/s) of the speed range analysed by default.
 pub const DEFAULT_MAX_SPEED: f64 = 20.0;
 
-/// Grid spacing (m/s) on which sign changes are bracketed. Crossings of different kinds are
+/// Grid spacing (m/s) on which sign changes are bracketed where an event polynomial's
+/// degree is too high to isolate its roots. Crossings of different kinds are
 /// found however close (a weave and a capsize speed 1 mm/s apart give a 1 mm/s stable
 /// range), but two roots of the same function closer than this can be missed together: a
 /// mode whose real part just touches zero, or two collisions in one step.
 pub const BRACKET_STEP: f64 = 0.1;
+
+/// Half-width (relative to the speed, at least 1 m/s) of the first bracket about a root of
+/// an event polynomial in which the event function's sign change is sought.
+const REFINEMENT_BRACKET: f64 = 1e-11;
 
 /// Highest speed (m/s) the analysis accepts, 36 000 km/h, far beyond any bicycle. It bounds
 /// the bracketing grid to 10⁵ intervals of [`BRACKET_STEP`]; a coarser grid would let the
@@ -96,6 +109,12 @@ impl CharacteristicPolynomial {
     /// The critical speeds on `[0, max_speed]` (m/s); `max_speed` must be positive and at
     /// most [`MAX_SPEED`].
     pub fn stability(&self, max_speed: f64) -> Result<Stability, AnalysisError> {
+        self.stability_by(max_speed, None)
+    }
+
+    /// The critical speeds with every event function sampled on a grid of spacing
+    /// `sampled` (m/s) when given, else from the roots of their polynomials.
+    fn stability_by(&self, max_speed: f64, sampled: Option<f64>) -> Result<Stability, AnalysisError> {
         if !(max_speed.is_finite() && max_speed > 0.0) {
             return Err(AnalysisError::InvalidSpeed {
                 what: "maximum speed",
@@ -106,8 +125,12 @@ impl CharacteristicPolynomial {
         if max_speed > MAX_SPEED {
             return Err(AnalysisError::SpeedAboveLimit { what: "maximum speed", value: max_speed });
         }
-        let mut functions = EventFunctions::new(self);
-        let crossings = functions.roots(&[Event::RealCrossing, Event::OscillatoryCrossing], max_speed);
+        let mut functions = EventFunctions::new(self, sampled);
+        let mut crossings = Vec::new();
+        for event in [Event::RealCrossing, Event::OscillatoryCrossing] {
+            functions.roots(event, max_speed, &mut crossings);
+        }
+        crossings.sort_by(|a, b| a.speed.total_cmp(&b.speed).then(a.event.cmp(&b.event)));
         let intervals = functions.stable_intervals(&crossings, max_speed);
         let weave = intervals.iter().find(|interval| interval.entered_by == Some(Event::OscillatoryCrossing));
         let weave_speed = weave.map(|interval| interval.lower);
@@ -153,6 +176,9 @@ struct StableInterval {
 /// The event functions of one characteristic polynomial, with reusable scratch space.
 struct EventFunctions<'a> {
     polynomial: &'a CharacteristicPolynomial,
+    /// `Some(step)`: roots from sign changes on a grid of this spacing (m/s) rather than from
+    /// the event polynomials.
+    sampled: Option<f64>,
     /// Coefficients of p in s at the speed last evaluated, constant term first.
     coefficients: Vec<f64>,
     /// The two polynomials whose resultant is being taken: the even and odd parts E, O of
@@ -162,10 +188,11 @@ struct EventFunctions<'a> {
 }
 
 impl<'a> EventFunctions<'a> {
-    fn new(polynomial: &'a CharacteristicPolynomial) -> Self {
+    fn new(polynomial: &'a CharacteristicPolynomial, sampled: Option<f64>) -> Self {
         let degree = polynomial.degree();
         Self {
             polynomial,
+            sampled,
             coefficients: vec![0.0; degree + 1],
             pair: (Vec::with_capacity(degree + 1), Vec::with_capacity(degree + 1)),
             matrix: vec![0.0; degree * degree],
@@ -212,31 +239,62 @@ impl<'a> EventFunctions<'a> {
         bezout_determinant(f, g, &mut self.matrix)
     }
 
-    /// Roots in `(0, max_speed)` of each of `events`, sorted by speed.
-    fn roots(&mut self, events: &[Event], max_speed: f64) -> Vec<Crossing> {
-        let steps = (max_speed / BRACKET_STEP).ceil().max(1.0) as usize;
-        let speed = |i: usize| max_speed * i as f64 / steps as f64;
-        let mut previous: Vec<f64> = events.iter().map(|&event| self.value(event, 0.0)).collect();
-        let mut roots = Vec::new();
-        let mut brackets = Vec::new();
-        for i in 1..=steps {
-            self.polynomial.coefficients_at(speed(i), &mut self.coefficients);
-            for (&event, before) in events.iter().zip(&mut previous) {
-                let value = self.evaluate(event);
-                if value == 0.0 && i < steps {
-                    roots.push(Crossing { speed: speed(i), event });
-                } else if *before * value < 0.0 {
-                    brackets.push((event, (speed(i - 1), *before), (speed(i), value)));
+    /// Appends the roots of `event`'s function in `(0, max_speed)`: those of its polynomial
+    /// in the speed, or where its degree is too high, the sign changes on the grid.
+    fn roots(&mut self, event: Event, max_speed: f64, crossings: &mut Vec<Crossing>) {
+        let mut speeds = Vec::new();
+        let found = match (self.sampled, event) {
+            (Some(_), _) => None,
+            (None, Event::RealCrossing) => self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut speeds),
+            (None, _) => event_polynomial(self.polynomial, event).roots_below(max_speed, &mut speeds).map(|()| {
+                for speed in &mut speeds {
+                    *speed = self.refined(event, *speed);
                 }
-                *before = value;
+            }),
+        };
+        if found.is_none() {
+            speeds.clear();
+            self.sampled_roots(event, max_speed, self.sampled.unwrap_or(BRACKET_STEP), &mut speeds);
+        }
+        crossings.extend(speeds.into_iter().map(|speed| Crossing { speed, event }));
+    }
+
+    /// The root of `event`'s function next to `estimate`, a root of its polynomial. The
+    /// expanded coefficients of a resultant lose more to cancellation than the function
+    /// evaluated from the coefficients of p at one speed (a discriminant's near 2 m/s: ~1e-11
+    /// m/s), so the root is refined on the latter by Brent's method, in a bracket grown
+    /// about `estimate` until the sign changes.
+    fn refined(&mut self, event: Event, estimate: f64) -> f64 {
+        let value = self.value(event, estimate);
+        let scale = estimate.max(1.0);
+        let mut width = REFINEMENT_BRACKET * scale;
+        while value != 0.0 && width <= 1e-6 * scale {
+            for end in [estimate - width, estimate + width] {
+                let at_end = self.value(event, end);
+                if at_end * value <= 0.0 {
+                    return brent(|v| self.value(event, v), (estimate, value), (end, at_end));
+                }
             }
+            width *= 16.0;
         }
-        for (event, lower, upper) in brackets {
-            let speed = brent(|v| self.value(event, v), lower, upper);
-            roots.push(Crossing { speed, event });
+        estimate
+    }
+
+    /// The roots of `event`'s function in `(0, max_speed)`, ascending, from its sign changes on
+    /// a grid of spacing `step` (m/s) refined by Brent's method.
+    fn sampled_roots(&mut self, event: Event, max_speed: f64, step: f64, roots: &mut Vec<f64>) {
+        let steps = (max_speed / step).ceil().max(1.0) as usize;
+        let speed = |i: usize| max_speed * i as f64 / steps as f64;
+        let mut before = self.value(event, 0.0);
+        for i in 1..=steps {
+            let value = self.value(event, speed(i));
+            if value == 0.0 && i < steps {
+                roots.push(speed(i));
+            } else if before * value < 0.0 {
+                roots.push(brent(|v| self.value(event, v), (speed(i - 1), before), (speed(i), value)));
+            }
+            before = value;
         }
-        roots.sort_by(|a, b| a.speed.total_cmp(&b.speed).then(a.event.cmp(&b.event)));
-        roots
     }
 
     /// Whether every root of p at `v` lies in the open left half-plane, by the
@@ -292,7 +350,8 @@ impl<'a> EventFunctions<'a> {
     /// The highest collision of two real eigenvalues below `weave_speed` after which fewer
     /// eigenvalues are real, judged at the midpoints between consecutive collisions.
     fn weave_birth(&mut self, weave_speed: f64) -> Option<f64> {
-        let collisions = self.roots(&[Event::Collision], weave_speed);
+        let mut collisions = Vec::new();
+        self.roots(Event::Collision, weave_speed, &mut collisions);
         let bounds: Vec<f64> =
             iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
         let counts: Vec<usize> = bounds
@@ -306,6 +365,42 @@ impl<'a> EventFunctions<'a> {
             .find(|(_, around)| around[1] < around[0])
             .map(|(collision, _)| collision.speed)
     }
+}
+
+/// The event function of `event` (not [`Event::RealCrossing`]) as a polynomial in the speed:
+/// the Bézout determinant of the polynomials whose resultant it is, with the coefficients of
+/// p as polynomials in v, exactly as [`EventFunctions::evaluate`] takes it numerically.
+fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> Polynomial {
+    let degree = polynomial.degree();
+    let c: Vec<Polynomial> = (0..=degree).map(|k| polynomial.speed_polynomial(k)).collect();
+    let zero = Polynomial::default();
+    let (f, g): (Vec<&Polynomial>, Vec<Polynomial>) = match event {
+        Event::RealCrossing => unreachable!("det K is a coefficient of p"),
+        Event::OscillatoryCrossing => {
+            let n = degree / 2;
+            (
+                (0..=n).map(|k| &c[2 * k]).collect(),
+                (0..=n).map(|k| if k < n { c[2 * k + 1].clone() } else { zero.clone() }).collect(),
+            )
+        }
+        Event::Collision => (
+            c.iter().collect(),
+            (0..=degree).map(|k| if k < degree { c[k + 1].scaled((k + 1) as f64) } else { zero.clone() }).collect(),
+        ),
+    };
+    let m = f.len() - 1;
+    let longest = |list: &mut dyn Iterator<Item = &Polynomial>| list.map(|p| p.coefficients().len()).max().unwrap_or(0);
+    let stride = (longest(&mut f.iter().copied()) + longest(&mut g.iter())).max(1);
+    let mut matrix = PolynomialMatrix::zeros(m, stride);
+    for i in 0..m {
+        for j in 0..m {
+            for (h, l) in bezout_terms(m, i, j) {
+                matrix.add_product(i, j, 1.0, f[h], &g[l]);
+                matrix.add_product(i, j, -1.0, f[l], &g[h]);
+            }
+        }
+    }
+    matrix.determinant()
 }
 
 /// Root of `f` in `[a, b]`, given `(a, f(a))` and `(b, f(b))` of opposite signs, by Brent's
@@ -510,6 +605,150 @@ mod tests {
         let error = stability(&benchmark_form(), 1e6).unwrap_err();
         assert_eq!(error, AnalysisError::SpeedAboveLimit { what: "maximum speed", value: 1e6 });
         assert_eq!(error.to_string(), "maximum speed 1e6 m/s is above the 10000 m/s the analysis covers");
+    }
+
+    /// SplitMix64: uniform numbers in [0, 1), reproducible without a dependency.
+    struct Uniform(u64);
+
+    impl Uniform {
+        fn next(&mut self) -> f64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) as f64 / 2f64.powi(64)
+        }
+
+        fn between(&mut self, lower: f64, upper: f64) -> f64 {
+            lower + (upper - lower) * self.next()
+        }
+    }
+
+    /// A random design of the default model: every parameter but gravity of the benchmark
+    /// bicycle scaled by a factor in [0.5, 2] (log-uniform), retried until `Design::new`
+    /// accepts it; then, by `index`, as it is, with steer damping and stiffness (C0, Ks), with
+    /// a coupled third coordinate, or (every other design) with the entries of C1, K0 and K2
+    /// scaled by factors in [-1, 3]. The Whipple structure gives a det K linear in v² and, from parameters alone,
+    /// never several stable intervals; the last variant does, and is stable at low speeds.
+    fn random_form(random: &mut Uniform, index: usize) -> CanonicalForm {
+        let model = crate::models::find(crate::models::DEFAULT_MODEL).unwrap();
+        let mut form = loop {
+            let mut set = crate::params::library::benchmark();
+            for parameter in model.parameters.iter().filter(|p| p.name != model.gravity) {
+                let value = set.get(parameter.name).unwrap();
+                set.set(parameter.name, value * random.between(-1.0, 1.0).exp2());
+            }
+            if let Ok(design) = crate::Design::new(model, set) {
+                break design.canonical().clone();
+            }
+        };
+        let steer = model.steer_index().unwrap();
+        match index % 6 {
+            0 => form,
+            1 => {
+                form.c0[(steer, steer)] = random.between(0.0, 2.0);
+                form.ks[(steer, steer)] = random.between(-2.0, 5.0);
+                form
+            }
+            2 => with_extra_coordinate(form, random.between(-0.5, 0.5)),
+            _ => {
+                for matrix in [&mut form.c1, &mut form.k0, &mut form.k2] {
+                    matrix.iter_mut().for_each(|entry| *entry *= random.between(-1.0, 3.0));
+                }
+                form
+            }
+        }
+    }
+
+    /// `got` equals `expected` to 1e-12 m/s in every speed, or says where it does not.
+    fn compare(got: &Stability, expected: &Stability) -> Result<(), String> {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12;
+        let option = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(a), Some(b)) => close(a, b),
+            (a, b) => a == b,
+        };
+        let same = option(got.weave_speed, expected.weave_speed)
+            && option(got.capsize_speed, expected.capsize_speed)
+            && option(got.weave_birth_speed, expected.weave_birth_speed)
+            && option(got.stable_range.map(|r| r.0), expected.stable_range.map(|r| r.0))
+            && option(got.stable_range.and_then(|r| r.1), expected.stable_range.and_then(|r| r.1))
+            && got.stable_range.map(|r| r.1.is_some()) == expected.stable_range.map(|r| r.1.is_some())
+            && got.stable_intervals.len() == expected.stable_intervals.len()
+            && got
+                .stable_intervals
+                .iter()
+                .zip(&expected.stable_intervals)
+                .all(|(a, b)| close(a.0, b.0) && close(a.1, b.1));
+        if same { Ok(()) } else { Err(format!("{got:?}\n   vs {expected:?}")) }
+    }
+
+    #[test]
+    fn polynomial_roots_give_the_sampled_critical_speeds_for_random_designs() {
+        use rayon::prelude::*;
+        /// How one design's speeds compare, and what kind of design it is.
+        #[derive(Default)]
+        struct Tally {
+            never_stable: usize,
+            several_intervals: usize,
+            stable_at_rest: usize,
+            decided_on_the_fine_grid: usize,
+        }
+        let tally = (0..10_000usize)
+            .into_par_iter()
+            .map(|index| {
+                let mut random = Uniform(14 + 7919 * index as u64);
+                let form = random_form(&mut random, index);
+                let polynomial = CharacteristicPolynomial::new(&form).unwrap();
+                let got = polynomial.stability(DEFAULT_MAX_SPEED).unwrap();
+                let sampled = polynomial.stability_by(DEFAULT_MAX_SPEED, Some(BRACKET_STEP)).unwrap();
+                let mut fine = 0;
+                if compare(&got, &sampled).is_err() {
+                    // Two roots of one function within a grid step are missed together by the
+                    // sampling: then a grid a thousand times finer decides.
+                    let dense = polynomial.stability_by(DEFAULT_MAX_SPEED, Some(BRACKET_STEP / 1000.0)).unwrap();
+                    if let Err(difference) = compare(&got, &dense) {
+                        panic!("design {index}: {difference}\n   (the 0.1 m/s grid: {sampled:?})\n{form:?}");
+                    }
+                    fine = 1;
+                }
+                Tally {
+                    never_stable: usize::from(got.stable_intervals.is_empty()),
+                    several_intervals: usize::from(got.stable_intervals.len() > 1),
+                    stable_at_rest: usize::from(got.stable_intervals.first().is_some_and(|interval| interval.0 == 0.0)),
+                    decided_on_the_fine_grid: fine,
+                }
+            })
+            .reduce(Tally::default, |a, b| Tally {
+                never_stable: a.never_stable + b.never_stable,
+                several_intervals: a.several_intervals + b.several_intervals,
+                stable_at_rest: a.stable_at_rest + b.stable_at_rest,
+                decided_on_the_fine_grid: a.decided_on_the_fine_grid + b.decided_on_the_fine_grid,
+            });
+        let Tally { never_stable, several_intervals, stable_at_rest, decided_on_the_fine_grid } = tally;
+        eprintln!(
+            "{never_stable} designs never stable, {several_intervals} with several stable intervals, \
+             {stable_at_rest} stable from 0 m/s, {decided_on_the_fine_grid} decided on the fine grid"
+        );
+        assert!(never_stable > 1000 && several_intervals > 5 && stable_at_rest > 10);
+    }
+
+    #[test]
+    fn polynomial_roots_give_the_sampled_critical_speeds_for_the_library() {
+        let model = crate::models::find(crate::models::DEFAULT_MODEL).unwrap();
+        let entries = crate::params::library::entries();
+        for entry in entries.iter().filter(|entry| entry.valid.is_ok()) {
+            let set = crate::params::library::bicycle(entry.name).unwrap();
+            let design = crate::Design::new(model, set).unwrap();
+            for max_speed in [DEFAULT_MAX_SPEED, MAX_SPEED] {
+                let got = design.polynomial().stability(max_speed).unwrap();
+                let sampled = design.polynomial().stability_by(max_speed, Some(BRACKET_STEP)).unwrap();
+                compare(&got, &sampled)
+                    .unwrap_or_else(|difference| panic!("{} to {max_speed} m/s: {difference}", entry.name));
+            }
+        }
+        let benchmark = CharacteristicPolynomial::new(&benchmark_form()).unwrap();
+        let got = benchmark.stability(DEFAULT_MAX_SPEED).unwrap();
+        compare(&got, &benchmark.stability_by(DEFAULT_MAX_SPEED, Some(BRACKET_STEP)).unwrap()).unwrap();
     }
 
     #[test]

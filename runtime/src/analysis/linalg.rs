@@ -91,18 +91,20 @@ pub(crate) fn lu_solve(a: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
 /// for the same resultant has order m + deg g). `scratch` holds m² values.
 pub(super) fn bezout_determinant(f: &[f64], g: &[f64], scratch: &mut [f64]) -> f64 {
     let m = f.len() - 1;
-    // (f(x) g(y) - f(y) g(x)) / (x - y) = Σ B[i][j] x^i y^j.
     let matrix = &mut scratch[..m * m];
     for i in 0..m {
         for j in 0..m {
-            let mut entry = 0.0;
-            for k in 0..=i.min(m - 1 - j) {
-                entry += f[j + k + 1] * g[i - k] - f[i - k] * g[j + k + 1];
-            }
-            matrix[i * m + j] = entry;
+            matrix[i * m + j] = bezout_terms(m, i, j).map(|(h, l)| f[h] * g[l] - f[l] * g[h]).sum();
         }
     }
     determinant(matrix, m)
+}
+
+/// The terms of entry `(i, j)` of the order-`m` Bézout matrix of `f` and `g`, defined by
+/// (f(x) g(y) - f(y) g(x)) / (x - y) = Σ B[i][j] x^i y^j: the entry is the sum over the
+/// pairs `(h, l)` given of f_h g_l - f_l g_h.
+pub(super) fn bezout_terms(m: usize, i: usize, j: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..=i.min(m - 1 - j)).map(move |k| (j + k + 1, i - k))
 }
 
 #[cfg(test)]

@@ -22,6 +22,7 @@ pub mod modes;
 pub mod shapes;
 
 pub(crate) mod linalg;
+mod polynomial;
 #[cfg(test)]
 mod test_data;
 

@@ -1,0 +1,406 @@
+//! Real polynomials in one variable (the forward speed) and their real roots on an interval.
+//!
+//! The critical speeds are roots of polynomials in `v` whose coefficients follow from the
+//! canonical matrices once per design. Their real roots on `(0, b)` are isolated by Descartes'
+//! rule of signs in the Bernstein basis (the number of sign changes of the Bernstein
+//! coefficients on an interval bounds the number of roots there, and equals it when it is 0
+//! or 1), halving the interval by de Casteljau's algorithm until each piece holds at most one
+//! sign change; each isolated root is then polished by Newton's method kept inside its bracket
+//! (a step leaving it bisects instead) to a bracket of a few ulps. Quadratics take the closed
+//! form. Roots of even multiplicity, where the sign does not change, are not reported.
+
+/// Highest degree handled: beyond it the Bernstein coefficients on a long speed interval
+/// lose too much to rounding to be trusted, and the callers sample the functions instead.
+pub(super) const MAX_DEGREE: usize = 16;
+
+/// A piece narrower than this (relative to its position) with several sign changes is a
+/// cluster of roots closer than rounding separates: reported as one root when the sign
+/// changes across it, as none otherwise.
+const CLUSTER_WIDTH: f64 = 16.0 * f64::EPSILON;
+
+/// Newton steps allowed in one bracket; each step at least halves the bracket or converges
+/// quadratically, so this is never reached for a bracket of doubles.
+const POLISH_STEPS: usize = 128;
+
+/// A polynomial `Σ c[k] x^k`, constant term first, with no trailing zero coefficients (the
+/// zero polynomial has none at all).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(super) struct Polynomial(Vec<f64>);
+
+impl Polynomial {
+    /// The polynomial with `coefficients` (constant term first).
+    pub(super) fn new(coefficients: impl IntoIterator<Item = f64>) -> Self {
+        let mut polynomial = Self(coefficients.into_iter().collect());
+        polynomial.trim();
+        polynomial
+    }
+
+    /// The coefficients, constant term first.
+    pub(super) fn coefficients(&self) -> &[f64] {
+        &self.0
+    }
+
+    /// `factor · p`.
+    pub(super) fn scaled(&self, factor: f64) -> Self {
+        Self::new(self.0.iter().map(|c| factor * c))
+    }
+
+    /// The degree; `None` for the zero polynomial.
+    pub(super) fn degree(&self) -> Option<usize> {
+        self.0.len().checked_sub(1)
+    }
+
+    fn trim(&mut self) {
+        while self.0.last() == Some(&0.0) {
+            self.0.pop();
+        }
+    }
+
+    /// `p(x)` and `p'(x)`.
+    fn value_and_slope(&self, x: f64) -> (f64, f64) {
+        self.0.iter().rev().fold((0.0, 0.0), |(value, slope), &c| (value * x + c, slope * x + value))
+    }
+
+    /// The roots of odd multiplicity in the open interval `(0, upper)`, ascending, appended
+    /// to `roots`; `None` when the degree exceeds [`MAX_DEGREE`].
+    pub(super) fn roots_below(&self, upper: f64, roots: &mut Vec<f64>) -> Option<()> {
+        // An even polynomial (det K(v) always, the resultants without speed-independent
+        // damping) is one of half the degree in x².
+        if self.0.len() > 2 && self.0.iter().skip(1).step_by(2).all(|&c| c == 0.0) {
+            let start = roots.len();
+            Self(self.0.iter().step_by(2).copied().collect()).roots_below(upper * upper, roots)?;
+            roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
+            return Some(());
+        }
+        // Roots at 0 itself are not wanted: divide them out.
+        let zeros_at_origin = self.0.iter().take_while(|&&c| c == 0.0).count();
+        let reduced = Self(self.0[zeros_at_origin..].to_vec());
+        match reduced.degree() {
+            None | Some(0) => Some(()),
+            Some(1) => {
+                let root = -reduced.0[0] / reduced.0[1];
+                roots.extend(Some(root).filter(|&r| 0.0 < r && r < upper));
+                Some(())
+            }
+            Some(2) => {
+                reduced.quadratic_roots(upper, roots);
+                Some(())
+            }
+            Some(degree) if degree <= MAX_DEGREE => {
+                reduced.isolate(upper, roots);
+                Some(())
+            }
+            Some(_) => None,
+        }
+    }
+
+    /// The closed form for `c0 + c1 x + c2 x²`, with the root of larger modulus taken without
+    /// cancellation and the other from the product of the roots.
+    fn quadratic_roots(&self, upper: f64, roots: &mut Vec<f64>) {
+        let [c0, c1, c2] = self.0[..] else { unreachable!("a quadratic") };
+        let discriminant = c1 * c1 - 4.0 * c2 * c0;
+        // A double root does not change the sign.
+        if !(discriminant > 0.0) {
+            return;
+        }
+        let q = -0.5 * (c1 + discriminant.sqrt().copysign(c1));
+        let (mut first, mut second) = (q / c2, c0 / q);
+        if first > second {
+            (first, second) = (second, first);
+        }
+        roots.extend([first, second].into_iter().filter(|&r| 0.0 < r && r < upper));
+    }
+
+    /// Descartes' rule in the Bernstein basis on `[0, upper]`, then Newton in each bracket.
+    fn isolate(&self, upper: f64, roots: &mut Vec<f64>) {
+        let degree = self.0.len() - 1;
+        // p(upper · t) in the Bernstein basis of degree d on t ∈ [0, 1]:
+        // b_i = Σ_{j ≤ i} C(i, j) / C(d, j) · c_j upper^j.
+        let mut scaled = self.0.clone();
+        let mut power = 1.0;
+        for c in &mut scaled {
+            *c *= power;
+            power *= upper;
+        }
+        let mut bernstein = vec![0.0; degree + 1];
+        let mut ratio = vec![0.0; degree + 1]; // C(i, j) / C(d, j) for the current i
+        for i in 0..=degree {
+            // From row i − 1: C(i, j)/C(d, j) = C(i − 1, j)/C(d, j) · i / (i − j), and
+            // C(i, i)/C(d, i) = 1 / C(d, i).
+            for j in 0..i {
+                ratio[j] *= i as f64 / (i - j) as f64;
+            }
+            ratio[i] = binomial_reciprocal(degree, i);
+            bernstein[i] = (0..=i).map(|j| ratio[j] * scaled[j]).sum();
+        }
+
+        // Depth first, lower piece first, so the roots come out ascending.
+        let mut pieces = vec![Piece::Interval { lower: 0.0, width: 1.0, bernstein }];
+        while let Some(piece) = pieces.pop() {
+            let (lower, width, coefficients) = match piece {
+                Piece::Root(at) => {
+                    roots.push(at);
+                    continue;
+                }
+                Piece::Interval { lower, width, bernstein } => (lower, width, bernstein),
+            };
+            let changes = sign_changes(&coefficients);
+            if changes == 0 {
+                continue;
+            }
+            if changes == 1 || width <= CLUSTER_WIDTH * (lower + width) {
+                // An odd number of changes: the sign differs between the two ends.
+                if changes % 2 == 1 {
+                    let rising = first_nonzero(coefficients.iter()) < 0.0;
+                    roots.push(self.polish(upper * lower, upper * (lower + width), rising));
+                }
+                continue;
+            }
+            let (left, right) = de_casteljau_halves(&coefficients);
+            let middle = lower + 0.5 * width;
+            let across = first_nonzero(left.iter().rev()) * first_nonzero(right.iter());
+            pieces.push(Piece::Interval { lower: middle, width: 0.5 * width, bernstein: right });
+            // A root exactly at the split is an end value of both halves, found by neither.
+            if left[degree] == 0.0 && across < 0.0 {
+                pieces.push(Piece::Root(upper * middle));
+            }
+            pieces.push(Piece::Interval { lower, width: 0.5 * width, bernstein: left });
+        }
+    }
+
+    /// The root in `(a, b)`, where `p` changes sign (negative at `a` when `rising`), by Newton's
+    /// method that falls back to bisection whenever a step would leave the bracket.
+    fn polish(&self, mut a: f64, mut b: f64, rising: bool) -> f64 {
+        let mut x = 0.5 * (a + b);
+        for _ in 0..POLISH_STEPS {
+            let (value, slope) = self.value_and_slope(x);
+            if value == 0.0 {
+                return x;
+            }
+            if (value < 0.0) == rising {
+                a = x;
+            } else {
+                b = x;
+            }
+            let newton = x - value / slope;
+            let next = if a < newton && newton < b { newton } else { 0.5 * (a + b) };
+            let settled = (next - x).abs() <= f64::EPSILON * next.abs() || b - a <= 2.0 * f64::EPSILON * b.abs();
+            x = next;
+            if settled {
+                break;
+            }
+        }
+        x
+    }
+}
+
+/// A piece of `[0, 1]` still to examine, or a root found exactly at a split point.
+enum Piece {
+    Interval { lower: f64, width: f64, bernstein: Vec<f64> },
+    Root(f64),
+}
+
+/// The first non-zero value (0 when all are zero): the sign of the polynomial just inside
+/// the end of a piece where the coefficients start.
+fn first_nonzero<'a>(mut coefficients: impl Iterator<Item = &'a f64>) -> f64 {
+    coefficients.find(|&&c| c != 0.0).copied().unwrap_or(0.0)
+}
+
+/// 1 / C(n, k).
+fn binomial_reciprocal(n: usize, k: usize) -> f64 {
+    let k = k.min(n - k);
+    (0..k).fold(1.0, |product, i| product * (i + 1) as f64 / (n - i) as f64)
+}
+
+/// Sign changes along `coefficients`, zeros skipped.
+fn sign_changes(coefficients: &[f64]) -> usize {
+    let mut previous = 0.0;
+    let mut changes = 0;
+    for &c in coefficients.iter().filter(|&&c| c != 0.0) {
+        if previous * c < 0.0 {
+            changes += 1;
+        }
+        previous = c;
+    }
+    changes
+}
+
+/// The Bernstein coefficients of the same polynomial on the two halves of the interval.
+fn de_casteljau_halves(coefficients: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let degree = coefficients.len() - 1;
+    let mut work = coefficients.to_vec();
+    let mut left = Vec::with_capacity(degree + 1);
+    let mut right = vec![0.0; degree + 1];
+    left.push(work[0]);
+    right[degree] = work[degree];
+    for level in 1..=degree {
+        for i in 0..=degree - level {
+            work[i] = 0.5 * (work[i] + work[i + 1]);
+        }
+        left.push(work[0]);
+        right[degree - level] = work[degree - level];
+    }
+    (left, right)
+}
+
+/// `target += sign · a · b` on coefficient slices (constant term first); `target` holds at
+/// least `a.len() + b.len() - 1` values.
+fn add_product(target: &mut [f64], sign: f64, a: &[f64], b: &[f64]) {
+    for (i, &x) in a.iter().enumerate() {
+        let x = sign * x;
+        for (slot, &y) in target[i..].iter_mut().zip(b) {
+            *slot += x * y;
+        }
+    }
+}
+
+/// Length of `coefficients` without its trailing zeros.
+fn trimmed_length(coefficients: &[f64]) -> usize {
+    coefficients.iter().rposition(|&c| c != 0.0).map_or(0, |last| last + 1)
+}
+
+/// A square matrix of polynomials, each entry in a slot of `stride` coefficients.
+pub(super) struct PolynomialMatrix {
+    size: usize,
+    stride: usize,
+    values: Vec<f64>,
+}
+
+impl PolynomialMatrix {
+    /// The `size`×`size` zero matrix whose entries have degree below `stride`.
+    pub(super) fn zeros(size: usize, stride: usize) -> Self {
+        Self { size, stride, values: vec![0.0; size * size * stride] }
+    }
+
+    /// `entry(row, column) += sign · a · b`.
+    pub(super) fn add_product(&mut self, row: usize, column: usize, sign: f64, a: &Polynomial, b: &Polynomial) {
+        let start = (row * self.size + column) * self.stride;
+        add_product(&mut self.values[start..start + self.stride], sign, &a.0, &b.0);
+    }
+
+    /// The determinant, expanded by minors over column subsets like the characteristic
+    /// polynomial itself: products and sums only, so exact zeros (such as a factor `v` in
+    /// every term) stay exact.
+    pub(super) fn determinant(&self) -> Polynomial {
+        let (size, stride) = (self.size, self.stride);
+        let entry_lengths: Vec<usize> = self.values.chunks_exact(stride).map(trimmed_length).collect();
+        let minor_stride = size * (stride - 1) + 1;
+        // minors[mask]: the determinant of rows 0..|mask| on the columns in `mask`.
+        let mut minors = vec![0.0; (1 << size) * minor_stride];
+        let mut lengths = vec![0; 1 << size];
+        minors[0] = 1.0;
+        lengths[0] = 1;
+        for mask in 0..(1usize << size) - 1 {
+            let row = mask.count_ones() as usize;
+            let length = lengths[mask];
+            if length == 0 {
+                continue;
+            }
+            let (done, rest) = minors.split_at_mut((mask + 1) * minor_stride);
+            let minor = &done[mask * minor_stride..][..length];
+            for column in (0..size).filter(|c| mask & (1 << c) == 0) {
+                let index = row * size + column;
+                let entry = &self.values[index * stride..][..entry_lengths[index]];
+                if entry.is_empty() {
+                    continue;
+                }
+                let sign = if (mask >> column).count_ones() % 2 == 0 { 1.0 } else { -1.0 };
+                let extended = mask | (1 << column);
+                let target = &mut rest[(extended - mask - 1) * minor_stride..][..minor_stride];
+                add_product(target, sign, minor, entry);
+                lengths[extended] = lengths[extended].max(length + entry.len() - 1);
+            }
+        }
+        let full = (1 << size) - 1;
+        Polynomial::new(minors[full * minor_stride..][..lengths[full]].iter().copied())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The polynomial with the given roots and leading coefficient.
+    fn with_roots(leading: f64, roots: &[f64]) -> Polynomial {
+        let mut coefficients = vec![leading];
+        for &root in roots {
+            let mut next = vec![0.0; coefficients.len() + 1];
+            for (k, &c) in coefficients.iter().enumerate() {
+                next[k + 1] += c;
+                next[k] -= root * c;
+            }
+            coefficients = next;
+        }
+        Polynomial::new(coefficients)
+    }
+
+    fn roots_below(polynomial: &Polynomial, upper: f64) -> Vec<f64> {
+        let mut roots = Vec::new();
+        polynomial.roots_below(upper, &mut roots).expect("a degree the isolation handles");
+        roots
+    }
+
+    fn assert_roots(got: &[f64], expected: &[f64]) {
+        assert_eq!(got.len(), expected.len(), "{got:?} vs {expected:?}");
+        for (g, e) in got.iter().zip(expected) {
+            // The coefficients of the products are rounded: the roots move by ~1e-14.
+            assert!((g - e).abs() <= 1e-12 * e.abs(), "{got:?} vs {expected:?}");
+        }
+    }
+
+    #[test]
+    fn finds_the_roots_inside_the_interval_in_order() {
+        let polynomial = with_roots(-3.0, &[7.5, 0.25, 19.0, 3.0, -2.0, 25.0, 11.0]);
+        assert_roots(&roots_below(&polynomial, 20.0), &[0.25, 3.0, 7.5, 11.0, 19.0]);
+    }
+
+    #[test]
+    fn separates_a_close_pair_and_skips_a_double_root() {
+        // Dyadic roots keep every coefficient exact, so the double root stays double.
+        let pair = 4.0 + 2f64.powi(-20);
+        let polynomial = with_roots(1.0, &[4.0, pair, 9.0, 9.0, 12.0]);
+        let roots = roots_below(&polynomial, 20.0);
+        assert_roots(&roots[2..], &[12.0]);
+        // The pair is ill-conditioned (p' ~ 2e-4 there): each root to 3 % of their distance.
+        assert!(
+            (roots[0] - 4.0).abs() < 0.03 * (pair - 4.0) && (roots[1] - pair).abs() < 0.03 * (pair - 4.0),
+            "{roots:?}"
+        );
+    }
+
+    #[test]
+    fn finds_a_root_exactly_at_a_split_point() {
+        // 10 halves [0, 20]; the other roots force the split.
+        assert_roots(&roots_below(&with_roots(2.0, &[9.0, 10.0, 11.0]), 20.0), &[9.0, 10.0, 11.0]);
+    }
+
+    #[test]
+    fn leaves_out_roots_at_zero_and_takes_even_polynomials_in_the_square() {
+        // x² (x² - 4)(x² - 9): roots ±2, ±3 and a double one at 0.
+        let polynomial = Polynomial::new([0.0, 0.0, 36.0, 0.0, -13.0, 0.0, 1.0]);
+        assert_roots(&roots_below(&polynomial, 20.0), &[2.0, 3.0]);
+        // The closed form of a quadratic, both roots and neither.
+        assert_roots(&roots_below(&with_roots(-1.5, &[1e-3, 5.0]), 20.0), &[1e-3, 5.0]);
+        assert!(roots_below(&Polynomial::new([1.0, 0.0, 1.0]), 20.0).is_empty());
+        assert!(roots_below(&Polynomial::default(), 20.0).is_empty());
+    }
+
+    #[test]
+    fn refuses_degrees_above_the_limit() {
+        let roots: Vec<f64> = (1..=MAX_DEGREE + 1).map(|k| k as f64 / 2.0).collect();
+        assert_eq!(with_roots(1.0, &roots).roots_below(20.0, &mut Vec::new()), None);
+    }
+
+    #[test]
+    fn determinant_of_a_polynomial_matrix() {
+        // [[x, 1], [2, x + 3]]: x² + 3x - 2.
+        let x = Polynomial::new([0.0, 1.0]);
+        let one = Polynomial::new([1.0]);
+        let mut matrix = PolynomialMatrix::zeros(2, 2);
+        matrix.add_product(0, 0, 1.0, &x, &one);
+        matrix.add_product(0, 1, 1.0, &one, &one);
+        matrix.add_product(1, 0, 2.0, &one, &one);
+        matrix.add_product(1, 1, 1.0, &Polynomial::new([3.0, 1.0]), &one);
+        assert_eq!(matrix.determinant(), Polynomial::new([-2.0, 3.0, 1.0]));
+    }
+}
