@@ -48,9 +48,12 @@ pub const DEFAULT_MAX_SPEED: f64 = 20.0;
 /// mode whose real part just touches zero, or two collisions in one step.
 pub const BRACKET_STEP: f64 = 0.1;
 
-/// Half-width (relative to the speed, at least 1 m/s) of the first bracket about a root of
-/// an event polynomial in which the event function's sign change is sought.
-const REFINEMENT_BRACKET: f64 = 1e-11;
+/// The refinement of a root of an event polynomial on its event function: the second point
+/// of the secant method, the farthest it may move, both relative to the speed (at least
+/// 1 m/s), and the most steps it takes.
+const SECANT_START: f64 = 1e-10;
+const SECANT_REACH: f64 = 1e-6;
+const SECANT_STEPS: usize = 8;
 
 /// Highest speed (m/s) the analysis accepts, 36 000 km/h, far beyond any bicycle. It bounds
 /// the bracketing grid to 10⁵ intervals of [`BRACKET_STEP`]; a coarser grid would let the
@@ -262,22 +265,33 @@ impl<'a> EventFunctions<'a> {
     /// The root of `event`'s function next to `estimate`, a root of its polynomial. The
     /// expanded coefficients of a resultant lose more to cancellation than the function
     /// evaluated from the coefficients of p at one speed (a discriminant's near 2 m/s: ~1e-11
-    /// m/s), so the root is refined on the latter by Brent's method, in a bracket grown
-    /// about `estimate` until the sign changes.
+    /// m/s), so the root is refined on the latter by the secant method from `estimate`,
+    /// which converges in two or three steps from there; a step that leaves the
+    /// neighbourhood of `estimate` (no root of the function there) keeps the estimate.
     fn refined(&mut self, event: Event, estimate: f64) -> f64 {
-        let value = self.value(event, estimate);
-        let scale = estimate.max(1.0);
-        let mut width = REFINEMENT_BRACKET * scale;
-        while value != 0.0 && width <= 1e-6 * scale {
-            for end in [estimate - width, estimate + width] {
-                let at_end = self.value(event, end);
-                if at_end * value <= 0.0 {
-                    return brent(|v| self.value(event, v), (estimate, value), (end, at_end));
-                }
+        let scale = estimate.abs().max(1.0);
+        let (mut x0, mut f0) = (estimate, self.value(event, estimate));
+        let mut x1 = estimate + SECANT_START * scale;
+        let mut f1 = self.value(event, x1);
+        for _ in 0..SECANT_STEPS {
+            if f0 == 0.0 {
+                return x0;
             }
-            width *= 16.0;
+            if f1 == f0 {
+                break;
+            }
+            let next = x1 - f1 * (x1 - x0) / (f1 - f0);
+            if !((next - estimate).abs() <= SECANT_REACH * scale) {
+                return estimate;
+            }
+            (x0, f0) = (x1, f1);
+            x1 = next;
+            if (x1 - x0).abs() <= 4.0 * f64::EPSILON * scale {
+                return x1;
+            }
+            f1 = self.value(event, x1);
         }
-        estimate
+        if f1.abs() < f0.abs() { x1 } else { x0 }
     }
 
     /// The roots of `event`'s function in `(0, max_speed)`, ascending, from its sign changes on
@@ -354,16 +368,21 @@ impl<'a> EventFunctions<'a> {
         self.roots(Event::Collision, weave_speed, &mut collisions);
         let bounds: Vec<f64> =
             iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
-        let counts: Vec<usize> = bounds
-            .windows(2)
-            .map(|pair| self.polynomial.eigenvalues(0.5 * (pair[0] + pair[1])).iter().filter(|e| e.1 == 0.0).count())
-            .collect();
-        collisions
-            .iter()
-            .zip(counts.windows(2))
-            .rev()
-            .find(|(_, around)| around[1] < around[0])
-            .map(|(collision, _)| collision.speed)
+        let real_eigenvalues = |interval: &[f64]| {
+            self.polynomial.eigenvalues(0.5 * (interval[0] + interval[1])).iter().filter(|e| e.1 == 0.0).count()
+        };
+        // From the top down, each interval's count computed once: usually only the two about
+        // the highest collision are needed.
+        let mut intervals = bounds.windows(2).rev();
+        let mut above = intervals.next().map(real_eigenvalues)?;
+        for (collision, interval) in collisions.iter().rev().zip(intervals) {
+            let below = real_eigenvalues(interval);
+            if above < below {
+                return Some(collision.speed);
+            }
+            above = below;
+        }
+        None
     }
 }
 

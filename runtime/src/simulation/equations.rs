@@ -4,8 +4,9 @@
 //! u_i, then dependent u_d), the velocity constraints A u = 0 with their rate A u̇ + b = 0, and
 //! the contact heights h(q) = 0. Here they are eliminated numerically:
 //! u_d = B u_i with B = −A_d⁻¹ A_i, u̇ = T u̇_i + t with T = [I; B], t = [0; −A_d⁻¹ b], and
-//! Kane's constrained equations (Tᵀ M T) u̇_i = Tᵀ (f − M t). The dependent coordinates are
-//! found from h(q) = 0 by Newton's method.
+//! Kane's constrained equations (Tᵀ M T) u̇_i = Tᵀ (f − M t), on stack matrices of the
+//! model's sizes ([`super::elimination`]). The dependent coordinates are found from h(q) = 0
+//! by Newton's method.
 
 use std::fmt;
 
@@ -14,6 +15,8 @@ use generated::{Model, Role};
 use crate::ParameterSet;
 use crate::analysis::linalg::{lu_factor, lu_solve};
 use crate::models::{ModelError, parameter_vector};
+
+use super::elimination::{self, Elimination, MAX_SPEEDS};
 
 /// Largest contact height accepted as "in contact" (m).
 pub const CONTACT_TOLERANCE: f64 = 1e-12;
@@ -91,16 +94,13 @@ pub struct Equations {
     steady: Vec<f64>,
     constraint_matrix: Vec<f64>,
     dynamics: Vec<f64>,
+    elimination: Box<dyn Elimination>,
     contact: Vec<f64>,
-    factor: Vec<f64>,
-    pivots: Vec<usize>,
-    elimination: Vec<f64>,
-    offset: Vec<f64>,
-    column: Vec<f64>,
-    mass_transform: Vec<f64>,
-    reduced: Vec<f64>,
-    weighted: Vec<f64>,
-    independent_accelerations: Vec<f64>,
+    /// Newton's method on the contact heights: the Jacobian in the dependent coordinates,
+    /// its pivots and the step.
+    contact_factor: Vec<f64>,
+    contact_pivots: Vec<usize>,
+    contact_step: Vec<f64>,
     rates: Rates,
 }
 
@@ -128,6 +128,11 @@ impl Equations {
                 n.holonomic
             )));
         }
+        let elimination = elimination::for_sizes(ni, nd).ok_or_else(|| {
+            unsupported(format!(
+                "{ni} independent and {nd} dependent speeds; the elimination takes 1 to {MAX_SPEEDS} of each"
+            ))
+        })?;
         let parameters = parameter_vector(model, set)?;
         let mut steady = vec![0.0; ni];
         (n.steady_speeds_into)(&parameters, 1.0, &mut steady);
@@ -146,16 +151,11 @@ impl Equations {
             steady,
             constraint_matrix: vec![0.0; nd * nu],
             dynamics: vec![0.0; nu * nu + nu + nd + 3],
+            elimination,
             contact: vec![0.0; n.holonomic * (1 + nq)],
-            factor: vec![0.0; nd.max(ni) * nd.max(ni)],
-            pivots: vec![0; nd.max(ni)],
-            elimination: vec![0.0; nd * ni],
-            offset: vec![0.0; nd],
-            column: vec![0.0; nd.max(n.holonomic)],
-            mass_transform: vec![0.0; nu * ni],
-            reduced: vec![0.0; ni * ni],
-            weighted: vec![0.0; nu],
-            independent_accelerations: vec![0.0; ni],
+            contact_factor: vec![0.0; n.holonomic * n.holonomic],
+            contact_pivots: vec![0; n.holonomic],
+            contact_step: vec![0.0; n.holonomic],
             rates: Rates {
                 speeds: vec![0.0; nu],
                 accelerations: vec![0.0; nu],
@@ -207,17 +207,17 @@ impl Equations {
             }
             for (i, row) in jacobian.chunks(nq).enumerate() {
                 for (j, &k) in self.dependent_coordinates.iter().enumerate() {
-                    self.factor[i * h + j] = row[k];
+                    self.contact_factor[i * h + j] = row[k];
                 }
             }
-            let step = &mut self.column[..h];
+            let step = &mut self.contact_step;
             step.copy_from_slice(residual);
-            if !lu_factor(&mut self.factor, h, &mut self.pivots) {
+            if !lu_factor(&mut self.contact_factor, h, &mut self.contact_pivots) {
                 return Err(EquationsError::NoContact {
                     reason: format!("the contact heights do not depend on {} here", names()),
                 });
             }
-            lu_solve(&self.factor, h, &self.pivots, step);
+            lu_solve(&self.contact_factor, h, &self.contact_pivots, step);
             for (&k, dx) in self.dependent_coordinates.iter().zip(step.iter()) {
                 q[k] -= dx;
             }
@@ -231,81 +231,13 @@ impl Equations {
     /// independent speeds `u_i` and inputs.
     pub fn rates(&mut self, q: &[f64], independent_speeds: &[f64], inputs: &[f64]) -> Result<&Rates, EquationsError> {
         let n = &self.model.nonlinear;
-        let (nu, ni) = (n.speeds.len(), n.independent_speeds);
-        let nd = nu - ni;
-
-        // u_d = B u_i, B = −A_d⁻¹ A_i.
         (n.velocity_constraints_into)(&self.parameters, q, &mut self.constraint_matrix);
-        for row in 0..nd {
-            for column in 0..nd {
-                self.factor[row * nd + column] = self.constraint_matrix[row * nu + ni + column];
-            }
-        }
-        if !lu_factor(&mut self.factor[..nd * nd], nd, &mut self.pivots) {
-            return Err(EquationsError::Singular { what: "velocity constraint matrix" });
-        }
-        let column = &mut self.column[..nd];
-        for i in 0..ni {
-            for (row, entry) in column.iter_mut().enumerate() {
-                *entry = -self.constraint_matrix[row * nu + i];
-            }
-            lu_solve(&self.factor, nd, &self.pivots, column);
-            for (row, entry) in column.iter().enumerate() {
-                self.elimination[row * ni + i] = *entry;
-            }
-        }
-        let speeds = &mut self.rates.speeds;
-        speeds[..ni].copy_from_slice(independent_speeds);
-        for d in 0..nd {
-            speeds[ni + d] = (0..ni).map(|i| self.elimination[d * ni + i] * independent_speeds[i]).sum();
-        }
-
-        (n.dynamics_into)(&self.parameters, q, speeds, inputs, &mut self.dynamics);
-        let (mass, rest) = self.dynamics.split_at(nu * nu);
-        let (forcing, rest) = rest.split_at(nu);
-        let (bias, velocity) = rest.split_at(nd);
-        // t_d = −A_d⁻¹ b.
-        for (o, b) in self.offset.iter_mut().zip(bias) {
-            *o = -b;
-        }
-        lu_solve(&self.factor, nd, &self.pivots, &mut self.offset);
-
-        // Tᵀ (f − M t) and Tᵀ M T.
-        for r in 0..nu {
-            let m_t: f64 = (0..nd).map(|d| mass[r * nu + ni + d] * self.offset[d]).sum();
-            self.weighted[r] = forcing[r] - m_t;
-        }
-        let elimination = &self.elimination;
-        for r in 0..nu {
-            for j in 0..ni {
-                self.mass_transform[r * ni + j] =
-                    mass[r * nu + j] + (0..nd).map(|d| mass[r * nu + ni + d] * elimination[d * ni + j]).sum::<f64>();
-            }
-        }
-        let rhs = &mut self.independent_accelerations;
-        for i in 0..ni {
-            rhs[i] = self.weighted[i] + (0..nd).map(|d| elimination[d * ni + i] * self.weighted[ni + d]).sum::<f64>();
-            for j in 0..ni {
-                self.reduced[i * ni + j] = self.mass_transform[i * ni + j]
-                    + (0..nd).map(|d| elimination[d * ni + i] * self.mass_transform[(ni + d) * ni + j]).sum::<f64>();
-            }
-        }
-        if !lu_factor(&mut self.reduced, ni, &mut self.pivots) {
-            return Err(EquationsError::Singular { what: "reduced mass matrix" });
-        }
-        let rhs = &mut self.independent_accelerations;
-        lu_solve(&self.reduced, ni, &self.pivots, rhs);
-        let accelerations = &mut self.rates.accelerations;
-        accelerations[..ni].copy_from_slice(rhs);
-        for d in 0..nd {
-            accelerations[ni + d] =
-                self.offset[d] + (0..ni).map(|i| self.elimination[d * ni + i] * rhs[i]).sum::<f64>();
-        }
-        self.rates.contact_velocity.copy_from_slice(&velocity[..3]);
-        let speeds = &self.rates.speeds;
-        self.rates.kinetic_energy =
-            0.5 * (0..nu).map(|r| speeds[r] * (0..nu).map(|s| mass[r * nu + s] * speeds[s]).sum::<f64>()).sum::<f64>();
-        if accelerations.iter().chain(speeds).any(|x| !x.is_finite()) || !self.rates.kinetic_energy.is_finite() {
+        self.elimination.dependent_speeds(&self.constraint_matrix, independent_speeds, &mut self.rates.speeds)?;
+        (n.dynamics_into)(&self.parameters, q, &self.rates.speeds, inputs, &mut self.dynamics);
+        self.elimination.accelerations(&self.dynamics, &mut self.rates)?;
+        let rates = &self.rates;
+        if rates.accelerations.iter().chain(&rates.speeds).any(|x| !x.is_finite()) || !rates.kinetic_energy.is_finite()
+        {
             return Err(EquationsError::NonFinite { what: "equations of motion" });
         }
         Ok(&self.rates)

@@ -1,5 +1,6 @@
 //! Nonlinear motion: the equations of motion on the generated evaluators, and their integration.
 
+mod elimination;
 pub mod equations;
 pub mod integrator;
 pub mod run;
