@@ -88,6 +88,14 @@ impl CharacteristicPolynomial {
         self.coefficients[k..].iter().step_by(width).rev().fold(0.0, |sum, &a| sum * v + a)
     }
 
+    /// Whether p(s, −v) = p(−s, v), as without speed-independent damping C0: every
+    /// coefficient of `s^k v^j` with j + k odd is zero, and the resultants of the critical
+    /// speeds are even in v.
+    pub(super) fn is_speed_symmetric(&self) -> bool {
+        let width = self.degree() + 1;
+        self.coefficients.iter().enumerate().all(|(index, &c)| c == 0.0 || (index / width + index % width) % 2 == 0)
+    }
+
     /// The coefficient of `s^k` as a polynomial in `v`.
     pub(super) fn speed_polynomial(&self, k: usize) -> Polynomial {
         let width = self.degree() + 1;

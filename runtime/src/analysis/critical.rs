@@ -19,12 +19,16 @@
 //! (products and sums of the coefficient polynomials, see [`polynomial`](super::polynomial)).
 //! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
 //! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
-//! takes the closed form. Where a polynomial's degree is too high for that to be accurate
-//! (many coordinates), the function is sampled instead on a grid of [`BRACKET_STEP`] and each
-//! sign change refined by Brent's method.
+//! takes the closed form. A resultant's root is then refined by the secant method on the
+//! function itself, evaluated from p's coefficients at one speed, which loses less to
+//! rounding than the expanded polynomial. Where a polynomial's degree is too high for the
+//! isolation to be accurate (the discriminant from three coordinates on), the function is
+//! sampled instead on a grid of [`BRACKET_STEP`] and each sign change refined by Brent's
+//! method; the tests compare both ways on 10 000 random designs.
 //!
 //! The intervals between consecutive crossings are classified at their midpoints by the
-//! Liénard–Chipart criterion. Which function vanished tells how the stability changed: a
+//! Liénard–Chipart criterion, the collisions below the weave speed by the number of real
+//! eigenvalues on either side (a Sturm count). Which function vanished tells how the stability changed: a
 //! `det K` root is a real crossing, a `Δ` root that bounds a stable interval is an
 //! oscillatory one (a real pair ±a cannot bound one: a > 0 is unstable).
 
@@ -35,7 +39,7 @@ use serde::Serialize;
 use crate::CanonicalForm;
 
 use super::linalg::{bezout_determinant, bezout_terms, determinant};
-use super::polynomial::{Polynomial, PolynomialMatrix};
+use super::polynomial::{MAX_DEGREE, Polynomial, PolynomialMatrix};
 use super::{AnalysisError, CharacteristicPolynomial};
 
 /// Upper end (m/s) of the speed range analysed by default.
@@ -249,6 +253,7 @@ impl<'a> EventFunctions<'a> {
         let found = match (self.sampled, event) {
             (Some(_), _) => None,
             (None, Event::RealCrossing) => self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut speeds),
+            (None, _) if resultant_degree(self.polynomial, event) > MAX_DEGREE => None,
             (None, _) => event_polynomial(self.polynomial, event).roots_below(max_speed, &mut speeds).map(|()| {
                 for speed in &mut speeds {
                     *speed = self.refined(event, *speed);
@@ -368,13 +373,19 @@ impl<'a> EventFunctions<'a> {
         self.roots(Event::Collision, weave_speed, &mut collisions);
         let bounds: Vec<f64> =
             iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
-        let real_eigenvalues = |interval: &[f64]| {
-            self.polynomial.eigenvalues(0.5 * (interval[0] + interval[1])).iter().filter(|e| e.1 == 0.0).count()
+        // Sturm's count of the real roots of p, or the eigenvalues' where it is unreliable.
+        let mut coefficients = vec![0.0; self.polynomial.degree() + 1];
+        let mut real_eigenvalues = |interval: &[f64]| {
+            let speed = 0.5 * (interval[0] + interval[1]);
+            self.polynomial.coefficients_at(speed, &mut coefficients);
+            Polynomial::new(coefficients.iter().copied())
+                .real_root_count()
+                .unwrap_or_else(|| self.polynomial.eigenvalues(speed).iter().filter(|e| e.1 == 0.0).count())
         };
         // From the top down, each interval's count computed once: usually only the two about
         // the highest collision are needed.
         let mut intervals = bounds.windows(2).rev();
-        let mut above = intervals.next().map(real_eigenvalues)?;
+        let mut above = intervals.next().map(&mut real_eigenvalues)?;
         for (collision, interval) in collisions.iter().rev().zip(intervals) {
             let below = real_eigenvalues(interval);
             if above < below {
@@ -384,6 +395,15 @@ impl<'a> EventFunctions<'a> {
         }
         None
     }
+}
+
+/// A bound on the degree of `event`'s resultant as a polynomial in v, or in v² when it is
+/// even, known before it is expanded: c_k has degree at most 2n − k in v, which makes the
+/// Hurwitz determinant of degree at most n(2n − 1) and the discriminant 2n(2n − 1).
+fn resultant_degree(polynomial: &CharacteristicPolynomial, event: Event) -> usize {
+    let n = polynomial.dof();
+    let degree = if event == Event::Collision { 2 * n * (2 * n - 1) } else { n * (2 * n - 1) };
+    if polynomial.is_speed_symmetric() { degree / 2 } else { degree }
 }
 
 /// The event function of `event` (not [`Event::RealCrossing`]) as a polynomial in the speed:

@@ -18,6 +18,10 @@ pub(super) const MAX_DEGREE: usize = 16;
 /// changes across it, as none otherwise.
 const CLUSTER_WIDTH: f64 = 16.0 * f64::EPSILON;
 
+/// A Sturm remainder whose leading coefficient is below this fraction of its largest one
+/// (or that is this small against the divisor) is too close to degenerate to count on.
+const STURM_TOLERANCE: f64 = 1e-9;
+
 /// Newton steps allowed in one bracket; each step at least halves the bracket or converges
 /// quadratically, so this is never reached for a bracket of doubles.
 const POLISH_STEPS: usize = 128;
@@ -59,6 +63,56 @@ impl Polynomial {
     /// `p(x)` and `p'(x)`.
     fn value_and_slope(&self, x: f64) -> (f64, f64) {
         self.0.iter().rev().fold((0.0, 0.0), |(value, slope), &c| (value * x + c, slope * x + value))
+    }
+
+    /// The number of distinct real roots, by Sturm's theorem: the sign changes of the
+    /// leading coefficients of p, p', and the negated remainders of Euclid's algorithm on
+    /// them, at −∞ less those at +∞. `None` when a remainder is close to losing its leading
+    /// term to rounding (nearly multiple roots, or a degenerate sequence), where the count
+    /// cannot be trusted.
+    pub(super) fn real_root_count(&self) -> Option<usize> {
+        let degree = self.degree()?;
+        let derivative: Vec<f64> = self.0.iter().enumerate().skip(1).map(|(k, &c)| k as f64 * c).collect();
+        let (mut previous, mut current) = (self.0.clone(), derivative);
+        let (mut at_minus_infinity, mut at_plus_infinity) = (0, 0);
+        let signs = |coefficients: &[f64]| {
+            let (lead, odd) = (coefficients[coefficients.len() - 1], (coefficients.len() - 1) % 2 == 1);
+            (lead.signum(), if odd { -lead.signum() } else { lead.signum() })
+        };
+        let (mut plus, mut minus) = signs(&previous);
+        for _ in 0..degree {
+            if current.is_empty() {
+                // p shares a root with p': a multiple root.
+                return None;
+            }
+            let (next_plus, next_minus) = signs(&current);
+            at_plus_infinity += usize::from(plus != next_plus);
+            at_minus_infinity += usize::from(minus != next_minus);
+            (plus, minus) = (next_plus, next_minus);
+            if current.len() == 1 {
+                return at_minus_infinity.checked_sub(at_plus_infinity);
+            }
+            // previous := −(previous mod current).
+            let lead = current[current.len() - 1];
+            for shift in (0..previous.len() - current.len() + 1).rev() {
+                let factor = previous[shift + current.len() - 1] / lead;
+                for (k, &c) in current.iter().enumerate() {
+                    previous[shift + k] -= factor * c;
+                }
+            }
+            previous.truncate(current.len() - 1);
+            let size = previous.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+            let scale = current.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+            previous.iter_mut().for_each(|c| *c = -*c);
+            if size <= STURM_TOLERANCE * scale {
+                return None;
+            }
+            if previous.last().is_some_and(|c| c.abs() <= STURM_TOLERANCE * size) {
+                return None;
+            }
+            std::mem::swap(&mut previous, &mut current);
+        }
+        None
     }
 
     /// The roots of odd multiplicity in the open interval `(0, upper)`, ascending, appended
@@ -134,37 +188,44 @@ impl Polynomial {
             bernstein[i] = (0..=i).map(|j| ratio[j] * scaled[j]).sum();
         }
 
-        // Depth first, lower piece first, so the roots come out ascending.
-        let mut pieces = vec![Piece::Interval { lower: 0.0, width: 1.0, bernstein }];
+        // Depth first, lower piece first, so the roots come out ascending. The Bernstein
+        // coefficients of the pending intervals are stacked in `stacked`, a piece each.
+        let length = degree + 1;
+        let mut pieces = vec![Piece::Interval { lower: 0.0, width: 1.0 }];
+        let mut stacked = bernstein;
+        let (mut left, mut right) = (vec![0.0; length], vec![0.0; length]);
         while let Some(piece) = pieces.pop() {
-            let (lower, width, coefficients) = match piece {
+            let (lower, width) = match piece {
                 Piece::Root(at) => {
                     roots.push(at);
                     continue;
                 }
-                Piece::Interval { lower, width, bernstein } => (lower, width, bernstein),
+                Piece::Interval { lower, width } => (lower, width),
             };
-            let changes = sign_changes(&coefficients);
-            if changes == 0 {
-                continue;
-            }
-            if changes == 1 || width <= CLUSTER_WIDTH * (lower + width) {
+            let coefficients = &stacked[stacked.len() - length..];
+            let changes = sign_changes(coefficients);
+            if changes == 1 || (changes > 1 && width <= CLUSTER_WIDTH * (lower + width)) {
                 // An odd number of changes: the sign differs between the two ends.
                 if changes % 2 == 1 {
                     let rising = first_nonzero(coefficients.iter()) < 0.0;
                     roots.push(self.polish(upper * lower, upper * (lower + width), rising));
                 }
+            } else if changes > 1 {
+                de_casteljau_halves(coefficients, &mut left, &mut right);
+                let middle = lower + 0.5 * width;
+                let across = first_nonzero(left.iter().rev()) * first_nonzero(right.iter());
+                stacked.truncate(stacked.len() - length);
+                pieces.push(Piece::Interval { lower: middle, width: 0.5 * width });
+                stacked.extend_from_slice(&right);
+                // A root exactly at the split is an end value of both halves, found by neither.
+                if left[degree] == 0.0 && across < 0.0 {
+                    pieces.push(Piece::Root(upper * middle));
+                }
+                pieces.push(Piece::Interval { lower, width: 0.5 * width });
+                stacked.extend_from_slice(&left);
                 continue;
             }
-            let (left, right) = de_casteljau_halves(&coefficients);
-            let middle = lower + 0.5 * width;
-            let across = first_nonzero(left.iter().rev()) * first_nonzero(right.iter());
-            pieces.push(Piece::Interval { lower: middle, width: 0.5 * width, bernstein: right });
-            // A root exactly at the split is an end value of both halves, found by neither.
-            if left[degree] == 0.0 && across < 0.0 {
-                pieces.push(Piece::Root(upper * middle));
-            }
-            pieces.push(Piece::Interval { lower, width: 0.5 * width, bernstein: left });
+            stacked.truncate(stacked.len() - length);
         }
     }
 
@@ -196,7 +257,7 @@ impl Polynomial {
 
 /// A piece of `[0, 1]` still to examine, or a root found exactly at a split point.
 enum Piece {
-    Interval { lower: f64, width: f64, bernstein: Vec<f64> },
+    Interval { lower: f64, width: f64 },
     Root(f64),
 }
 
@@ -226,27 +287,24 @@ fn sign_changes(coefficients: &[f64]) -> usize {
 }
 
 /// The Bernstein coefficients of the same polynomial on the two halves of the interval.
-fn de_casteljau_halves(coefficients: &[f64]) -> (Vec<f64>, Vec<f64>) {
+fn de_casteljau_halves(coefficients: &[f64], left: &mut [f64], right: &mut [f64]) {
     let degree = coefficients.len() - 1;
-    let mut work = coefficients.to_vec();
-    let mut left = Vec::with_capacity(degree + 1);
-    let mut right = vec![0.0; degree + 1];
-    left.push(work[0]);
-    right[degree] = work[degree];
+    right.copy_from_slice(coefficients);
+    left[0] = right[0];
     for level in 1..=degree {
         for i in 0..=degree - level {
-            work[i] = 0.5 * (work[i] + work[i + 1]);
+            right[i] = 0.5 * (right[i] + right[i + 1]);
         }
-        left.push(work[0]);
-        right[degree - level] = work[degree - level];
+        left[level] = right[0];
     }
-    (left, right)
 }
 
 /// `target += sign · a · b` on coefficient slices (constant term first); `target` holds at
 /// least `a.len() + b.len() - 1` values.
 fn add_product(target: &mut [f64], sign: f64, a: &[f64], b: &[f64]) {
-    for (i, &x) in a.iter().enumerate() {
+    // Polynomials in the speed without speed-independent damping are even or odd: half
+    // their coefficients are exact zeros.
+    for (i, &x) in a.iter().enumerate().filter(|(_, x)| **x != 0.0) {
         let x = sign * x;
         for (slot, &y) in target[i..].iter_mut().zip(b) {
             *slot += x * y;
@@ -383,6 +441,16 @@ mod tests {
         assert_roots(&roots_below(&with_roots(-1.5, &[1e-3, 5.0]), 20.0), &[1e-3, 5.0]);
         assert!(roots_below(&Polynomial::new([1.0, 0.0, 1.0]), 20.0).is_empty());
         assert!(roots_below(&Polynomial::default(), 20.0).is_empty());
+    }
+
+    #[test]
+    fn counts_real_roots_by_sturm_sequences() {
+        assert_eq!(with_roots(2.0, &[-3.0, 0.5, 1.0, 7.0]).real_root_count(), Some(4));
+        // (x² + 1)(x - 2)(x + 5)
+        let polynomial = Polynomial::new([-10.0, 3.0, -9.0, 3.0, 1.0]);
+        assert_eq!(polynomial.real_root_count(), Some(2));
+        assert_eq!(Polynomial::new([1.0, 0.0, 1.0, 0.0, 1.0]).real_root_count(), Some(0));
+        assert_eq!(with_roots(1.0, &[1.0, 1.0, 3.0]).real_root_count(), None);
     }
 
     #[test]
