@@ -90,6 +90,7 @@ impl Batch<'_> {
             }
         };
         let columns = self.header_columns(&name, line_number, &header)?;
+        let parameters = self.parameter_names(&columns);
         let mut written = 0;
         let mut warned = 0;
         self.start(&columns)?;
@@ -109,7 +110,7 @@ impl Batch<'_> {
                 .iter()
                 .map(|(number, line)| parse_row(&name, *number, line, &columns))
                 .collect::<Result<Vec<_>, String>>()?;
-            let rows: Vec<Row> = cells.par_iter().map(|values| self.analyse(&columns, values)).collect();
+            let rows: Vec<Row> = cells.par_iter().map(|values| self.analyse(&columns, &parameters, values)).collect();
             let mut out = Vec::with_capacity(256 * rows.len());
             for ((row, values), (number, line)) in rows.iter().zip(&cells).zip(&block) {
                 if let Some(first) = row.warnings.first() {
@@ -176,13 +177,13 @@ impl Batch<'_> {
 
     /// The design a row describes, and its critical speeds. Its messages name "the row", not
     /// the file and line, so that a row's output is the same in any part of a split file.
-    fn analyse(&self, columns: &[String], values: &[f64]) -> Row {
+    fn analyse(&self, columns: &[String], parameters: &[&'static str], values: &[f64]) -> Row {
         let mut warned = Vec::new();
         let parameters = match &self.columns {
             Columns::Parameters => {
                 let mut set = ParameterSet::new(ROW);
-                for (column, &value) in columns.iter().zip(values) {
-                    set.set(column.as_str(), value);
+                for (&name, &value) in parameters.iter().zip(values) {
+                    set.set_static(name, value);
                 }
                 Ok(set)
             }
@@ -194,6 +195,16 @@ impl Batch<'_> {
             design.stability(self.max_speed).map_err(|e| e.to_string())
         });
         Row { stability, warnings: warned }
+    }
+
+    /// The model's own names of the parameters the (checked) columns set, which a parameter
+    /// set keeps without copying; none for geometry columns.
+    fn parameter_names(&self, columns: &[String]) -> Vec<&'static str> {
+        let names = self.model.parameters.iter().map(|p| p.name);
+        match self.columns {
+            Columns::Parameters => columns.iter().filter_map(|c| names.clone().find(|name| name == c)).collect(),
+            Columns::Geometry(_) => Vec::new(),
+        }
     }
 
     /// The CSV header or the JSON opening.
@@ -236,7 +247,12 @@ impl Batch<'_> {
         let self_stable = self.check_speed.map(|v| stability.map(|s| s.at(v).self_stable));
         let error = row.stability.as_ref().err();
         let Some(layout) = self.json else {
-            out.extend(line.split(',').map(str::trim).collect::<Vec<_>>().join(",").as_bytes());
+            for (k, cell) in line.split(',').enumerate() {
+                if k > 0 {
+                    out.push(b',');
+                }
+                out.extend_from_slice(cell.trim().as_bytes());
+            }
             for (_, speed) in speeds {
                 out.push(b',');
                 if let Some(speed) = speed {
@@ -302,12 +318,12 @@ fn geometry_parameters(
 
 /// The numbers of one row, as many as there are columns.
 fn parse_row(name: &str, line: usize, text: &str, columns: &[String]) -> Result<Vec<f64>, String> {
-    let cells: Vec<&str> = text.split(',').map(str::trim).collect();
-    if cells.len() != columns.len() {
-        return Err(format!("{name}: line {line}: {} cells, expected {} (one a column)", cells.len(), columns.len()));
+    let count = text.split(',').count();
+    if count != columns.len() {
+        return Err(format!("{name}: line {line}: {count} cells, expected {} (one a column)", columns.len()));
     }
-    cells
-        .iter()
+    text.split(',')
+        .map(str::trim)
         .zip(columns)
         .map(|(cell, column)| {
             cell.parse::<f64>().map_err(|_| format!("{name}: line {line}, column `{column}`: `{cell}` is not a number"))

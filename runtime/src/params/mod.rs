@@ -17,7 +17,9 @@ mod validate;
 pub(crate) use benchmark_bodies::Body;
 pub use library::BENCHMARK_PARAMETERS;
 
-use std::collections::BTreeMap;
+use std::borrow::Cow;
+use std::collections::{BTreeMap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::path::Path;
 
 pub use error::ParamError;
@@ -28,7 +30,9 @@ pub use validate::{Strictness, Warning, validate};
 pub struct ParameterSet {
     /// Where the values came from (a file path, `benchmark`, a library name), for messages.
     pub source: String,
-    values: BTreeMap<String, f64>,
+    // Hashed, because validation and evaluation look every parameter up by name; a model's
+    // names are kept borrowed, so a set built from them allocates no key.
+    values: HashMap<Cow<'static, str>, f64, BuildHasherDefault<NameHasher>>,
     uncertainties: BTreeMap<String, f64>,
 }
 
@@ -45,7 +49,13 @@ impl ParameterSet {
 
     /// Sets the parameter `name` to `value` (SI units), replacing any previous value.
     pub fn set(&mut self, name: impl Into<String>, value: f64) {
-        self.values.insert(name.into(), value);
+        self.values.insert(Cow::Owned(name.into()), value);
+    }
+
+    /// [`Self::set`] for a name that lives as long as the program (a model's parameter
+    /// name), without copying it.
+    pub fn set_static(&mut self, name: &'static str, value: f64) {
+        self.values.insert(Cow::Borrowed(name), value);
     }
 
     /// The standard uncertainty of a measured value, when the source gave one.
@@ -66,12 +76,38 @@ impl ParameterSet {
 
     /// Names and values in name order.
     pub fn iter(&self) -> impl Iterator<Item = (&str, f64)> {
-        self.values.iter().map(|(k, v)| (k.as_str(), *v))
+        let mut entries: Vec<(&str, f64)> = self.values.iter().map(|(k, v)| (k.as_ref(), *v)).collect();
+        entries.sort_unstable_by(|a, b| a.0.cmp(b.0));
+        entries.into_iter()
     }
 
     /// Names and standard uncertainties, in name order, of the values that have one.
     pub fn uncertainties(&self) -> impl Iterator<Item = (&str, f64)> {
         self.uncertainties.iter().map(|(k, v)| (k.as_str(), *v))
+    }
+}
+
+/// FNV-1a: parameter names are a few bytes, for which it is several times quicker than the
+/// standard library's keyed hash (whose protection against chosen collisions a parameter
+/// set, a few dozen names, does not need).
+#[derive(Debug, Clone, Copy)]
+struct NameHasher(u64);
+
+impl Default for NameHasher {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Hasher for NameHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &byte in bytes {
+            self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
     }
 }
 

@@ -136,7 +136,9 @@ fn the_largest_eigenvalue_output_stays_within_64_mib() {
     let speeds = format!("0:{}:0.0001", (largest - 1) as f64 * 1e-4);
     // The largest output: every eigenvalue and eigenvector of the three-coordinate model.
     for format in [&["--json", "--pretty"][..], &["--csv"]] {
-        let args = [&["eig", "--model", "rider_lean", "--params", rider_lean, "--vectors", "--speeds", &speeds], format].concat();
+        let args =
+            [&["eig", "--model", "rider_lean", "--params", rider_lean, "--vectors", "--speeds", &speeds], format]
+                .concat();
         let peak = peak_memory(&args);
         assert!(peak <= 64 << 20, "{args:?}: peak memory {:.1} MiB", peak as f64 / (1 << 20) as f64);
     }
