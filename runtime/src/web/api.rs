@@ -12,9 +12,11 @@ use serde_json::{Value, json};
 use super::AppState;
 use super::benchmark_side_view::side_view;
 use super::error::ApiError;
-use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED};
-use crate::geometry::{Geometry, GeometryError};
+use super::sliders::changed_geometry;
+use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED, Stability};
+use crate::geometry::Geometry;
 use crate::inverse_design::{self, DesignInput, Target};
+use crate::models::Model;
 use crate::params::library;
 use crate::simulation::{self, Loads, Settings, Start};
 use crate::{Design, ParameterSet};
@@ -22,55 +24,32 @@ use crate::{Design, ParameterSet};
 /// Speeds in an eigenvalue sweep, evenly spaced from 0 to the maximum speed.
 pub const SWEEP_POINTS: usize = 201;
 
-/// Rider masses the page offers (kg); the rider's body dimensions stay the nominal ones.
-pub const RIDER_MASS_BOUNDS: (f64, f64) = (30.0, 150.0);
-
 /// Maximum speed of the eigenvalue sweep when the request gives none (m/s).
 const DEFAULT_SWEEP_SPEED: f64 = 10.0;
 
-/// A geometry input that requests may change: its name in requests, its geometry key,
-/// unit and bounds.
-struct Adjustable {
-    name: &'static str,
-    key: &'static str,
-    unit: &'static str,
-    bounds: (f64, f64),
+/// `value` of the request field `name`, checked to lie within `low..=high` (in `unit`) and
+/// not to be subnormal: a speed, duration or length of 5e-324 is no physical quantity, and
+/// only makes every later figure meaningless.
+pub(super) fn bounded(name: &str, value: f64, low: f64, high: f64, unit: &str) -> Result<f64, ApiError> {
+    let shown = shown(value);
+    if !(low..=high).contains(&value) {
+        return Err(ApiError::invalid(format!(
+            "{name} = {shown} {unit} is out of range: expected {low} to {high} {unit}"
+        )));
+    }
+    if value != 0.0 && !value.is_normal() {
+        return Err(ApiError::invalid(format!(
+            "{name} = {shown} {unit} is subnormal: expected 0 or a magnitude of at least {:e} {unit}",
+            f64::MIN_POSITIVE
+        )));
+    }
+    Ok(value)
 }
 
-/// The design inputs and the rider mass.
-fn adjustable() -> impl Iterator<Item = Adjustable> {
-    DesignInput::ALL
-        .into_iter()
-        .map(|input| Adjustable { name: input.key(), key: input.key(), unit: input.unit(), bounds: input.bounds() })
-        .chain([Adjustable { name: "rider_mass", key: "rider.mass", unit: "kg", bounds: RIDER_MASS_BOUNDS }])
-}
-
-/// The nominal geometry with `changes` (request names → values), each checked.
-fn changed_geometry(nominal: &Geometry, changes: &BTreeMap<String, f64>) -> Result<Geometry, ApiError> {
-    let known: Vec<Adjustable> = adjustable().collect();
-    changes.iter().try_fold(nominal.clone(), |geometry, (name, &value)| {
-        let Some(input) = known.iter().find(|input| input.name == name) else {
-            let names: Vec<&str> = known.iter().map(|input| input.name).collect();
-            return Err(ApiError::invalid(format!(
-                "geometry.{name} is not an adjustable input; the inputs are: {}",
-                names.join(", ")
-            )));
-        };
-        let (low, high) = input.bounds;
-        if !(low..=high).contains(&value) {
-            let unit = input.unit;
-            return Err(ApiError::invalid(format!(
-                "geometry.{name} = {value} {unit} is out of range: expected {low} to {high} {unit}"
-            )));
-        }
-        geometry.with_input(input.key, value).map_err(geometry_error)
-    })
-}
-
-/// What is wrong with a changed geometry, without the geometry's description that starts
-/// the error's message: the request itself lists the changes.
-fn geometry_error(error: GeometryError) -> ApiError {
-    ApiError::invalid(error.kind().to_string())
+/// `value` as people write it: `0.5`, `25`, and in exponent form when very large or small
+/// (`1e308`, not its 309 digits).
+fn shown(value: f64) -> String {
+    if value == 0.0 || (1e-6..1e15).contains(&value.abs()) { value.to_string() } else { format!("{value:e}") }
 }
 
 /// `GET /api/bicycles`.
@@ -80,10 +59,13 @@ pub(super) async fn bicycles(State(state): State<Arc<AppState>>) -> Json<Value> 
         .filter(|entry| entry.valid.is_ok())
         .map(|entry| json!({ "name": entry.name, "description": entry.description }))
         .collect();
-    let inputs: Vec<Value> = adjustable()
-        .map(|input| {
-            let value = state.nominal.get(input.key).ok();
-            json!({ "name": input.name, "unit": input.unit, "min": input.bounds.0, "max": input.bounds.1, "value": value })
+    let inputs: Vec<Value> = state
+        .sliders
+        .iter()
+        .map(|slider| {
+            let value = state.nominal.get(slider.key).ok();
+            let (min, max) = slider.range;
+            json!({ "name": slider.name, "unit": slider.unit, "min": min, "max": max, "value": value })
         })
         .collect();
     Json(json!({
@@ -109,41 +91,75 @@ pub(super) async fn analyse(
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = request?;
     let max_speed = request.max_speed.unwrap_or(DEFAULT_SWEEP_SPEED);
-    if !(max_speed > 0.0 && max_speed <= DEFAULT_MAX_SPEED) {
+    if max_speed <= 0.0 {
         return Err(ApiError::invalid(format!(
             "max_speed = {max_speed} m/s is out of range: expected more than 0 and at most {DEFAULT_MAX_SPEED} m/s"
         )));
     }
-    if let Some(speed) = request.check_speed
-        && !(0.0..=MAX_SPEED).contains(&speed)
-    {
-        return Err(ApiError::invalid(format!(
-            "check_speed = {speed} m/s is out of range: expected 0 to {MAX_SPEED} m/s"
-        )));
+    bounded("max_speed", max_speed, 0.0, DEFAULT_MAX_SPEED, "m/s")?;
+    if let Some(speed) = request.check_speed {
+        bounded("check_speed", speed, 0.0, MAX_SPEED, "m/s")?;
     }
     let (parameters, geometry) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
-    let design = Design::new(state.model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
-    // Analysed up to the checked speed when that is higher, as `bikedyn stability` does.
-    let analysed_to = request.check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED));
-    let stability = design.stability(analysed_to).map_err(|error| ApiError::invalid(error.to_string()))?;
-    let speed_check = request.check_speed.map(|speed| stability.at(speed));
+    Ok(Json(analysis_with_eigenvalues(state.model, parameters, geometry.as_ref(), max_speed, request.check_speed)?))
+}
+
+/// The answer of `POST /api/analyse` for a validated request: the [`Analysis`] and the
+/// eigenvalues from 0 to `max_speed`.
+fn analysis_with_eigenvalues(
+    model: &'static Model,
+    parameters: ParameterSet,
+    geometry: Option<&Geometry>,
+    max_speed: f64,
+    check_speed: Option<f64>,
+) -> Result<Value, ApiError> {
+    let Analysis { design, stability, side_view, warnings } = Analysis::new(model, parameters, geometry, check_speed)?;
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
-    let eigenvalues = design.eigenvalue_sweep(&speeds);
-    let mut warnings: Vec<String> = match &geometry {
-        Some(geometry) => geometry.warnings().map_err(geometry_error)?.iter().map(ToString::to_string).collect(),
-        None => Vec::new(),
-    };
-    warnings.extend(design.warnings().iter().map(ToString::to_string));
-    let parameters = design.parameters();
-    Ok(Json(json!({
-        "source": parameters.source,
+    Ok(json!({
+        "source": design.parameters().source,
         "stability": stability,
-        "speed_check": speed_check,
+        "speed_check": check_speed.map(|speed| stability.at(speed)),
         "speeds": speeds,
-        "eigenvalues": eigenvalues,
-        "side_view": side_view(parameters, geometry.as_ref()).map_err(geometry_error)?,
+        "eigenvalues": design.eigenvalue_sweep(&speeds),
+        "side_view": side_view,
         "warnings": warnings,
-    })))
+    }))
+}
+
+/// Everything of an analysis that can fail.
+struct Analysis {
+    design: Design,
+    stability: Stability,
+    side_view: Value,
+    warnings: Vec<String>,
+}
+
+impl Analysis {
+    fn new(
+        model: &'static Model,
+        parameters: ParameterSet,
+        geometry: Option<&Geometry>,
+        check_speed: Option<f64>,
+    ) -> Result<Analysis, ApiError> {
+        let design = Design::new(model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
+        // Analysed up to the checked speed when that is higher, as `bikedyn stability` does.
+        let analysed_to = check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED));
+        let stability = design.stability(analysed_to).map_err(|error| ApiError::invalid(error.to_string()))?;
+        let mut warnings: Vec<String> = match geometry {
+            Some(geometry) => geometry.warnings()?.iter().map(ToString::to_string).collect(),
+            None => Vec::new(),
+        };
+        warnings.extend(design.warnings().iter().map(ToString::to_string));
+        let side_view = side_view(design.parameters(), geometry)?;
+        Ok(Analysis { design, stability, side_view, warnings })
+    }
+}
+
+/// Whether the nominal geometry changed to `geometry` can be analysed.
+pub(super) fn analysable(model: &'static Model, geometry: &Geometry) -> bool {
+    geometry
+        .benchmark_parameters()
+        .is_ok_and(|parameters| Analysis::new(model, parameters, Some(geometry), None).is_ok())
 }
 
 /// The parameters of a library bicycle or of the nominal geometry with changes, and that
@@ -155,10 +171,13 @@ fn chosen_bicycle(
 ) -> Result<(ParameterSet, Option<Geometry>), ApiError> {
     match (bicycle, changes) {
         (Some(_), Some(_)) => Err(ApiError::invalid("give either a bicycle or geometry changes, not both")),
-        (Some(name), None) => Ok((library::bicycle(name).map_err(|error| ApiError::invalid(error.to_string()))?, None)),
+        (Some(name), None) => {
+            let parameters = library::bicycle(name).map_err(|error| ApiError::invalid(format!("bicycle: {error}")))?;
+            Ok((parameters, None))
+        }
         (None, changes) => {
-            let geometry = changed_geometry(&state.nominal, changes.unwrap_or(&BTreeMap::new()))?;
-            Ok((geometry.benchmark_parameters().map_err(geometry_error)?, Some(geometry)))
+            let geometry = changed_geometry(&state.sliders, &state.nominal, changes.unwrap_or(&BTreeMap::new()))?;
+            Ok((geometry.benchmark_parameters()?, Some(geometry)))
         }
     }
 }
@@ -184,9 +203,15 @@ pub(super) async fn design(
     request: Result<Json<DesignRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = request?;
-    let start = changed_geometry(&state.nominal, &request.geometry)?;
+    let start = changed_geometry(&state.sliders, &state.nominal, &request.geometry)?;
+    // The weave bound alone first, so that each error is the one of its field.
+    Target::new(request.weave_below, None).map_err(|error| ApiError::invalid(format!("weave_below: {error}")))?;
+    bounded("weave_below", request.weave_below, 0.0, MAX_SPEED, "m/s")?;
+    if let Some(capsize) = request.capsize_above {
+        bounded("capsize_above", capsize, 0.0, MAX_SPEED, "m/s")?;
+    }
     let target = Target::new(request.weave_below, request.capsize_above)
-        .map_err(|error| ApiError::invalid(error.to_string()))?;
+        .map_err(|error| ApiError::invalid(format!("capsize_above: {error}")))?;
     // The search takes up to a second of computation: off the threads that serve requests.
     let outcome =
         tokio::task::spawn_blocking(move || inverse_design::design(state.model, &start, &request.vary, &target))
@@ -231,22 +256,15 @@ pub(super) async fn simulate(
     request: Result<Json<SimulateRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = request?;
-    let in_range = |name: &str, value: f64, low: f64, high: f64, unit: &str| {
-        if (low..=high).contains(&value) {
-            Ok(())
-        } else {
-            Err(ApiError::invalid(format!("{name} = {value} {unit} is out of range: expected {low} to {high} {unit}")))
-        }
-    };
     let model = state.model;
     let (Some(lean), Some(steer)) = (model.roles.lean, model.roles.steer) else {
         return Err(ApiError::invalid(format!("the model `{}` declares no lean and steer coordinates", model.name)));
     };
     // The push is the rate of the model's lean coordinate.
     let lean_rate = model.rate_of(lean).expect("every coordinate has a rate");
-    in_range("speed", request.speed, 0.0, MAX_SIMULATED_SPEED, "m/s")?;
-    in_range(lean_rate, request.lean_rate, -MAX_PUSH, MAX_PUSH, "rad/s")?;
-    in_range("duration", request.duration, 0.0, MAX_DURATION, "s")?;
+    bounded("speed", request.speed, 0.0, MAX_SIMULATED_SPEED, "m/s")?;
+    bounded(lean_rate, request.lean_rate, -MAX_PUSH, MAX_PUSH, "rad/s")?;
+    bounded("duration", request.duration, 0.0, MAX_DURATION, "s")?;
     let (parameters, _) = chosen_bicycle(&state, request.bicycle.as_deref(), request.geometry.as_ref())?;
     let design = Design::new(model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
     let start =

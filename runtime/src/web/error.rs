@@ -6,6 +6,8 @@ use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
+use crate::geometry::GeometryError;
+
 #[derive(Debug)]
 pub(super) struct ApiError {
     status: StatusCode,
@@ -41,6 +43,14 @@ impl ApiError {
 impl From<JsonRejection> for ApiError {
     fn from(rejection: JsonRejection) -> Self {
         ApiError { status: rejection.status(), message: rejection.body_text() }
+    }
+}
+
+/// What is wrong with a changed geometry (422), without the geometry's description that
+/// starts the error's message: the request itself lists the changes.
+impl From<GeometryError> for ApiError {
+    fn from(error: GeometryError) -> Self {
+        ApiError::invalid(error.kind().to_string())
     }
 }
 

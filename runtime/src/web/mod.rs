@@ -31,9 +31,10 @@
 mod api;
 mod benchmark_side_view;
 mod error;
+mod sliders;
 
 use std::io;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -44,8 +45,10 @@ use tokio::net::TcpListener;
 
 use crate::geometry::{self, Geometry};
 use crate::models::{self, Model};
-pub use api::{RIDER_MASS_BOUNDS, SWEEP_POINTS};
+pub use api::SWEEP_POINTS;
 use error::ApiError;
+pub use sliders::RIDER_MASS_BOUNDS;
+use sliders::Slider;
 
 /// Largest request body accepted (bytes); the largest valid request is well under 1 KiB.
 pub const BODY_LIMIT: usize = 16 * 1024;
@@ -59,12 +62,23 @@ struct AppState {
     model: &'static Model,
     /// The adjustable bicycle: the nominal geometry that the page's sliders change.
     nominal: Geometry,
+    /// The inputs that requests may change, with their ranges.
+    sliders: Vec<Slider>,
 }
 
 /// The routes of the page and its API.
 pub fn router() -> Result<Router, String> {
     let model = models::find(models::DEFAULT_MODEL).map_err(|error| error.to_string())?;
-    let state = Arc::new(AppState { model, nominal: geometry::nominal() });
+    let nominal = geometry::nominal();
+    // The same for every server of the process: derived once (a few hundred analyses).
+    static SLIDERS: OnceLock<Result<Vec<Slider>, String>> = OnceLock::new();
+    let sliders = SLIDERS
+        .get_or_init(|| {
+            sliders::sliders(&nominal, |geometry| api::analysable(model, geometry))
+                .map_err(|error| format!("the page's sliders: {error}"))
+        })
+        .clone()?;
+    let state = Arc::new(AppState { model, nominal, sliders });
     Ok(Router::new()
         .route("/", get(|| asset("text/html; charset=utf-8", INDEX_HTML)))
         .route("/app.js", get(|| asset("text/javascript; charset=utf-8", APP_JS)))

@@ -10,3 +10,5 @@ mod cli_models;
 mod cli_simulate;
 mod cli_speed_check;
 mod web_api;
+mod web_client;
+mod web_ranges;

@@ -2,102 +2,11 @@
 //! spoken to over TCP: its answers, and its JSON errors for malformed and hostile requests,
 //! after which it must still answer.
 
-use std::io::{Read, Write};
-use std::net::{SocketAddr, TcpStream};
-use std::sync::{OnceLock, mpsc};
-use std::time::Duration;
-
 use bikedyn::inverse_design::{self, DesignInput, Outcome, Target};
 use bikedyn::{geometry, models, web};
 use serde_json::{Value, json};
 
-/// The address of the server shared by the tests, started on first use.
-fn server() -> SocketAddr {
-    static SERVER: OnceLock<SocketAddr> = OnceLock::new();
-    *SERVER.get_or_init(|| {
-        let (sender, receiver) = mpsc::channel();
-        std::thread::spawn(move || {
-            let runtime = tokio::runtime::Runtime::new().expect("a tokio runtime");
-            runtime.block_on(async {
-                let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("a free loopback port");
-                sender.send(listener.local_addr().expect("a bound address")).expect("the test waits");
-                web::serve(listener).await.expect("the server runs");
-            });
-        });
-        receiver.recv().expect("the server starts")
-    })
-}
-
-#[derive(Debug)]
-struct Response {
-    status: u16,
-    content_type: String,
-    body: Vec<u8>,
-}
-
-impl Response {
-    fn json(&self) -> Value {
-        assert!(self.content_type.starts_with("application/json"), "{self:?}");
-        serde_json::from_slice(&self.body).unwrap_or_else(|e| panic!("not JSON ({e}): {self:?}"))
-    }
-
-    /// The message of a JSON error, checked to have the given status.
-    #[track_caller]
-    fn error(&self, status: u16) -> String {
-        assert_eq!(self.status, status, "{}", String::from_utf8_lossy(&self.body));
-        let body = self.json();
-        assert_eq!(body.as_object().map(|object| object.len()), Some(1), "{body}");
-        body["error"].as_str().unwrap_or_else(|| panic!("no error message: {body}")).to_string()
-    }
-}
-
-/// Sends `head` (request line and headers, without the blank line) and `body` on a new
-/// connection and reads the whole answer.
-fn exchange(head: &str, body: &[u8]) -> Response {
-    let mut stream = TcpStream::connect(server()).expect("the server accepts connections");
-    stream.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
-    let mut request = format!("{head}\r\nHost: localhost\r\nConnection: close\r\n\r\n").into_bytes();
-    request.extend_from_slice(body);
-    stream.write_all(&request).expect("the request is sent");
-    let mut answer = Vec::new();
-    stream.read_to_end(&mut answer).expect("the server answers");
-    parse_response(&answer)
-}
-
-fn parse_response(answer: &[u8]) -> Response {
-    let split = answer.windows(4).position(|window| window == b"\r\n\r\n").expect("a complete head");
-    let head = String::from_utf8_lossy(&answer[..split]).to_string();
-    let mut lines = head.split("\r\n");
-    let status = lines.next().and_then(|line| line.split(' ').nth(1)).and_then(|code| code.parse().ok()).unwrap();
-    let header = |name: &str| {
-        head.split("\r\n")
-            .filter_map(|line| line.split_once(':'))
-            .find(|(key, _)| key.eq_ignore_ascii_case(name))
-            .map(|(_, value)| value.trim().to_string())
-    };
-    let length: usize = header("content-length").and_then(|length| length.parse().ok()).expect("a content length");
-    let body = answer[split + 4..].to_vec();
-    assert_eq!(body.len(), length, "{head}");
-    Response { status, content_type: header("content-type").unwrap_or_default(), body }
-}
-
-fn get(path: &str) -> Response {
-    exchange(&format!("GET {path} HTTP/1.1"), b"")
-}
-
-fn post_with_type(path: &str, content_type: &str, body: &[u8]) -> Response {
-    exchange(&format!("POST {path} HTTP/1.1\r\nContent-Type: {content_type}\r\nContent-Length: {}", body.len()), body)
-}
-
-fn post(path: &str, body: &str) -> Response {
-    post_with_type(path, "application/json", body.as_bytes())
-}
-
-fn post_json(path: &str, body: &Value) -> Value {
-    let response = post(path, &body.to_string());
-    assert_eq!(response.status, 200, "{body}: {}", String::from_utf8_lossy(&response.body));
-    response.json()
-}
+use crate::web_client::{exchange, get, post, post_json, post_with_type};
 
 fn whipple() -> &'static models::Model {
     models::find(models::DEFAULT_MODEL).unwrap()
@@ -214,7 +123,7 @@ fn bad_requests_get_json_errors_and_the_server_keeps_serving() {
         analyse_error("{\"geometry\": {\"fork_rake\": 0.04}}", 422),
         "geometry.fork_rake is not an adjustable input",
     );
-    contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "the arms cannot reach the handlebar");
+    contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "geometry.wheelbase = 1.4 m is out of range");
     contains(analyse_error("{\"bicycle\": \"Stratos\"}", 422), "no bicycle `Stratos` in the library");
     contains(analyse_error("{\"bicycle\": \"Tms\"}", 422), "wheel radius");
     contains(analyse_error("{\"bicycle\": \"Benchmark\", \"geometry\": {}}", 422), "not both");
