@@ -28,12 +28,38 @@ pub fn run(args: &Args) -> Result<(), String> {
         let listener =
             tokio::net::TcpListener::bind(address).await.map_err(|e| format!("cannot listen on {address}: {e}"))?;
         let bound = listener.local_addr().map_err(|e| e.to_string())?;
+        let shutdown = shutdown_signal().map_err(|e| format!("cannot watch for the shutdown signals: {e}"))?;
         if !args.host.is_loopback() {
             eprintln!("warning: listening on {bound}: other computers on the network can reach the page");
         }
         // The first line of stdout is the address, for scripts that start the server on port 0.
         println!("Serving the bicycle designer on http://{bound}/ (stop with Ctrl-C)");
         std::io::stdout().flush().map_err(|e| e.to_string())?;
-        web::serve(listener).await.map_err(|e| format!("the server stopped: {e}"))
+        web::serve(listener, shutdown).await.map_err(|e| format!("the server stopped: {e}"))?;
+        println!("Stopped.");
+        Ok(())
+    })
+}
+
+/// Completes on the first SIGINT (Ctrl-C) or SIGTERM, the signals that ask the server to
+/// shut down gracefully.
+#[cfg(unix)]
+fn shutdown_signal() -> std::io::Result<impl Future<Output = ()>> {
+    use tokio::signal::unix::{SignalKind, signal};
+    let mut interrupt = signal(SignalKind::interrupt())?;
+    let mut terminate = signal(SignalKind::terminate())?;
+    Ok(async move {
+        tokio::select! {
+            _ = interrupt.recv() => {}
+            _ = terminate.recv() => {}
+        }
+    })
+}
+
+/// Completes on the first Ctrl-C.
+#[cfg(not(unix))]
+fn shutdown_signal() -> std::io::Result<impl Future<Output = ()>> {
+    Ok(async {
+        let _ = tokio::signal::ctrl_c().await;
     })
 }

@@ -15,6 +15,16 @@ pub(super) struct ApiError {
 }
 
 impl ApiError {
+    /// An error answered with `status`.
+    pub fn new(status: StatusCode, message: impl Into<String>) -> Self {
+        ApiError { status, message: message.into() }
+    }
+
+    #[cfg(test)]
+    pub fn status(&self) -> StatusCode {
+        self.status
+    }
+
     /// A request that is well-formed JSON but asks for something invalid.
     pub fn invalid(message: impl Into<String>) -> Self {
         ApiError { status: StatusCode::UNPROCESSABLE_ENTITY, message: message.into() }

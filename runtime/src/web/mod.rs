@@ -23,18 +23,38 @@
 //!   coordinates: `t`, `lean`, `steer` for the Whipple model) and `summary`, sampled every
 //!   0.02 s (angles in rad).
 //!
-//! Every error of a request is a 4xx response `{"error": MESSAGE}`: malformed JSON (400), a
-//! body over [`BODY_LIMIT`] bytes (413), a body that is not `application/json` (415), an
-//! unknown field, a value out of range or an unknown bicycle (422), an unknown route (404)
-//! or method (405). A failure of the server itself is a 500 of the same form.
+//! Every error of a request is a 4xx response `{"error": MESSAGE}`: a malformed request
+//! head or JSON (400), an unknown route (404) or method (405), a head or body that does not
+//! arrive in time (408, see below), a body over [`BODY_LIMIT`] bytes (413), a request line
+//! over [`HEAD_LIMIT`] bytes (414), a body that is not `application/json` (415), an unknown
+//! field, a value out of range or an unknown bicycle (422), a head over [`HEAD_LIMIT`] bytes
+//! or [`MAX_HEADERS`] fields (431), a transfer coding other than chunked (501). A failure of
+//! the server itself is a 500 of the same form, a refusal for want of room a 503.
+//!
+//! # Slow and idle clients
+//!
+//! A request head must arrive whole within [`HEAD_TIMEOUT`] of the accept, or of the
+//! previous answer on a kept-alive connection (the keep-alive idle timeout): a deadline, not
+//! an inactivity timeout, so a byte a second does not hold a connection. Its body must
+//! arrive within [`BODY_TIMEOUT`] of the head, and an answer must be taken within
+//! [`WRITE_TIMEOUT`]. A connection that misses a deadline with part of a request sent gets a
+//! 408; an idle one is closed quietly. At most [`MAX_CONNECTIONS`] are open: a new one
+//! beyond takes the place of the one idle longest (none of whose next request has arrived),
+//! else of the one longest sending its head, then its body; one being answered is never
+//! shed. [`serve`] ends on its shutdown signal: it stops accepting, closes idle connections,
+//! lets requests being answered finish (for up to [`SHUTDOWN_GRACE`]) and returns.
 
 mod api;
 mod benchmark_side_view;
+mod connections;
 mod error;
+mod http1;
 mod sliders;
 
 use std::io;
+use std::pin::pin;
 use std::sync::{Arc, OnceLock};
+use std::time::Duration;
 
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -42,6 +62,9 @@ use axum::http::header;
 use axum::response::IntoResponse;
 use axum::routing::get;
 use tokio::net::TcpListener;
+use tokio::task::JoinSet;
+
+use connections::Connections;
 
 use crate::geometry::{self, Geometry};
 use crate::models::{self, Model};
@@ -52,6 +75,34 @@ use sliders::Slider;
 
 /// Largest request body accepted (bytes); the largest valid request is well under 1 KiB.
 pub const BODY_LIMIT: usize = 16 * 1024;
+
+/// Largest request head accepted (bytes): request line and header fields.
+pub const HEAD_LIMIT: usize = 16 * 1024;
+
+/// Most header fields a request may have.
+pub const MAX_HEADERS: usize = 64;
+
+/// Time for a whole request head from the accept, or from the previous answer.
+pub const HEAD_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Time for a whole request body from the end of its head.
+pub const BODY_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Time for the client to take a whole answer.
+pub const WRITE_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Most connections open at once.
+pub const MAX_CONNECTIONS: usize = 256;
+
+/// How long a shut-down server waits for the requests being answered.
+pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
+
+/// How long a connection that closes reads and drops what the client still sends, so that
+/// the last answer is not lost to a reset.
+const LINGER: Duration = Duration::from_secs(1);
+
+/// Pause after an accept fails for want of resources (e.g. file descriptors).
+const ACCEPT_BACKOFF: Duration = Duration::from_millis(100);
 
 const INDEX_HTML: &str = include_str!("../../web/index.html");
 const APP_JS: &str = include_str!("../../web/app.js");
@@ -97,8 +148,31 @@ async fn asset(content_type: &'static str, body: &'static str) -> impl IntoRespo
     ([(header::CONTENT_TYPE, content_type)], body)
 }
 
-/// Serves the page and the API on `listener` until the process ends.
-pub async fn serve(listener: TcpListener) -> io::Result<()> {
+/// Serves the page and the API on `listener` until `shutdown` completes, then shuts down
+/// gracefully (see the module documentation).
+pub async fn serve(listener: TcpListener, shutdown: impl Future<Output = ()>) -> io::Result<()> {
     let router = router().map_err(io::Error::other)?;
-    axum::serve(listener, router).await
+    let connections = Connections::new(MAX_CONNECTIONS);
+    let mut tasks = JoinSet::new();
+    let mut shutdown = pin!(shutdown);
+    loop {
+        let accepted = tokio::select! {
+            () = &mut shutdown => break,
+            accepted = listener.accept() => accepted,
+        };
+        while tasks.try_join_next().is_some() {}
+        match accepted {
+            Ok((stream, _)) => {
+                tasks.spawn(http1::serve(stream, router.clone(), connections.admit()));
+            }
+            // A client that gave up before its accept is no reason to pause.
+            Err(error) if error.kind() == io::ErrorKind::ConnectionAborted => {}
+            Err(_) => tokio::time::sleep(ACCEPT_BACKOFF).await,
+        }
+    }
+    drop(listener);
+    connections.shut_down();
+    // Connections still open after the grace are cut when `tasks` is dropped.
+    let _ = tokio::time::timeout(SHUTDOWN_GRACE, async { while tasks.join_next().await.is_some() {} }).await;
+    Ok(())
 }

@@ -21,7 +21,7 @@ pub fn server() -> SocketAddr {
             runtime.block_on(async {
                 let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("a free loopback port");
                 sender.send(listener.local_addr().expect("a bound address")).expect("the test waits");
-                web::serve(listener).await.expect("the server runs");
+                web::serve(listener, std::future::pending()).await.expect("the server runs");
             });
         });
         receiver.recv().expect("the server starts")
