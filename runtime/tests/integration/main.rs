@@ -12,3 +12,4 @@ mod cli_speed_check;
 mod web_api;
 mod web_client;
 mod web_ranges;
+mod web_slow_clients;
