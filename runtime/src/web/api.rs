@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 use super::AppState;
 use super::benchmark_side_view::side_view;
 use super::error::ApiError;
-use super::sliders::changed_geometry;
+use super::sliders::{Slider, changed_geometry};
 use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED, Stability};
 use crate::geometry::Geometry;
 use crate::inverse_design::{self, DesignInput, Target};
@@ -52,26 +52,30 @@ fn shown(value: f64) -> String {
     if value == 0.0 || (1e-6..1e15).contains(&value.abs()) { value.to_string() } else { format!("{value:e}") }
 }
 
-/// `GET /api/bicycles`.
+/// `GET /api/bicycles`: the listing made once, when the router is.
 pub(super) async fn bicycles(State(state): State<Arc<AppState>>) -> Json<Value> {
+    Json(state.listing.clone())
+}
+
+/// The usable library bicycles and the sliders of the `nominal` geometry.
+pub(super) fn listing(nominal: &Geometry, sliders: &[Slider]) -> Value {
     let bicycles: Vec<Value> = library::entries()
         .into_iter()
         .filter(|entry| entry.valid.is_ok())
         .map(|entry| json!({ "name": entry.name, "description": entry.description }))
         .collect();
-    let inputs: Vec<Value> = state
-        .sliders
+    let inputs: Vec<Value> = sliders
         .iter()
         .map(|slider| {
-            let value = state.nominal.get(slider.key).ok();
+            let value = nominal.get(slider.key).ok();
             let (min, max) = slider.range;
             json!({ "name": slider.name, "unit": slider.unit, "min": min, "max": max, "value": value })
         })
         .collect();
-    Json(json!({
+    json!({
         "bicycles": bicycles,
-        "geometry": { "source": state.nominal.source(), "inputs": inputs },
-    }))
+        "geometry": { "source": nominal.source(), "inputs": inputs },
+    })
 }
 
 #[derive(Debug, Deserialize)]

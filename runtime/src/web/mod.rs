@@ -115,6 +115,8 @@ struct AppState {
     nominal: Geometry,
     /// The inputs that requests may change, with their ranges.
     sliders: Vec<Slider>,
+    /// The answer of `GET /api/bicycles`.
+    listing: serde_json::Value,
 }
 
 /// The routes of the page and its API.
@@ -129,7 +131,8 @@ pub fn router() -> Result<Router, String> {
                 .map_err(|error| format!("the page's sliders: {error}"))
         })
         .clone()?;
-    let state = Arc::new(AppState { model, nominal, sliders });
+    let listing = api::listing(&nominal, &sliders);
+    let state = Arc::new(AppState { model, nominal, sliders, listing });
     Ok(Router::new()
         .route("/", get(|| asset("text/html; charset=utf-8", INDEX_HTML)))
         .route("/app.js", get(|| asset("text/javascript; charset=utf-8", APP_JS)))
