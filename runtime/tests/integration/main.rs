@@ -11,6 +11,7 @@ mod cli_simulate;
 mod cli_speed_check;
 mod web_api;
 mod web_client;
+mod web_fuzz;
 mod web_load;
 mod web_ranges;
 mod web_shutdown;
