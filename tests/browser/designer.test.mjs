@@ -191,8 +191,9 @@ async function main() {
     mkdirSync(dirname(screenshot), { recursive: true });
     await page.screenshot({ path: screenshot, fullPage: true });
 
-    // A shape that cannot be built: the rider's arms do not reach the bars of the longest
-    // frame. The page says so and greys out the answers of the previous shape.
+    // A shape that cannot be built: every slider's whole range can be analysed with the
+    // others nominal, but with the designed, longer trail the rider's arms do not reach the
+    // bars of the longest frame. The page says so and greys out the previous answers.
     rejectionExpected = true;
     await page.focus("#slider-wheelbase");
     await page.keyboard.press("End");

@@ -45,7 +45,7 @@ pub(super) fn sliders(
         .map(|(name, key, unit, bounds)| {
             let centre = nominal.get(key)?;
             let works = |value: f64| nominal.with_input(key, value).is_ok_and(|geometry| analysable(&geometry));
-            let range = (analysable_end(centre, bounds.0, &works), analysable_end(centre, bounds.1, &works));
+            let range = (analysable_end(centre, bounds.0, works), analysable_end(centre, bounds.1, works));
             Ok(Slider { name, key, unit, range })
         })
         .collect()

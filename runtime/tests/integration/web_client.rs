@@ -33,8 +33,8 @@ impl Server {
     }
 }
 
-/// Starts a server on its own thread and runtime; it runs until [`Server::shut_down`], or
-/// until the test binary ends.
+/// Starts a server on its own thread and runtime and waits until it answers; it runs until
+/// [`Server::shut_down`], or until the test binary ends.
 pub fn start_server() -> Server {
     let (sender, receiver) = mpsc::channel();
     let (shutdown, signal) = tokio::sync::oneshot::channel::<()>();
@@ -53,6 +53,9 @@ pub fn start_server() -> Server {
         });
     });
     let address = receiver.recv().expect("the server starts");
+    // Answered once the router is made (the sliders' ranges take a moment): from then on
+    // the tests' clocks run with the server's.
+    assert_eq!(exchange_with(address, "GET /style.css HTTP/1.1", b"").status, 200);
     Server { address, shutdown: Some(shutdown), thread: Some(thread) }
 }
 

@@ -74,7 +74,12 @@ fn number() -> impl Strategy<Value = Value> {
 /// Any JSON value, its strings and keys often the API's own names.
 fn value() -> impl Strategy<Value = Value> {
     let name = prop_oneof![prop::sample::select(FIELDS.to_vec()).prop_map(String::from), "\\PC{0,12}"];
-    let leaf = prop_oneof![Just(Value::Null), any::<bool>().prop_map(Value::Bool), number(), name.clone().prop_map(Value::String)];
+    let leaf = prop_oneof![
+        Just(Value::Null),
+        any::<bool>().prop_map(Value::Bool),
+        number(),
+        name.clone().prop_map(Value::String)
+    ];
     leaf.prop_recursive(4, 24, 6, move |inner| {
         prop_oneof![
             prop::collection::vec(inner.clone(), 0..6).prop_map(Value::Array),
@@ -90,7 +95,8 @@ fn answer(route: &str, body: &[u8]) -> Result<Response, TestCaseError> {
     let shown = || format!("{route} {}: {}", String::from_utf8_lossy(body), String::from_utf8_lossy(&response.body));
     prop_assert!(response.status < 500, "a server error: {}", shown());
     prop_assert!(response.content_type.starts_with("application/json"), "{}", shown());
-    let answer: Value = serde_json::from_slice(&response.body).map_err(|e| TestCaseError::fail(format!("{e}: {}", shown())))?;
+    let answer: Value =
+        serde_json::from_slice(&response.body).map_err(|e| TestCaseError::fail(format!("{e}: {}", shown())))?;
     if response.status != 200 {
         prop_assert!((400..500).contains(&response.status), "{}", shown());
         let message = answer.get("error").and_then(Value::as_str).unwrap_or_default();

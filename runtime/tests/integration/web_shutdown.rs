@@ -14,7 +14,9 @@ fn a_shutdown_lets_the_request_being_answered_finish_and_closes_the_idle() {
     let server = start_server();
     let address = server.address;
     let mut idle = connect(address);
-    let body = r#"{"speed": 5, "duration": 30}"#;
+    // Long enough to be still answered at the shutdown, well within the grace even in a
+    // debug build on a loaded machine.
+    let body = r#"{"speed": 5, "duration": 10}"#;
     let mut busy = connect(address);
     let head = format!(
         "POST /api/simulate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
@@ -22,14 +24,14 @@ fn a_shutdown_lets_the_request_being_answered_finish_and_closes_the_idle() {
     );
     busy.write_all(head.as_bytes()).unwrap();
     let answered = thread::spawn(move || read_response(&mut busy));
-    thread::sleep(Duration::from_millis(100));
+    thread::sleep(Duration::from_millis(50));
 
     let started = Instant::now();
     server.shut_down();
     assert!(started.elapsed() < bikedyn::web::SHUTDOWN_GRACE, "serve returned after {:?}", started.elapsed());
     let response = answered.join().unwrap();
     assert_eq!((response.status, response.closes), (200, true), "the answer comes, announcing the close");
-    assert_eq!(response.json()["t"].as_array().map(Vec::len), Some(1501));
+    assert_eq!(response.json()["t"].as_array().map(Vec::len), Some(501));
     let mut rest = Vec::new();
     assert!(closed_within(&mut idle, Duration::from_secs(1), &mut rest) && rest.is_empty());
     assert!(std::net::TcpStream::connect(address).is_err(), "no connection is accepted after the shutdown");
