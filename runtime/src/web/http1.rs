@@ -39,7 +39,13 @@ pub(super) async fn serve(stream: TcpStream, router: Router, slot: Option<Slot>)
     loop {
         match connection.exchange(&router, &slot, head_deadline).await {
             Ok(Next::KeepAlive) => head_deadline = Instant::now() + HEAD_TIMEOUT,
-            Ok(Next::Close) | Err(Failure::Quiet) => break,
+            Ok(Next::Close) => {
+                slot.enter(Phase::Idle);
+                connection.close().await;
+                return;
+            }
+            // Nothing was answered, so nothing can be lost to a reset: dropped at once.
+            Err(Failure::Quiet) => return,
             Err(Failure::Refuse(error)) => {
                 slot.enter(Phase::Idle);
                 connection.refuse(error).await;
@@ -47,8 +53,6 @@ pub(super) async fn serve(stream: TcpStream, router: Router, slot: Option<Slot>)
             }
         }
     }
-    slot.enter(Phase::Idle);
-    connection.close().await;
 }
 
 /// What follows an answered request.

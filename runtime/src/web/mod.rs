@@ -97,8 +97,8 @@ pub const MAX_CONNECTIONS: usize = 256;
 /// How long a shut-down server waits for the requests being answered.
 pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
-/// How long a connection that closes reads and drops what the client still sends, so that
-/// the last answer is not lost to a reset.
+/// How long a connection that closes after an answer still reads and drops what the client
+/// sends, so that the answer is not lost to a reset.
 const LINGER: Duration = Duration::from_secs(1);
 
 /// Pause after an accept fails for want of resources (e.g. file descriptors).
