@@ -21,13 +21,15 @@ const SURVEY_SAMPLES: usize = 32;
 /// kg), rounded toward the nominal value: short, readable bounds, finer than any slider step.
 const GRID_PER_UNIT: f64 = 1e4;
 
-/// One input that requests may change: its name in requests, its geometry key, unit and
-/// the range it may take.
+/// One input that requests may change: its name in requests, its geometry key and unit,
+/// the box of values requests may give (a designed shape lies within it) and the range the
+/// page's slider offers.
 #[derive(Debug, Clone)]
 pub(super) struct Slider {
     pub name: &'static str,
     pub key: &'static str,
     pub unit: &'static str,
+    pub bounds: (f64, f64),
     pub range: (f64, f64),
 }
 
@@ -46,7 +48,7 @@ pub(super) fn sliders(
             let centre = nominal.get(key)?;
             let works = |value: f64| nominal.with_input(key, value).is_ok_and(|geometry| analysable(&geometry));
             let range = (analysable_end(centre, bounds.0, works), analysable_end(centre, bounds.1, works));
-            Ok(Slider { name, key, unit, range })
+            Ok(Slider { name, key, unit, bounds, range })
         })
         .collect()
 }
@@ -72,7 +74,8 @@ fn analysable_end(centre: f64, end: f64, works: impl Fn(f64) -> bool) -> f64 {
     end
 }
 
-/// `nominal` with `changes` (request names → values), each a known slider within its range.
+/// `nominal` with `changes` (request names → values), each a known slider's within its
+/// bounds: beyond its range, the geometry says why it cannot be built.
 pub(super) fn changed_geometry(
     sliders: &[Slider],
     nominal: &Geometry,
@@ -86,7 +89,7 @@ pub(super) fn changed_geometry(
                 names.join(", ")
             )));
         };
-        let (low, high) = slider.range;
+        let (low, high) = slider.bounds;
         super::api::bounded(&format!("geometry.{name}"), value, low, high, slider.unit)?;
         Ok(geometry.with_input(slider.key, value)?)
     })

@@ -123,7 +123,7 @@ fn bad_requests_get_json_errors_and_the_server_keeps_serving() {
         analyse_error("{\"geometry\": {\"fork_rake\": 0.04}}", 422),
         "geometry.fork_rake is not an adjustable input",
     );
-    contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "geometry.wheelbase = 1.4 m is out of range");
+    contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "the arms cannot reach the handlebar");
     contains(analyse_error("{\"bicycle\": \"Stratos\"}", 422), "no bicycle `Stratos` in the library");
     contains(analyse_error("{\"bicycle\": \"Tms\"}", 422), "wheel radius");
     contains(analyse_error("{\"bicycle\": \"Benchmark\", \"geometry\": {}}", 422), "not both");

@@ -40,10 +40,9 @@ fn a_narrowed_slider_ends_where_the_bicycle_can_no_longer_be_analysed() {
     let beyond = geometry::nominal().with_input("wheelbase", max + 2e-4).unwrap();
     let error = inverse_design::geometry_stability(whipple, &beyond).unwrap_err();
     assert!(error.contains("the arms cannot reach the handlebar"), "{error}");
+    // The API takes any value of the box, and says why this one cannot be built.
     let message = post("/api/analyse", &json!({ "geometry": { "wheelbase": max + 2e-4 } }).to_string()).error(422);
-    assert!(
-        message.contains(&format!("geometry.wheelbase = {} m is out of range: expected 0.85 to {max} m", max + 2e-4))
-    );
+    assert!(message.starts_with("the arms cannot reach the handlebar"), "{message}");
 }
 
 /// The message of the 422 answer to `body` on `route`, checked to name `field`.
