@@ -147,12 +147,12 @@ fn slow_and_idle_clients_are_closed_within_their_timeouts_while_others_are_serve
     let head_line = "GET /api/bicycles HTTP/1.1\r\nHost: x\r\nX-Slow: a header that never ends\r\n\r\n";
     let slow: Vec<_> =
         (0..5).map(|_| hostile(address, |watch| dribble(watch, head_line.bytes().map(|byte| vec![byte])))).collect();
-    // The form: a whole header line a second.
+    // Or a whole header line a second.
     let line_a_second = hostile(address, |watch| {
         let lines = std::iter::once(b"GET / HTTP/1.1\r\n".to_vec()).chain(std::iter::repeat(b"X-Line: x\r\n".to_vec()));
         dribble(watch, lines.take(20));
     });
-    let idle: Vec<_> = (0..8).map(|_| hostile(address, |_| {})).collect();
+    let idle: Vec<_> = (0..64).map(|_| hostile(address, |_| {})).collect();
     let kept_alive = hostile(address, |watch| {
         watch.send(b"GET /style.css HTTP/1.1\r\nHost: x\r\n\r\n");
         assert_eq!(read_response(&mut watch.stream).status, 200);
