@@ -5,10 +5,13 @@
 //! rad), masses in kg:
 //!
 //! - `GET /api/bicycles`: the usable library bicycles and the adjustable geometry's inputs
-//!   with their values and bounds.
+//!   with their values and the sliders' ranges: each input's design bounds narrowed to
+//!   where the bicycle can be analysed with the other inputs at their values.
 //! - `POST /api/analyse` `{"bicycle": NAME}` or `{"geometry": {INPUT: VALUE, …}}` (inputs
 //!   `trail`, `head_tube_angle_deg`, `front_wheel_diameter`, `wheelbase`, `rider_mass`,
-//!   each optional, changing the nominal geometry), optional `"max_speed"` of the
+//!   each optional, changing the nominal geometry, within the design bounds of
+//!   [`crate::inverse_design::DesignInput::bounds`] and for the rider mass
+//!   [`RIDER_MASS_BOUNDS`]), optional `"max_speed"` of the
 //!   eigenvalue sweep (default 10, at most 20) and `"check_speed"` (m/s): the stability,
 //!   `speed_check` (for `check_speed`: `self_stable`, `below_weave_by`, `above_capsize_by`,
 //!   decided by [`crate::analysis::Stability::at`]; `null` without one), the eigenvalues at
@@ -26,10 +29,12 @@
 //! Every error of a request is a 4xx response `{"error": MESSAGE}`: a malformed request
 //! head or JSON (400), an unknown route (404) or method (405), a head or body that does not
 //! arrive in time (408, see below), a body over [`BODY_LIMIT`] bytes (413), a request line
-//! over [`HEAD_LIMIT`] bytes (414), a body that is not `application/json` (415), an unknown
-//! field, a value out of range or an unknown bicycle (422), a head over [`HEAD_LIMIT`] bytes
-//! or [`MAX_HEADERS`] fields (431), a transfer coding other than chunked (501). A failure of
-//! the server itself is a 500 of the same form, a refusal for want of room a 503.
+//! over [`HEAD_LIMIT`] bytes (414), a body that is not `application/json` (415), an
+//! expectation other than 100-continue (417), an unknown field, a value out of range or
+//! subnormal, a shape that cannot be built or an unknown bicycle (422), a head over
+//! [`HEAD_LIMIT`] bytes or [`MAX_HEADERS`] fields (431), a transfer coding other than
+//! chunked (501). A failure of the server itself is a 500 of the same form, a refusal for
+//! want of room a 503.
 //!
 //! # Slow and idle clients
 //!
