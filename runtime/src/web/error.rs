@@ -6,6 +6,8 @@ use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
+use crate::geometry::GeometryError;
+
 #[derive(Debug)]
 pub(super) struct ApiError {
     status: StatusCode,
@@ -13,6 +15,16 @@ pub(super) struct ApiError {
 }
 
 impl ApiError {
+    /// An error answered with `status`.
+    pub fn new(status: StatusCode, message: impl Into<String>) -> Self {
+        ApiError { status, message: message.into() }
+    }
+
+    #[cfg(test)]
+    pub fn status(&self) -> StatusCode {
+        self.status
+    }
+
     /// A request that is well-formed JSON but asks for something invalid.
     pub fn invalid(message: impl Into<String>) -> Self {
         ApiError { status: StatusCode::UNPROCESSABLE_ENTITY, message: message.into() }
@@ -41,6 +53,14 @@ impl ApiError {
 impl From<JsonRejection> for ApiError {
     fn from(rejection: JsonRejection) -> Self {
         ApiError { status: rejection.status(), message: rejection.body_text() }
+    }
+}
+
+/// What is wrong with a changed geometry (422), without the geometry's description that
+/// starts the error's message: the request itself lists the changes.
+impl From<GeometryError> for ApiError {
+    fn from(error: GeometryError) -> Self {
+        ApiError::invalid(error.kind().to_string())
     }
 }
 
