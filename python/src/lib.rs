@@ -192,7 +192,7 @@ fn start_and_loads(
         }
     }
     constant.extend(inputs);
-    Ok((start, Loads { constant, pulse: None }))
+    Ok((start, Loads { constant, ..Loads::default() }))
 }
 
 #[pymethods]

@@ -20,6 +20,7 @@
 use std::fmt;
 
 use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, ModeShape, Stability};
+use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, TransferFunction};
 use crate::models::{self, Model, ModelError};
 use crate::params::{self, ParamError, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
@@ -32,6 +33,7 @@ pub struct Design {
     model: &'static Model,
     parameters: ParameterSet,
     warnings: Vec<Warning>,
+    feedback: Feedback,
     form: CanonicalForm,
     polynomial: CharacteristicPolynomial,
 }
@@ -102,7 +104,34 @@ impl Design {
         let form = models::canonical_form(model, &parameters)?;
         let polynomial = CharacteristicPolynomial::new(&form)
             .map_err(|error| DesignError::Analysis { source: parameters.source.clone(), error })?;
-        Ok(Design { model, parameters, warnings, form, polynomial })
+        Ok(Design { model, parameters, warnings, feedback: Feedback::default(), form, polynomial })
+    }
+
+    /// The same design with the loop closed by `feedback` (replacing any feedback it had):
+    /// its canonical form, eigenvalues, critical speeds and transfer functions are then the
+    /// closed loop's, and its simulations apply the feedback to the nonlinear state.
+    ///
+    /// ```
+    /// use bikedyn::{Design, control::{Feedback, Gain}, models, params::library};
+    ///
+    /// let whipple = models::find(models::DEFAULT_MODEL)?;
+    /// let open = Design::new(whipple, library::benchmark())?;
+    /// let gain = Gain::parse(whipple, "steer_torque/lean_rate=-50")?;
+    /// let closed = open.clone().with_feedback(Feedback::new(vec![gain]))?;
+    /// assert!(closed.eigenvalues(2.0).iter().all(|&(re, _)| re < 0.0));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn with_feedback(self, feedback: Feedback) -> Result<Self, DesignError> {
+        let open = models::canonical_form(self.model, &self.parameters)?;
+        let form = feedback.close(&open);
+        let polynomial = CharacteristicPolynomial::new(&form)
+            .map_err(|error| DesignError::Analysis { source: self.parameters.source.clone(), error })?;
+        Ok(Design { feedback, form, polynomial, ..self })
+    }
+
+    /// The feedback that closes the loop (empty for the hands-free bicycle).
+    pub fn feedback(&self) -> &Feedback {
+        &self.feedback
     }
 
     /// The model.
@@ -125,7 +154,7 @@ impl Design {
         &self.warnings
     }
 
-    /// The canonical matrices M, C0, C1, K0, K2, Ks.
+    /// The canonical matrices M, C0, C1, K0, K2, Ks (of the closed loop, with feedback).
     pub fn canonical(&self) -> &CanonicalForm {
         &self.form
     }
@@ -159,6 +188,25 @@ impl Design {
     /// The critical speeds and self-stable intervals on `[0, max_speed]` (m/s).
     pub fn stability(&self, max_speed: f64) -> Result<Stability, AnalysisError> {
         self.polynomial.stability(max_speed)
+    }
+
+    /// The gains of `path` that make every eigenvalue's real part negative at speed `v`
+    /// (m/s), on top of this design's feedback, and the least of them.
+    pub fn stabilising_gains(&self, v: f64, path: FeedbackPath) -> Result<StabilisingGains, AnalysisError> {
+        analysis::eigen::check_speed(v)?;
+        Ok(control::stabilising_gains(&self.form, v, path))
+    }
+
+    /// The transfer function at speed `v` (m/s) from an input acting on canonical coordinate
+    /// `input_row` to canonical coordinate `output`.
+    pub fn transfer_function(
+        &self,
+        v: f64,
+        input_row: usize,
+        output: usize,
+    ) -> Result<TransferFunction, AnalysisError> {
+        analysis::eigen::check_speed(v)?;
+        Ok(TransferFunction::new(&self.form, &self.polynomial, v, input_row, output))
     }
 
     /// The constrained nonlinear equations of motion on the generated evaluators.

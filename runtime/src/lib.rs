@@ -5,6 +5,7 @@
 
 pub mod analysis;
 pub mod canonical;
+pub mod control;
 pub mod design;
 pub mod geometry;
 pub mod inverse_design;

@@ -311,7 +311,7 @@ impl<'a> EventFunctions<'a> {
 /// Root of `f` in `[a, b]`, given `(a, f(a))` and `(b, f(b))` of opposite signs, by Brent's
 /// method (Brent 1973, ch. 4: inverse quadratic interpolation safeguarded by bisection),
 /// to a bracket of a few ulps.
-fn brent(mut f: impl FnMut(f64) -> f64, (mut a, mut fa): (f64, f64), (mut b, mut fb): (f64, f64)) -> f64 {
+pub(crate) fn brent(mut f: impl FnMut(f64) -> f64, (mut a, mut fa): (f64, f64), (mut b, mut fb): (f64, f64)) -> f64 {
     let (mut c, mut fc) = (a, fa);
     let mut step = b - a;
     let mut previous_step = step;

@@ -36,7 +36,7 @@ pub fn eigenvalue_sweep(form: &CanonicalForm, speeds: &[f64]) -> Result<Vec<Vec<
     Ok(CharacteristicPolynomial::new(form)?.sweep(speeds))
 }
 
-pub(super) fn check_speed(v: f64) -> Result<(), AnalysisError> {
+pub(crate) fn check_speed(v: f64) -> Result<(), AnalysisError> {
     if !v.is_finite() {
         Err(AnalysisError::InvalidSpeed { what: "speed", expected: "finite", value: v })
     } else if v.abs() > MAX_SPEED {
@@ -82,7 +82,7 @@ fn sorted_pairs(roots: &[Complex<f64>]) -> Vec<Eigenvalue> {
 /// real roots with a zero imaginary part, complex ones as exact conjugate pairs. When
 /// `nearby` holds the roots of a neighbouring polynomial (as many, none zero), the iteration
 /// starts from them.
-fn polynomial_roots(c: &[f64], nearby: Option<&[Complex<f64>]>) -> Vec<Complex<f64>> {
+pub(crate) fn polynomial_roots(c: &[f64], nearby: Option<&[Complex<f64>]>) -> Vec<Complex<f64>> {
     // Exact zero roots (a coordinate without stiffness) are split off: the Newton polygon
     // needs a non-zero constant term.
     let zero_roots = c.iter().take_while(|&&a| a == 0.0).count();

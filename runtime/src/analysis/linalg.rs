@@ -3,7 +3,7 @@
 
 /// Determinant of the `n`×`n` row-major matrix in `a` by Gaussian elimination with partial
 /// pivoting; `a` is overwritten.
-pub(super) fn determinant(a: &mut [f64], n: usize) -> f64 {
+pub(crate) fn determinant(a: &mut [f64], n: usize) -> f64 {
     let mut det = 1.0;
     for pivot in 0..n {
         let best =

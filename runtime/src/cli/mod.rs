@@ -1,5 +1,7 @@
 //! The `bikedyn` command line.
 
+mod bode;
+mod control;
 mod design;
 mod eig;
 mod eom;
@@ -67,6 +69,16 @@ pub enum Command {
     /// and says so, when |lean| reaches --fall-lean or |steer| --steer-limit; that fall is
     /// the last sample. Angles in rad, rates in rad/s, torques in N·m, times in s.
     Simulate(simulate::Args),
+    /// The feedback gains of one path (INPUT = −K·STATE) that balance the bicycle at a speed,
+    /// and the least of them
+    ///
+    /// The stabilising gains are open intervals bounded by roots of Routh–Hurwitz conditions
+    /// (an eigenvalue on the imaginary axis), refined to full precision; the least gain is 0
+    /// where the bicycle balances itself.
+    Control(control::Args),
+    /// The transfer function from an input to a canonical coordinate (exact polynomials,
+    /// zeros and poles) and its frequency response
+    Bode(bode::Args),
 }
 
 /// Runs the command line; `Err` carries the message for stderr.
@@ -84,6 +96,8 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Some(Command::Sweep(args)) => sweep::run(&args),
         Some(Command::Eom(args)) => eom::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Control(args)) => control::run(&args),
+        Some(Command::Bode(args)) => bode::run(&args),
     }
 }
 

@@ -95,7 +95,7 @@ impl StartArgs {
     }
 
     /// Constant inputs: the lean and steer torques on the inputs acting on the roles'
-    /// coordinates, then each `--input` by name.
+    /// coordinates, then each `--input` by name; and the `--gain` feedback.
     pub fn loads(&self) -> Result<Loads, String> {
         let model = self.source.model()?;
         let mut constant = Vec::new();
@@ -110,7 +110,7 @@ impl StartArgs {
         for text in &self.input {
             constant.push(assignment("input", text)?);
         }
-        Ok(Loads { constant, pulse: None })
+        Ok(Loads { constant, pulse: None, feedback: self.source.feedback(model)? })
     }
 }
 

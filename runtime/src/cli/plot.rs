@@ -520,3 +520,77 @@ impl Tracks {
         self.0.iter().flat_map(|track| track.segments.iter().flatten().map(|&(_, value)| value))
     }
 }
+
+/// Draws the least stabilising gain against speed (`gains[i]` at `speeds[i]`, absent where no
+/// gain stabilises), the self-stable intervals shaded: there the least gain is 0.
+pub fn least_gain(
+    path: &Path,
+    title: &str,
+    speeds: &[f64],
+    gains: &[Option<f64>],
+    stability: &Stability,
+    gain_label: &str,
+) -> Result<(), String> {
+    let (Some(&first), Some(&last)) = (speeds.first(), speeds.last()) else {
+        return Err("nothing to plot: no speeds".to_string());
+    };
+    let present = gains.iter().flatten();
+    let (low, high) = present.fold((0.0_f64, 0.0_f64), |(lo, hi), &g| (lo.min(g), hi.max(g)));
+    let y_range = padded(low, high.max(low + 1e-9));
+    draw(path, |root| {
+        let axes = Axes {
+            x: first..last.max(first + 1e-9),
+            y: y_range.clone(),
+            x_desc: "forward speed v (m/s)",
+            y_desc: gain_label,
+        };
+        let mut chart = chart(root, title, axes)?;
+        for &(lo, hi) in &stability.stable_intervals {
+            chart.draw_series([Rectangle::new([(lo, y_range.start), (hi, y_range.end)], stable_shade())])?;
+        }
+        chart.draw_series([PathElement::new([(first, 0.0), (last, 0.0)], BLACK.stroke_width(1))])?;
+        let curve: Vec<Option<(f64, f64)>> = speeds.iter().zip(gains).map(|(&v, g)| g.map(|g| (v, g))).collect();
+        let mut label = Some("least stabilising gain");
+        for segment in runs(&curve) {
+            let line = chart.draw_series(LineSeries::new(segment, WEAVE.stroke_width(2)))?;
+            if let Some(name) = label.take() {
+                line.label(name).legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], WEAVE.stroke_width(2)));
+            }
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    })
+}
+
+/// Draws a Bode diagram: the magnitude (dB) above the phase (degrees), both against log₁₀ of
+/// the angular frequency.
+pub fn bode(
+    path: &Path,
+    title: &str,
+    frequencies: &[f64],
+    magnitude_db: &[f64],
+    phase_deg: &[f64],
+) -> Result<(), String> {
+    let (Some(&first), Some(&last)) = (frequencies.first(), frequencies.last()) else {
+        return Err("nothing to plot: no frequencies".to_string());
+    };
+    let x = first.log10()..last.log10().max(first.log10() + 1e-9);
+    let range = |values: &[f64]| {
+        let finite = values.iter().filter(|v| v.is_finite());
+        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        if lo.is_finite() { padded(lo, hi.max(lo + 1e-9)) } else { -1.0..1.0 }
+    };
+    draw_sized(path, TWO_CHART_SIZE, |root| {
+        let (top, bottom) = root.split_vertically(TWO_CHART_SIZE.1 / 2);
+        let panels = [
+            (&top, title, "magnitude (dB)", magnitude_db, WEAVE),
+            (&bottom, "", "phase (degrees)", phase_deg, CAPSIZE),
+        ];
+        for (area, caption, y_desc, values, colour) in panels {
+            let axes = Axes { x: x.clone(), y: range(values), x_desc: "log₁₀ ω (ω in rad/s)", y_desc };
+            let mut chart = chart(area, caption, axes)?;
+            let points = frequencies.iter().zip(values).filter(|(_, v)| v.is_finite()).map(|(&w, &v)| (w.log10(), v));
+            chart.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
+        }
+        Ok(())
+    })
+}

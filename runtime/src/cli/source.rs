@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use bikedyn::control::{Feedback, Gain};
 use bikedyn::geometry::Geometry;
 use bikedyn::models::{self, Model};
 use bikedyn::params::{self, Strictness, library};
@@ -31,6 +32,12 @@ pub struct Source {
     /// inequality (which measured data can, within its uncertainty)
     #[arg(long)]
     pub strict: bool,
+    /// Close the loop with linear state feedback INPUT = −K·STATE (BicycleParameters'
+    /// u = −K x), e.g. `steer_torque/lean_rate=-50`: INPUT one of the model's inputs on a
+    /// canonical coordinate, STATE a canonical coordinate or its rate (see `bikedyn models`);
+    /// repeatable, gains on one path add up
+    #[arg(long = "gain", value_name = "INPUT/STATE=K", allow_hyphen_values = true)]
+    pub gain: Vec<String>,
 }
 
 impl Source {
@@ -49,9 +56,19 @@ impl Source {
     /// `parameters` validated for `model` as this source's options say.
     pub fn design(&self, model: &'static Model, parameters: ParameterSet) -> Result<Design, String> {
         let strictness = if self.strict { Strictness::Strict } else { Strictness::Lenient };
-        let design = Design::with_strictness(model, parameters, strictness).map_err(|e| e.to_string())?;
+        let mut design = Design::with_strictness(model, parameters, strictness).map_err(|e| e.to_string())?;
         design.warnings().iter().for_each(warnings::warn);
+        let feedback = self.feedback(model)?;
+        if !feedback.is_empty() {
+            design = design.with_feedback(feedback).map_err(|e| e.to_string())?;
+        }
         Ok(design)
+    }
+
+    /// The `--gain` feedback for `model`.
+    pub fn feedback(&self, model: &'static Model) -> Result<Feedback, String> {
+        let gains = self.gain.iter().map(|text| Gain::parse(model, text).map_err(|e| format!("--gain {e}")));
+        Ok(Feedback::new(gains.collect::<Result<_, _>>()?))
     }
 
     fn parameters(&self, model: &Model) -> Result<ParameterSet, String> {

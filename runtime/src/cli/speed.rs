@@ -1,6 +1,6 @@
 //! Speeds with units on the command line: `10km/h`, `2.78m/s`, `6mph`, or a bare number in m/s.
 
-use bikedyn::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED};
+use bikedyn::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED, SpeedGrid};
 
 /// The speeds a command analyses, from 0 to `--max-speed`.
 #[derive(Debug, Clone, Copy, clap::Args)]
@@ -37,6 +37,19 @@ fn parse_max_speed(text: &str) -> Result<f64, String> {
     if speed > 0.0 { Ok(speed) } else { Err("the highest speed analysed must be above 0 m/s".to_string()) }
 }
 
+/// `START:STOP:STEP`, each a speed as for [`parse_speed`] (e.g. `0:30km/h:1km/h`), as the
+/// speeds of that grid.
+pub fn parse_speed_grid(text: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [start, stop, step] = parts.as_slice() else {
+        return Err(format!("--speeds `{text}`: expected START:STOP:STEP, e.g. 1:10:0.5 or 5km/h:30km/h:1km/h"));
+    };
+    let speed = |part: &str| parse_speed(part).map_err(|e| format!("--speeds `{text}`: {e}"));
+    let grid =
+        SpeedGrid::new(speed(start)?, speed(stop)?, speed(step)?).map_err(|e| format!("--speeds `{text}`: {e}"))?;
+    Ok(grid.speeds())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -60,5 +73,12 @@ mod tests {
         assert!(parse_speed("0").is_ok());
         assert!(parse_max_speed("0km/h").unwrap_err().contains("above 0 m/s"));
         assert!(parse_max_speed("-1").unwrap_err().contains("`-1` is not a speed"));
+    }
+
+    #[test]
+    fn speed_grids_take_units() {
+        assert_eq!(parse_speed_grid("0:36km/h:5").unwrap(), vec![0.0, 5.0, 10.0]);
+        assert!(parse_speed_grid("1:2").unwrap_err().contains("START:STOP:STEP"));
+        assert!(parse_speed_grid("1:fast:1").unwrap_err().contains("`fast` is not a speed"));
     }
 }

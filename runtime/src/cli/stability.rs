@@ -149,8 +149,14 @@ fn all_bicycles(args: &Args, speed: f64) -> Result<(), String> {
 
 /// The main job: the benchmark bicycle's stable range and eigenvalue table.
 pub fn summary() -> Result<(), String> {
-    let source =
-        Source { model: models::DEFAULT_MODEL.to_string(), params: None, bicycle: None, geometry: None, strict: false };
+    let source = Source {
+        model: models::DEFAULT_MODEL.to_string(),
+        params: None,
+        bicycle: None,
+        geometry: None,
+        strict: false,
+        gain: Vec::new(),
+    };
     let design = source.load()?;
     let s = analyse(&design, analysis::DEFAULT_MAX_SPEED)?;
     println!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");

@@ -61,6 +61,11 @@ fn parse_point_count(text: &str) -> Result<usize, String> {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
+    if !args.source.gain.is_empty() {
+        return Err("--gain: sweep varies the hands-free bicycle; for a closed loop use eig, stability or control at \
+                    each design"
+            .to_string());
+    }
     let sweep =
         Sweep::evenly_spaced(args.from, args.to, args.steps, args.speeds.max_speed).map_err(|e| e.to_string())?;
     let study = match &args.source.geometry {

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use super::equations::{Equations, EquationsError};
 use super::integrator::{IntegrationError, Outcome, Statistics, Tolerances, integrate};
+use crate::control::Feedback;
 
 /// The lean beyond which the bicycle counts as fallen, by default (rad).
 pub const DEFAULT_FALL_LEAN: f64 = std::f64::consts::FRAC_PI_3;
@@ -131,13 +132,16 @@ impl Start {
     }
 }
 
-/// Torques: constant ones on named inputs (N·m) and an optional steer torque pulse.
+/// Torques: constant ones on named inputs (N·m), an optional steer torque pulse and linear
+/// state feedback.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Loads {
     /// Constant torques by input name (N·m); torques on the same input add up.
     pub constant: Vec<(String, f64)>,
     /// A torque pulse on top of the constant torques, if any.
     pub pulse: Option<Pulse>,
+    /// Feedback `input = −K·state` on the nonlinear state, on top of the torques.
+    pub feedback: Feedback,
 }
 
 /// A torque `amplitude` (N·m) on an input from `start` for `duration` (s).
@@ -261,6 +265,7 @@ pub fn motion_at(equations: &mut Equations, start: &Start, loads: &Loads) -> Res
     InputSchedule::new(loads, equations)?.at(0.0, &mut inputs);
     let potential_energy = equations.potential_energy(&state.coordinates);
     let ni = equations.model.nonlinear.independent_speeds;
+    loads.feedback.add_inputs(equations.model, &state.coordinates, &state.speeds, &mut inputs);
     let rates = equations.rates(&state.coordinates, &state.speeds, &inputs)?.clone();
     let speed_rate = equations.forward_speed(&rates.accelerations[..ni]);
     Ok(Motion {
@@ -507,7 +512,9 @@ pub fn simulate(
     let mut y: Vec<f64> =
         [0.0, 0.0].into_iter().chain(state.coordinates.iter().copied()).chain(state.speeds.iter().copied()).collect();
     let mut inputs = vec![0.0; n.inputs.len()];
+    let mut closed_loop_inputs = inputs.clone();
     let no_inputs = vec![0.0; n.inputs.len()];
+    let model = equations.model;
 
     // Integrate piecewise between the inputs' jumps, so that no step straddles one. Jumps
     // within rounding of another or of an end merge; each piece's inputs are those at its
@@ -520,7 +527,7 @@ pub fn simulate(
     }
     breaks.sort_by(f64::total_cmp);
     breaks.push(end);
-    let mut inputs_applied = false;
+    let mut inputs_applied = loads.feedback.gains().iter().any(|gain| gain.value != 0.0);
 
     let mut statistics = Statistics::default();
     let mut fall: Option<(f64, FallCause)> = None;
@@ -537,7 +544,10 @@ pub fn simulate(
             outputs.push(t1);
         }
         let mut rhs = |_t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), EquationsError> {
-            let rates = equations.rates(&y[2..2 + nq], &y[2 + nq..], &inputs)?;
+            let (q, u) = (&y[2..2 + nq], &y[2 + nq..]);
+            closed_loop_inputs.copy_from_slice(&inputs);
+            loads.feedback.add_inputs(model, q, u, &mut closed_loop_inputs);
+            let rates = equations.rates(q, u, &closed_loop_inputs)?;
             dy[0] = rates.contact_velocity[0];
             dy[1] = rates.contact_velocity[1];
             for (k, &s) in speed_of.iter().enumerate() {
