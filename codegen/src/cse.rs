@@ -115,10 +115,13 @@ impl Dag {
     }
 
     /// `let` bindings for the shared nodes reachable from `roots`, then one expression per root.
+    /// With `generic`, numbers are written `S::constant(x)`, for evaluators generic over the
+    /// scalar type `S: Scalar`.
     pub fn emit(
         &self,
         roots: &[usize],
         names: &HashMap<Symbol, Ident>,
+        generic: bool,
     ) -> (TokenStream, Vec<TokenStream>, OperationCount) {
         let mut emitter = Emitter {
             dag: self,
@@ -126,6 +129,7 @@ impl Dag {
             bound: HashMap::new(),
             lets: TokenStream::new(),
             count: OperationCount::default(),
+            generic,
         };
         let exprs = roots.iter().map(|&r| emitter.expr(r)).collect();
         (emitter.lets, exprs, emitter.count)
@@ -138,6 +142,7 @@ struct Emitter<'a> {
     bound: HashMap<usize, Ident>,
     lets: TokenStream,
     count: OperationCount,
+    generic: bool,
 }
 
 /// How tightly an emitted expression binds, to place parentheses only where needed.
@@ -149,6 +154,12 @@ enum Precedence {
 }
 
 impl Emitter<'_> {
+    /// The number `x ≥ 0` as an `f64` literal, or as `S::constant(x)` in generic code.
+    fn number(&self, x: f64) -> TokenStream {
+        let lit = Literal::f64_unsuffixed(x);
+        if self.generic { quote!(S::constant(#lit)) } else { quote!(#lit) }
+    }
+
     /// The expression of a node, bound to a `let` when it is shared.
     fn expr(&mut self, id: usize) -> TokenStream {
         self.expression(id).0
@@ -193,8 +204,7 @@ impl Emitter<'_> {
             return (true, self.product(-c, &rest));
         }
         if let Node::Number(x) = self.dag.nodes[id] {
-            let lit = Literal::f64_unsuffixed(x.abs());
-            return (x < 0.0, quote!(#lit));
+            return (x < 0.0, self.number(x.abs()));
         }
         (false, self.expression(id).0)
     }
@@ -206,17 +216,17 @@ impl Emitter<'_> {
             let first = &parts[0];
             parts[0] = quote!(-#first);
         } else if coefficient != 1.0 || parts.is_empty() {
-            let lit = Literal::f64_unsuffixed(coefficient.abs());
+            let lit = self.number(coefficient.abs());
             parts.insert(0, if coefficient < 0.0 { quote!(-#lit) } else { quote!(#lit) });
         }
         self.count.multiplications += parts.len() - 1;
-        join_product(&parts)
+        self.join_product(&parts)
     }
 
     fn build(&mut self, id: usize) -> (TokenStream, Precedence) {
         match &self.dag.nodes[id] {
             Node::Number(x) => {
-                let lit = Literal::f64_unsuffixed(x.abs());
+                let lit = self.number(x.abs());
                 if *x < 0.0 { (quote!(-#lit), Precedence::Product) } else { (quote!(#lit), Precedence::Operand) }
             }
             Node::Variable(s) => {
@@ -261,11 +271,12 @@ impl Emitter<'_> {
                     factors.push(quote!(#b.sqrt()));
                 }
                 self.count.multiplications += factors.len().saturating_sub(1);
-                let power = join_product(&factors);
+                let power = self.join_product(&factors);
                 if half < 0 {
                     self.count.divisions += 1;
                     let denominator = if factors.len() > 1 { quote!((#power)) } else { power };
-                    (quote!(1.0 / #denominator), Precedence::Product)
+                    let one = self.number(1.0);
+                    (quote!(#one / #denominator), Precedence::Product)
                 } else if factors.len() > 1 {
                     (power, Precedence::Product)
                 } else {
@@ -276,10 +287,12 @@ impl Emitter<'_> {
     }
 }
 
-/// `a * b * …` (the factors already parenthesised as needed).
-fn join_product(factors: &[TokenStream]) -> TokenStream {
-    match factors {
-        [] => quote!(1.0),
-        [first, rest @ ..] => quote!(#first #(* #rest)*),
+impl Emitter<'_> {
+    /// `a * b * …` (the factors already parenthesised as needed).
+    fn join_product(&self, factors: &[TokenStream]) -> TokenStream {
+        match factors {
+            [] => self.number(1.0),
+            [first, rest @ ..] => quote!(#first #(* #rest)*),
+        }
     }
 }

@@ -77,6 +77,7 @@ fn body(
     definitions: &[(Symbol, Atom)],
     roots: &[Atom],
     arguments: &[Argument],
+    generic: bool,
 ) -> Result<Body, String> {
     let (used, reached) = reach(roots, definitions);
     let mut dag = Dag::default();
@@ -172,7 +173,7 @@ fn body(
     if let Some(s) = used.iter().find(|s| !names.contains_key(s)) {
         return Err(format!("the evaluator depends on `{}`, which it does not take", s.get_name()));
     }
-    let (lets, results, count) = dag.emit(&root_ids, &names);
+    let (lets, results, count) = dag.emit(&root_ids, &names, generic);
     statements.extend(lets);
     Ok(Body { statements, results, count, trig_calls })
 }
@@ -198,14 +199,16 @@ pub fn model_module(
     let fail = |m: String| GenerateError::new(model, m);
     let (symbols, canonical, nonlinear) = (&derived.symbols, &derived.canonical, &derived.nonlinear);
     let speeds: Vec<String> = model.independent_speeds.iter().chain(&model.dependent_speeds).cloned().collect();
-    let evaluator = |roots: Vec<Atom>, arguments: &[Argument]| {
-        body(model, symbols, &speeds, &nonlinear.definitions, &roots, arguments).map_err(fail)
+    // Generic evaluators (over `S: Scalar`) run on f64 and on dual numbers, which give the
+    // exact derivatives that linearise the nonlinear equations about any motion.
+    let evaluator = |roots: Vec<Atom>, arguments: &[Argument], generic: bool| {
+        body(model, symbols, &speeds, &nonlinear.definitions, &roots, arguments, generic).map_err(fail)
     };
     use Argument::*;
 
     let blocks = [&canonical.m, &canonical.c0, &canonical.c1, &canonical.k0, &canonical.k2, &canonical.ks];
     let n = canonical.m.len();
-    let linear = evaluator(blocks.iter().flat_map(|b| b.iter().flatten().cloned()).collect(), &[Parameters])?;
+    let linear = evaluator(blocks.iter().flat_map(|b| b.iter().flatten().cloned()).collect(), &[Parameters], false)?;
     let (m, c0, c1, k0, k2, ks) = {
         let e = &linear.results;
         let block = |k: usize| matrix(&e[k * n * n..(k + 1) * n * n], n);
@@ -220,7 +223,7 @@ pub fn model_module(
         model.independent_speeds.len(),
     );
     let constraints =
-        evaluator(nonlinear.constraint_matrix.iter().flatten().cloned().collect(), &[Parameters, Coordinates])?;
+        evaluator(nonlinear.constraint_matrix.iter().flatten().cloned().collect(), &[Parameters, Coordinates], true)?;
     let constraint_matrix = matrix(&constraints.results, c);
     let motion = evaluator(
         nonlinear
@@ -233,6 +236,7 @@ pub fn model_module(
             .cloned()
             .collect(),
         &[Parameters, Coordinates, Speeds, Inputs],
+        true,
     )?;
     let (mass_matrix, forcing, bias, contact_velocity) = {
         let e = &motion.results;
@@ -243,11 +247,12 @@ pub fn model_module(
     let contact = evaluator(
         nonlinear.holonomic.iter().chain(nonlinear.holonomic_jacobian.iter().flatten()).cloned().collect(),
         &[Parameters, Coordinates],
+        false,
     )?;
     let (residual, jacobian) = (&contact.results[..h], matrix(&contact.results[h..], h));
-    let potential = evaluator(vec![nonlinear.potential_energy.clone()], &[Parameters, Coordinates])?;
+    let potential = evaluator(vec![nonlinear.potential_energy.clone()], &[Parameters, Coordinates], false)?;
     let potential_energy = &potential.results[0];
-    let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed])?;
+    let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed], false)?;
     let steady_speeds = &steady.results;
     let statements = [
         &linear.statements,
@@ -311,8 +316,8 @@ pub fn model_module(
     let tokens = quote! {
         #head
         use crate::{
-            Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter, Nonlinear, Parameter,
-            ParameterSource, Role, Roles, Wheel,
+            Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring, MissingParameter, Nonlinear,
+            Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
         };
 
         pub const NAME: &str = #name;
@@ -339,16 +344,22 @@ pub fn model_module(
             Canonical { m: #m, c0: #c0, c1: #c1, k0: #k0, k2: #k2, ks: #ks }
         }
 
-        /// The velocity constraints' matrix A(q): A u = 0.
+        /// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
         #[allow(non_snake_case, clippy::all)]
-        pub fn velocity_constraints(p: &[f64; #p], q: &[f64; #nq]) -> [[f64; #u]; #c] {
+        pub fn velocity_constraints<S: Scalar>(p: &[S; #p], q: &[S; #nq]) -> [[S; #u]; #c] {
             #constraint_lets
             #constraint_matrix
         }
 
-        /// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+        /// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact
+        /// velocity, on f64 or dual numbers.
         #[allow(non_snake_case, clippy::all)]
-        pub fn dynamics(p: &[f64; #p], q: &[f64; #nq], u: &[f64; #u], inputs: &[f64; #inputs]) -> Dynamics<#u, #c> {
+        pub fn dynamics<S: Scalar>(
+            p: &[S; #p],
+            q: &[S; #nq],
+            u: &[S; #u],
+            inputs: &[S; #inputs],
+        ) -> Dynamics<#u, #c, S> {
             #motion_lets
             Dynamics {
                 mass_matrix: #mass_matrix,
@@ -383,15 +394,15 @@ pub fn model_module(
             canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
         }
 
-        fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
-            let a = velocity_constraints(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
+        fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
+            let a = velocity_constraints::<S>(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
             for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
                 *slot = *value;
             }
         }
 
-        fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
-            dynamics(
+        fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
+            dynamics::<S>(
                 p.try_into().expect("one value per parameter"),
                 q.try_into().expect("one value per coordinate"),
                 u.try_into().expect("one value per speed"),
@@ -433,8 +444,10 @@ pub fn model_module(
                 inputs: &INPUTS,
                 constraints: #c,
                 holonomic: #h,
-                velocity_constraints_into,
-                dynamics_into,
+                velocity_constraints_into: velocity_constraints_into::<f64>,
+                dynamics_into: dynamics_into::<f64>,
+                velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
+                dynamics_dual_into: dynamics_into::<Dual>,
                 contact_into,
                 potential_energy: potential_energy_of,
                 steady_speeds_into,

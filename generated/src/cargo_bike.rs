@@ -14,8 +14,8 @@
 //!
 //! potential energy: 60 additions, 80 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
 use crate::{
-    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
-    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+    Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring,
+    MissingParameter, Nonlinear, Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
 };
 pub const NAME: &str = "cargo_bike";
 pub const DESCRIPTION: &str = "Cargo bicycle: the Whipple bicycle with a load box fixed to the front frame and a child seat with a child fixed to the rear frame";
@@ -838,12 +838,12 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
         ks: [[0.0, 0.0], [0.0, 0.0]],
     }
 }
-/// The velocity constraints' matrix A(q): A u = 0.
+/// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn velocity_constraints(
-    p: &[f64; 40usize],
-    q: &[f64; 6usize],
-) -> [[f64; 6usize]; 3usize] {
+pub fn velocity_constraints<S: Scalar>(
+    p: &[S; 40usize],
+    q: &[S; 6usize],
+) -> [[S; 6usize]; 3usize] {
     let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _] = *p;
     let [_, lean, pitch, steer, _, _] = *q;
@@ -853,24 +853,27 @@ pub fn velocity_constraints(
     let (sin_steer, cos_steer) = steer.sin_cos();
     let t0 = cos_lam * cos_lam;
     let t1 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t0));
     let t2 = -t0;
     let t3 = cos_steer * cos_steer;
     let t4 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
-    let t5 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t0));
+    let t5 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+            * (cos_lean * (t1 + t2 + t3 * (S::constant(1.0) + t4 + t0))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
-    let t6 = 1.0 / t5.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t3;
+    let t6 = S::constant(1.0) / t5.sqrt();
     let t7 = rF * t6
         * (cos_lean
-            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+            * (sin_lean * (t4 + t0 + t3 * (-S::constant(1.0) + t1 + t2))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
             + cos_steer
                 * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
     let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
@@ -882,10 +885,10 @@ pub fn velocity_constraints(
     let t14 = -cos_steer * rF;
     let t15 = t14 + rR;
     let t16 = cos_pitch * t15;
-    let t17 = 1.0 - cos_steer;
+    let t17 = S::constant(1.0) - cos_steer;
     let t18 = cos_steer * c - c;
     let t19 = sin_pitch * t18;
-    let t20 = -1.0 + cos_steer;
+    let t20 = -S::constant(1.0) + cos_steer;
     let t21 = -sin_lam * cos_steer * rF + sin_lam * rF;
     let t22 = sin_lam * cos_steer * c - sin_lam * c;
     let t23 = cos_steer * rF;
@@ -906,8 +909,12 @@ pub fn velocity_constraints(
             + cos_lean
                 * (cos_pitch
                     * (-sin_pitch + sin_pitch * t3
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
-                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t3)
+                        + t0
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t3))
                     + cos_lam * (-sin_lam + sin_lam * t3)));
     let t32 = sin_pitch * t15 + cos_pitch * w
         + cos_lam
@@ -916,7 +923,7 @@ pub fn velocity_constraints(
     let t33 = sin_steer * t10;
     [
         [
-            0.0,
+            S::constant(0.0),
             -t7 * t8 + t9 * t11
                 + sin_steer
                     * (sin_pitch * rF
@@ -950,7 +957,7 @@ pub fn velocity_constraints(
                                     * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
                 + cos_lean * sin_lam * cos_steer * rF
                 - cos_lean * cos_lam * cos_steer * c,
-            0.0,
+            S::constant(0.0),
             t31 + t32,
             sin_lean * t31 + sin_lean * t32,
             t31 * t26 - t9 * t33,
@@ -966,8 +973,8 @@ pub fn velocity_constraints(
                             * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
                                 + sin_steer
                                     * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c))),
-            0.0,
-            0.0,
+            S::constant(0.0),
+            S::constant(0.0),
             -cos_lean * t31
                 + cos_lean
                     * (sin_pitch * t28 - cos_pitch * w
@@ -979,14 +986,15 @@ pub fn velocity_constraints(
         ],
     ]
 }
-/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact
+/// velocity, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn dynamics(
-    p: &[f64; 40usize],
-    q: &[f64; 6usize],
-    u: &[f64; 6usize],
-    inputs: &[f64; 2usize],
-) -> Dynamics<6usize, 3usize> {
+pub fn dynamics<S: Scalar>(
+    p: &[S; 40usize],
+    q: &[S; 6usize],
+    u: &[S; 6usize],
+    inputs: &[S; 2usize],
+) -> Dynamics<6usize, 3usize, S> {
     let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
     mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, ILyy, ILzz, ILxz,
     mC, xC, zC, ICxx, ICyy, ICzz, ICxz] = *p;
@@ -1039,10 +1047,10 @@ pub fn dynamics(
     let t34 = sin_lean * t26 + t30 + t33;
     let t35 = cos_steer * rF;
     let t36 = t35 + t9;
-    let t37 = -1.0 + cos_steer;
+    let t37 = -S::constant(1.0) + cos_steer;
     let t38 = sin_pitch * sin_lam * rF * t37;
     let t39 = -cos_steer * c + c;
-    let t40 = 1.0 - cos_steer;
+    let t40 = S::constant(1.0) - cos_steer;
     let t41 = cos_pitch * rF * t40;
     let t42 = sin_pitch * w + cos_pitch * t36
         + cos_lam * (t38 + cos_pitch * sin_lam * t39 + cos_lam * (sin_pitch * t39 + t41))
@@ -1563,7 +1571,7 @@ pub fn dynamics(
     let t370 = IFxx * t324;
     let t371 = IFyy * t332 - t324 * t367 + t322 * t370;
     let t372 = IFxx * t317 + t324 * t368 - t321 * t370;
-    let t373 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t373 = -S::constant(2.0) * cos_lean * rR * lean_rate * yaw_rate;
     let t374 = t373 - t287 * t274 + t290 * t284 + t269 * t289 - t278 * t308;
     let t375 = -mH * (t374 - t303 * t295 + t298 * t312 + t302 * t304 - t305 * t313);
     let t376 = -mL * (t374 - t338 * t295 + t337 * t312 + t302 * t339 - t305 * t342);
@@ -1579,18 +1587,21 @@ pub fn dynamics(
     let t386 = -t371;
     let t387 = cos_lam * cos_lam;
     let t388 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t387));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t387));
     let t389 = -t387;
     let t390 = cos_steer * cos_steer;
     let t391 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t387));
-    let t392 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t387));
+    let t392 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t388 + t389 + t390 * (1.0 + t391 + t387))
+            * (cos_lean * (t388 + t389 + t390 * (S::constant(1.0) + t391 + t387))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t390;
-    let t393 = 1.0 / t392.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t390;
+    let t393 = S::constant(1.0) / t392.sqrt();
     let t394 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
     let t395 = sin_lean * cos_steer * front_wheel_rate + t277
         + cos_lean
@@ -1609,10 +1620,11 @@ pub fn dynamics(
     let t402 = t393 * t393;
     let t403 = rF * t393
         * (cos_lean
-            * (sin_lean * (t391 + t387 + t390 * (-1.0 + t388 + t389))
+            * (sin_lean * (t391 + t387 + t390 * (-S::constant(1.0) + t388 + t389))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t394);
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
+            + cos_steer * t394);
     let t404 = sin_lean * lean_rate * steer_rate * t74
         + cos_lean
             * (lean_rate * pitch_rate
@@ -1657,8 +1669,12 @@ pub fn dynamics(
             + cos_lean
                 * (cos_pitch
                     * (t138 + sin_pitch * t390
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t390)
-                        + t387 * (2.0 * sin_pitch - 2.0 * sin_pitch * t390))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t390)
+                        + t387
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t390))
                     + cos_lam * (-sin_lam + sin_lam * t390)));
     let t411 = t276
         + steer_rate
@@ -1673,7 +1689,7 @@ pub fn dynamics(
                         + sin_lean * cos_pitch * sin_lam * sin_steer
                         - cos_lean * cos_steer));
     let t412 = -t408 * t396 + t400 * t75;
-    let t413 = 1.0 / cos_lean;
+    let t413 = S::constant(1.0) / cos_lean;
     let t414 = -sin_lean * lean_rate;
     let t415 = cos_lean * lean_rate;
     let t416 = t413 * t413;
@@ -1690,7 +1706,7 @@ pub fn dynamics(
                     + t72 * t80 + t67 * t81 + t75 * t82 + t72 * t83,
                 t89 + t94 + t100 + t67 * t101 + t72 * t102 + t67 * t103 + t72 * t104
                     + t67 * t105 + t72 * t106,
-                0.0,
+                S::constant(0.0),
                 sin_pitch * (t109 + t110 + t111) + cos_pitch * (t112 + t113 + t114)
                     + t117 + t122 + t129 + t134 + t137 + t67 * t141 + t75 * t145
                     + t72 * t146 + t67 * t147 + t75 * t148 + t72 * t149 + t67 * t150
@@ -1712,16 +1728,16 @@ pub fn dynamics(
                     + t203 + t209,
                 sin_lam * (t176 + t179 + t182) + cos_lam * (t178 + t181 + t184) + t211
                     + t213 + t215,
-                0.0,
+                S::constant(0.0),
             ],
             [
-                0.0,
+                S::constant(0.0),
                 t188,
                 mR * (t9 * t9) + IRyy + mB * (t9 * t9) + mH * (t9 * t9) + mF * (t9 * t9)
                     + mL * (t9 * t9) + mC * (t9 * t9),
                 t217 + t222 + t223 + t224 + t225 + t230 + t231,
                 t232,
-                0.0,
+                S::constant(0.0),
             ],
             [
                 t117 + t122 + t129 + t134 + t137 + t3 * t108 + t0 * t107 + t73 * t139
@@ -1763,7 +1779,7 @@ pub fn dynamics(
                     + t175 * t184,
                 t183,
             ],
-            [t82, 0.0, 0.0, t151, t183, IFyy],
+            [t82, S::constant(0.0), S::constant(0.0), t151, t183, IFyy],
         ],
         forcing: [
             sin_pitch * (-t255 - t258 - t261) + cos_pitch * (-t263 - t265 - t267)
@@ -1792,11 +1808,11 @@ pub fn dynamics(
         ],
         constraint_bias: [
             rF * t393
-                * (t398 + t144 * (-2.0 * t400 * t397 + t395 * t401)
+                * (t398 + t144 * (-S::constant(2.0) * t400 * t397 + t395 * t401)
                     + t402 * t144 * (t400 * t397 + t144 * (-t400 * t144 * t397 + t398)))
                 + t377 - t403 * t404 + t405 * t406,
             rF * t393
-                * (t407 + t144 * (2.0 * t408 * t397 - t395 * t409)
+                * (t407 + t144 * (S::constant(2.0) * t408 * t397 - t395 * t409)
                     + t402 * t144 * (-t408 * t397 + t144 * (t408 * t144 * t397 + t407)))
                 + t362 + t410 * t404 - t405 * t411,
             rF * t393
@@ -1819,7 +1835,7 @@ pub fn dynamics(
                             + t413
                                 * (-sin_lean * t414 - cos_lean * t415
                                     + cos_lean * t416 * (-t415 + t417 * t415)))),
-            sin_lean * rR * (lean_rate + t415 * t413 * (-2.0 + t417 * t416)),
+            sin_lean * rR * (lean_rate + t415 * t413 * (-S::constant(2.0) + t417 * t416)),
         ],
     }
 }
@@ -2299,8 +2315,10 @@ pub fn steady_speeds(p: &[f64; 40usize], v: f64) -> [f64; 3usize] {
 fn canonical_into(p: &[f64], out: &mut [f64]) {
     canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
-fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
-    let a = velocity_constraints(
+fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
+    let a = velocity_constraints::<
+        S,
+    >(
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
@@ -2308,8 +2326,10 @@ fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
         *slot = *value;
     }
 }
-fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
-    dynamics(
+fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
+    dynamics::<
+        S,
+    >(
             p.try_into().expect("one value per parameter"),
             q.try_into().expect("one value per coordinate"),
             u.try_into().expect("one value per speed"),
@@ -2357,8 +2377,10 @@ pub const MODEL: crate::Model = crate::Model {
         inputs: &INPUTS,
         constraints: 3usize,
         holonomic: 1usize,
-        velocity_constraints_into,
-        dynamics_into,
+        velocity_constraints_into: velocity_constraints_into::<f64>,
+        dynamics_into: dynamics_into::<f64>,
+        velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
+        dynamics_dual_into: dynamics_into::<Dual>,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

@@ -14,8 +14,8 @@
 //!
 //! potential energy: 45 additions, 70 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
 use crate::{
-    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
-    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+    Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring,
+    MissingParameter, Nonlinear, Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
 };
 pub const NAME: &str = "rider_lean";
 pub const DESCRIPTION: &str = "Whipple bicycle whose rider's upper body leans about a hip roll axis, held by a torsional spring and damper";
@@ -787,12 +787,12 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
         ks: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, kP]],
     }
 }
-/// The velocity constraints' matrix A(q): A u = 0.
+/// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn velocity_constraints(
-    p: &[f64; 36usize],
-    q: &[f64; 7usize],
-) -> [[f64; 7usize]; 3usize] {
+pub fn velocity_constraints<S: Scalar>(
+    p: &[S; 36usize],
+    q: &[S; 7usize],
+) -> [[S; 7usize]; 3usize] {
     let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
     _, _, _, _, _, _, _, _, _, _, _] = *p;
     let [_, lean, pitch, steer, _, _, _] = *q;
@@ -802,24 +802,27 @@ pub fn velocity_constraints(
     let (sin_steer, cos_steer) = steer.sin_cos();
     let t0 = cos_lam * cos_lam;
     let t1 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t0));
     let t2 = -t0;
     let t3 = cos_steer * cos_steer;
     let t4 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
-    let t5 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t0));
+    let t5 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+            * (cos_lean * (t1 + t2 + t3 * (S::constant(1.0) + t4 + t0))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
-    let t6 = 1.0 / t5.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t3;
+    let t6 = S::constant(1.0) / t5.sqrt();
     let t7 = rF * t6
         * (cos_lean
-            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+            * (sin_lean * (t4 + t0 + t3 * (-S::constant(1.0) + t1 + t2))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
             + cos_steer
                 * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
     let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
@@ -831,10 +834,10 @@ pub fn velocity_constraints(
     let t14 = -cos_steer * rF;
     let t15 = t14 + rR;
     let t16 = cos_pitch * t15;
-    let t17 = 1.0 - cos_steer;
+    let t17 = S::constant(1.0) - cos_steer;
     let t18 = cos_steer * c - c;
     let t19 = sin_pitch * t18;
-    let t20 = -1.0 + cos_steer;
+    let t20 = -S::constant(1.0) + cos_steer;
     let t21 = -sin_lam * cos_steer * rF + sin_lam * rF;
     let t22 = sin_lam * cos_steer * c - sin_lam * c;
     let t23 = cos_steer * rF;
@@ -855,8 +858,12 @@ pub fn velocity_constraints(
             + cos_lean
                 * (cos_pitch
                     * (-sin_pitch + sin_pitch * t3
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
-                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t3)
+                        + t0
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t3))
                     + cos_lam * (-sin_lam + sin_lam * t3)));
     let t32 = sin_pitch * t15 + cos_pitch * w
         + cos_lam
@@ -865,14 +872,14 @@ pub fn velocity_constraints(
     let t33 = sin_steer * t10;
     [
         [
-            0.0,
+            S::constant(0.0),
             -t7 * t8 + t9 * t11
                 + sin_steer
                     * (sin_pitch * rF
                         + cos_lam
                             * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
                                 + cos_lam * (-sin_pitch * rF + cos_pitch * c))),
-            0.0,
+            S::constant(0.0),
             t12,
             -t7
                 + sin_lean
@@ -900,8 +907,8 @@ pub fn velocity_constraints(
                                     * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
                 + cos_lean * sin_lam * cos_steer * rF
                 - cos_lean * cos_lam * cos_steer * c,
-            0.0,
-            0.0,
+            S::constant(0.0),
+            S::constant(0.0),
             t31 + t32,
             sin_lean * t31 + sin_lean * t32,
             t31 * t26 - t9 * t33,
@@ -917,9 +924,9 @@ pub fn velocity_constraints(
                             * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
                                 + sin_steer
                                     * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c))),
-            0.0,
-            0.0,
-            0.0,
+            S::constant(0.0),
+            S::constant(0.0),
+            S::constant(0.0),
             -cos_lean * t31
                 + cos_lean
                     * (sin_pitch * t28 - cos_pitch * w
@@ -931,14 +938,15 @@ pub fn velocity_constraints(
         ],
     ]
 }
-/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact
+/// velocity, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn dynamics(
-    p: &[f64; 36usize],
-    q: &[f64; 7usize],
-    u: &[f64; 7usize],
-    inputs: &[f64; 3usize],
-) -> Dynamics<7usize, 3usize> {
+pub fn dynamics<S: Scalar>(
+    p: &[S; 36usize],
+    q: &[S; 7usize],
+    u: &[S; 7usize],
+    inputs: &[S; 3usize],
+) -> Dynamics<7usize, 3usize, S> {
     let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
     mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mU, xU, zU, IUxx, IUyy, IUzz, IUxz,
     zP, kP, cP] = *p;
@@ -994,10 +1002,10 @@ pub fn dynamics(
     let t32 = sin_lean * t28 + t30 + t31;
     let t33 = cos_steer * rF;
     let t34 = t33 + t11;
-    let t35 = -1.0 + cos_steer;
+    let t35 = -S::constant(1.0) + cos_steer;
     let t36 = sin_pitch * sin_lam * rF * t35;
     let t37 = -cos_steer * c + c;
-    let t38 = 1.0 - cos_steer;
+    let t38 = S::constant(1.0) - cos_steer;
     let t39 = cos_pitch * rF * t38;
     let t40 = sin_pitch * w + cos_pitch * t34
         + cos_lam * (t36 + cos_pitch * sin_lam * t37 + cos_lam * (sin_pitch * t37 + t39))
@@ -1025,7 +1033,9 @@ pub fn dynamics(
     let t59 = IFxx * t54;
     let t60 = sin_pitch * xU;
     let t61 = t60
-        + cos_pitch * (t11 - cos_rider_lean * zU + zP * (-1.0 + cos_rider_lean)) + rR;
+        + cos_pitch
+            * (t11 - cos_rider_lean * zU + zP * (-S::constant(1.0) + cos_rider_lean))
+        + rR;
     let t62 = sin_lean * sin_rider_lean * zU - sin_lean * sin_rider_lean * zP
         + cos_lean * t61;
     let t63 = sin_lean * t61 - cos_lean * sin_rider_lean * zU
@@ -1212,7 +1222,9 @@ pub fn dynamics(
     let t180 = t179 * t11 * mU;
     let t181 = -sin_pitch * xU;
     let t182 = sin_lean
-        * (t181 + cos_pitch * (rR + cos_rider_lean * zU + zP * (1.0 - cos_rider_lean))
+        * (t181
+            + cos_pitch
+                * (rR + cos_rider_lean * zU + zP * (S::constant(1.0) - cos_rider_lean))
             + t11) + cos_lean * sin_rider_lean * zU - cos_lean * sin_rider_lean * zP;
     let t183 = mU * (t179 * t182 + t114 * t84);
     let t184 = t181 + cos_pitch * t112 + t11;
@@ -1492,7 +1504,7 @@ pub fn dynamics(
     let t342 = IFxx * t317;
     let t343 = IFyy * t325 - t317 * t339 + t315 * t342;
     let t344 = IFxx * t310 + t317 * t340 - t314 * t342;
-    let t345 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t345 = -S::constant(2.0) * cos_lean * rR * lean_rate * yaw_rate;
     let t346 = t345 - t282 * t246 + t285 * t267 + t241 * t284 - t250 * t301;
     let t347 = -mH * (t346 - t296 * t290 + t291 * t305 + t295 * t297 - t298 * t306);
     let t348 = t346 - t331 * t290 + t330 * t305 + t295 * t332 - t298 * t336;
@@ -1507,18 +1519,21 @@ pub fn dynamics(
     let t356 = -t343;
     let t357 = cos_lam * cos_lam;
     let t358 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t357));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t357));
     let t359 = -t357;
     let t360 = cos_steer * cos_steer;
     let t361 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t357));
-    let t362 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t357));
+    let t362 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t358 + t359 + t360 * (1.0 + t361 + t357))
+            * (cos_lean * (t358 + t359 + t360 * (S::constant(1.0) + t361 + t357))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t360;
-    let t363 = 1.0 / t362.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t360;
+    let t363 = S::constant(1.0) / t362.sqrt();
     let t364 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
     let t365 = sin_lean * cos_steer * front_wheel_rate + t249
         + cos_lean
@@ -1537,10 +1552,11 @@ pub fn dynamics(
     let t372 = t363 * t363;
     let t373 = rF * t363
         * (cos_lean
-            * (sin_lean * (t361 + t357 + t360 * (-1.0 + t358 + t359))
+            * (sin_lean * (t361 + t357 + t360 * (-S::constant(1.0) + t358 + t359))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t364);
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
+            + cos_steer * t364);
     let t374 = sin_lean * lean_rate * steer_rate * t46
         + cos_lean
             * (t253
@@ -1585,8 +1601,12 @@ pub fn dynamics(
             + cos_lean
                 * (cos_pitch
                     * (t116 + sin_pitch * t360
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t360)
-                        + t357 * (2.0 * sin_pitch - 2.0 * sin_pitch * t360))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t360)
+                        + t357
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t360))
                     + cos_lam * (-sin_lam + sin_lam * t360)));
     let t381 = t248
         + steer_rate
@@ -1601,7 +1621,7 @@ pub fn dynamics(
                         + sin_lean * cos_pitch * sin_lam * sin_steer
                         - cos_lean * cos_steer));
     let t382 = -t378 * t366 + t370 * t47;
-    let t383 = 1.0 / cos_lean;
+    let t383 = S::constant(1.0) / cos_lean;
     let t384 = -sin_lean * lean_rate;
     let t385 = cos_lean * lean_rate;
     let t386 = t383 * t383;
@@ -1617,7 +1637,7 @@ pub fn dynamics(
                     + t58 * t49 + t59 * t54 + mU * (t62 * t62 + t63 * t63) + t64 * t65,
                 t71 + t76 + t49 * t77 + t54 * t78 + t49 * t79 + t54 * t80,
                 t2 + t86 + t4,
-                0.0,
+                S::constant(0.0),
                 sin_pitch * (t89 + t90) + cos_pitch * (t94 + t95 + t96) + t99 + t104
                     + t111 + t115 + t49 * t118 + t47 * t122 + t54 * t124 + t49 * t125
                     + t47 * t126 + t54 * t127 + t64 * t129 + t3 * t130,
@@ -1631,30 +1651,30 @@ pub fn dynamics(
                 sin_lam * (t77 + t79) + cos_lam * (t78 + t80)
                     + mH * (t159 * t159 + t68 * t68 + t70 * t70)
                     + mF * (t160 * t160 + t73 * t73 + t75 * t75),
-                0.0,
+                S::constant(0.0),
                 t161,
                 sin_lam * (t118 + t125) + cos_lam * (t124 + t127) + t167 + t174,
                 sin_lam * (t151 + t147) + cos_lam * (t153 + t150) + t176 + t178,
-                0.0,
+                S::constant(0.0),
             ],
             [
                 t5 + t86,
-                0.0,
+                S::constant(0.0),
                 mU * (t179 * t179 + t84 * t84 + t85 * t85) + IUxx,
                 t180,
                 t94 + t183,
                 t132 + t185,
-                0.0,
+                S::constant(0.0),
             ],
             [
-                0.0,
+                S::constant(0.0),
                 t161,
                 t180,
                 mR * (t11 * t11) + IRyy + mB * (t11 * t11) + mH * (t11 * t11)
                     + mF * (t11 * t11) + (t11 * t11) * mU,
                 t187 + t192 + t193 + t194 + t195 + t196,
                 t197,
-                0.0,
+                S::constant(0.0),
             ],
             [
                 t99 + t104 + t111 + t115 + t5 * t88 + t45 * t92 + t6 * t88 + t0 * t87
@@ -1692,7 +1712,7 @@ pub fn dynamics(
                     + mU * (t184 * t184 + t154 * t154 + t155 * t155),
                 t148,
             ],
-            [t48, 0.0, 0.0, 0.0, t122, t148, IFyy],
+            [t48, S::constant(0.0), S::constant(0.0), S::constant(0.0), t122, t148, IFyy],
         ],
         forcing: [
             sin_pitch * (-t218 - t221) + cos_pitch * (t233 - t235 - t237) + lean_torque
@@ -1720,11 +1740,11 @@ pub fn dynamics(
         ],
         constraint_bias: [
             rF * t363
-                * (t368 + t121 * (-2.0 * t370 * t367 + t365 * t371)
+                * (t368 + t121 * (-S::constant(2.0) * t370 * t367 + t365 * t371)
                     + t372 * t121 * (t370 * t367 + t121 * (-t370 * t121 * t367 + t368)))
                 + t348 - t373 * t374 + t375 * t376,
             rF * t363
-                * (t377 + t121 * (2.0 * t378 * t367 - t365 * t379)
+                * (t377 + t121 * (S::constant(2.0) * t378 * t367 - t365 * t379)
                     + t372 * t121 * (-t378 * t367 + t121 * (t378 * t121 * t367 + t377)))
                 + t334 + t380 * t374 - t375 * t381,
             rF * t363
@@ -1747,7 +1767,7 @@ pub fn dynamics(
                             + t383
                                 * (-sin_lean * t384 - cos_lean * t385
                                     + cos_lean * t386 * (-t385 + t387 * t385)))),
-            sin_lean * rR * (lean_rate + t385 * t383 * (-2.0 + t387 * t386)),
+            sin_lean * rR * (lean_rate + t385 * t383 * (-S::constant(2.0) + t387 * t386)),
         ],
     }
 }
@@ -2220,8 +2240,10 @@ pub fn steady_speeds(p: &[f64; 36usize], v: f64) -> [f64; 4usize] {
 fn canonical_into(p: &[f64], out: &mut [f64]) {
     canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
-fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
-    let a = velocity_constraints(
+fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
+    let a = velocity_constraints::<
+        S,
+    >(
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
@@ -2229,8 +2251,10 @@ fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
         *slot = *value;
     }
 }
-fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
-    dynamics(
+fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
+    dynamics::<
+        S,
+    >(
             p.try_into().expect("one value per parameter"),
             q.try_into().expect("one value per coordinate"),
             u.try_into().expect("one value per speed"),
@@ -2278,8 +2302,10 @@ pub const MODEL: crate::Model = crate::Model {
         inputs: &INPUTS,
         constraints: 3usize,
         holonomic: 1usize,
-        velocity_constraints_into,
-        dynamics_into,
+        velocity_constraints_into: velocity_constraints_into::<f64>,
+        dynamics_into: dynamics_into::<f64>,
+        velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
+        dynamics_dual_into: dynamics_into::<Dual>,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

@@ -14,8 +14,8 @@
 //!
 //! potential energy: 36 additions, 59 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
 use crate::{
-    Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
-    Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
+    Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring,
+    MissingParameter, Nonlinear, Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
 };
 pub const NAME: &str = "whipple";
 pub const DESCRIPTION: &str = "Whipple bicycle (Meijaard et al. 2007 benchmark): rear wheel, rear frame with rigid rider, front frame, front wheel";
@@ -605,12 +605,12 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
         ks: [[0.0, 0.0], [0.0, 0.0]],
     }
 }
-/// The velocity constraints' matrix A(q): A u = 0.
+/// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn velocity_constraints(
-    p: &[f64; 26usize],
-    q: &[f64; 6usize],
-) -> [[f64; 6usize]; 3usize] {
+pub fn velocity_constraints<S: Scalar>(
+    p: &[S; 26usize],
+    q: &[S; 6usize],
+) -> [[S; 6usize]; 3usize] {
     let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _, _,
     ] = *p;
     let [_, lean, pitch, steer, _, _] = *q;
@@ -620,24 +620,27 @@ pub fn velocity_constraints(
     let (sin_steer, cos_steer) = steer.sin_cos();
     let t0 = cos_lam * cos_lam;
     let t1 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t0));
     let t2 = -t0;
     let t3 = cos_steer * cos_steer;
     let t4 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
-    let t5 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t0));
+    let t5 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+            * (cos_lean * (t1 + t2 + t3 * (S::constant(1.0) + t4 + t0))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
-    let t6 = 1.0 / t5.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t3;
+    let t6 = S::constant(1.0) / t5.sqrt();
     let t7 = rF * t6
         * (cos_lean
-            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+            * (sin_lean * (t4 + t0 + t3 * (-S::constant(1.0) + t1 + t2))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
             + cos_steer
                 * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
     let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
@@ -649,10 +652,10 @@ pub fn velocity_constraints(
     let t14 = -cos_steer * rF;
     let t15 = t14 + rR;
     let t16 = cos_pitch * t15;
-    let t17 = 1.0 - cos_steer;
+    let t17 = S::constant(1.0) - cos_steer;
     let t18 = cos_steer * c - c;
     let t19 = sin_pitch * t18;
-    let t20 = -1.0 + cos_steer;
+    let t20 = -S::constant(1.0) + cos_steer;
     let t21 = -sin_lam * cos_steer * rF + sin_lam * rF;
     let t22 = sin_lam * cos_steer * c - sin_lam * c;
     let t23 = cos_steer * rF;
@@ -673,8 +676,12 @@ pub fn velocity_constraints(
             + cos_lean
                 * (cos_pitch
                     * (-sin_pitch + sin_pitch * t3
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
-                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t3)
+                        + t0
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t3))
                     + cos_lam * (-sin_lam + sin_lam * t3)));
     let t32 = sin_pitch * t15 + cos_pitch * w
         + cos_lam
@@ -683,7 +690,7 @@ pub fn velocity_constraints(
     let t33 = sin_steer * t10;
     [
         [
-            0.0,
+            S::constant(0.0),
             -t7 * t8 + t9 * t11
                 + sin_steer
                     * (sin_pitch * rF
@@ -717,7 +724,7 @@ pub fn velocity_constraints(
                                     * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
                 + cos_lean * sin_lam * cos_steer * rF
                 - cos_lean * cos_lam * cos_steer * c,
-            0.0,
+            S::constant(0.0),
             t31 + t32,
             sin_lean * t31 + sin_lean * t32,
             t31 * t26 - t9 * t33,
@@ -733,8 +740,8 @@ pub fn velocity_constraints(
                             * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
                                 + sin_steer
                                     * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c))),
-            0.0,
-            0.0,
+            S::constant(0.0),
+            S::constant(0.0),
             -cos_lean * t31
                 + cos_lean
                     * (sin_pitch * t28 - cos_pitch * w
@@ -746,14 +753,15 @@ pub fn velocity_constraints(
         ],
     ]
 }
-/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact velocity.
+/// The unconstrained equations M u̇ = f, the constraints' rate term and the root contact
+/// velocity, on f64 or dual numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn dynamics(
-    p: &[f64; 26usize],
-    q: &[f64; 6usize],
-    u: &[f64; 6usize],
-    inputs: &[f64; 2usize],
-) -> Dynamics<6usize, 3usize> {
+pub fn dynamics<S: Scalar>(
+    p: &[S; 26usize],
+    q: &[S; 6usize],
+    u: &[S; 6usize],
+    inputs: &[S; 2usize],
+) -> Dynamics<6usize, 3usize, S> {
     let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
     mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy] = *p;
     let [yaw, lean, pitch, steer, _, _] = *q;
@@ -803,10 +811,10 @@ pub fn dynamics(
     let t28 = sin_lean * t24 + t26 + t27;
     let t29 = cos_steer * rF;
     let t30 = t29 + t7;
-    let t31 = -1.0 + cos_steer;
+    let t31 = -S::constant(1.0) + cos_steer;
     let t32 = sin_pitch * sin_lam * rF * t31;
     let t33 = -cos_steer * c + c;
-    let t34 = 1.0 - cos_steer;
+    let t34 = S::constant(1.0) - cos_steer;
     let t35 = cos_pitch * rF * t34;
     let t36 = sin_pitch * w + cos_pitch * t30
         + cos_lam * (t32 + cos_pitch * sin_lam * t33 + cos_lam * (sin_pitch * t33 + t35))
@@ -1196,7 +1204,7 @@ pub fn dynamics(
     let t261 = IFxx * t236;
     let t262 = IFyy * t244 - t236 * t258 + t234 * t261;
     let t263 = IFxx * t229 + t236 * t259 - t233 * t261;
-    let t264 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t264 = -S::constant(2.0) * cos_lean * rR * lean_rate * yaw_rate;
     let t265 = t264 - t201 * t188 + t204 * t198 + t183 * t203 - t192 * t220;
     let t266 = -mH * (t265 - t215 * t209 + t210 * t224 + t214 * t216 - t217 * t225);
     let t267 = t265 - t250 * t209 + t249 * t224 + t214 * t251 - t217 * t255;
@@ -1209,18 +1217,21 @@ pub fn dynamics(
     let t274 = -t262;
     let t275 = cos_lam * cos_lam;
     let t276 = cos_pitch
-        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t275));
+        * (-S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (-S::constant(1.0) + S::constant(2.0) * t275));
     let t277 = -t275;
     let t278 = cos_steer * cos_steer;
     let t279 = cos_pitch
-        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t275));
-    let t280 = 1.0
+        * (S::constant(2.0) * sin_pitch * sin_lam * cos_lam
+            + cos_pitch * (S::constant(1.0) - S::constant(2.0) * t275));
+    let t280 = S::constant(1.0)
         + cos_lean
-            * (cos_lean * (t276 + t277 + t278 * (1.0 + t279 + t275))
+            * (cos_lean * (t276 + t277 + t278 * (S::constant(1.0) + t279 + t275))
                 + cos_steer
-                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t278;
-    let t281 = 1.0 / t280.sqrt();
+                    * (-S::constant(2.0) * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * sin_lean * cos_pitch * sin_lam * sin_steer))
+        - t278;
+    let t281 = S::constant(1.0) / t280.sqrt();
     let t282 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
     let t283 = sin_lean * cos_steer * front_wheel_rate + t191
         + cos_lean
@@ -1239,10 +1250,11 @@ pub fn dynamics(
     let t290 = t281 * t281;
     let t291 = rF * t281
         * (cos_lean
-            * (sin_lean * (t279 + t275 + t278 * (-1.0 + t276 + t277))
+            * (sin_lean * (t279 + t275 + t278 * (-S::constant(1.0) + t276 + t277))
                 + cos_lean * cos_steer
-                    * (-2.0 * sin_pitch * cos_lam * sin_steer
-                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t282);
+                    * (-S::constant(2.0) * sin_pitch * cos_lam * sin_steer
+                        - S::constant(2.0) * cos_pitch * sin_lam * sin_steer))
+            + cos_steer * t282);
     let t292 = sin_lean * lean_rate * steer_rate * t48
         + cos_lean
             * (lean_rate * pitch_rate
@@ -1287,8 +1299,12 @@ pub fn dynamics(
             + cos_lean
                 * (cos_pitch
                     * (t91 + sin_pitch * t278
-                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t278)
-                        + t275 * (2.0 * sin_pitch - 2.0 * sin_pitch * t278))
+                        + cos_pitch * cos_lam
+                            * (S::constant(2.0) * sin_lam
+                                - S::constant(2.0) * sin_lam * t278)
+                        + t275
+                            * (S::constant(2.0) * sin_pitch
+                                - S::constant(2.0) * sin_pitch * t278))
                     + cos_lam * (-sin_lam + sin_lam * t278)));
     let t299 = t190
         + steer_rate
@@ -1303,7 +1319,7 @@ pub fn dynamics(
                         + sin_lean * cos_pitch * sin_lam * sin_steer
                         - cos_lean * cos_steer));
     let t300 = -t296 * t284 + t288 * t49;
-    let t301 = 1.0 / cos_lean;
+    let t301 = S::constant(1.0) / cos_lean;
     let t302 = -sin_lean * lean_rate;
     let t303 = cos_lean * lean_rate;
     let t304 = t301 * t301;
@@ -1317,7 +1333,7 @@ pub fn dynamics(
                     + mF * (t37 * t37 + t40 * t40) + t41 * t47 + t49 * t50 + t46 * t51
                     + t49 * t52 + t53 * t41 + t54 * t46,
                 t60 + t65 + t41 * t66 + t46 * t67 + t41 * t68 + t46 * t69,
-                0.0,
+                S::constant(0.0),
                 sin_pitch * (t72 + t73) + cos_pitch * (t74 + t75) + t78 + t83 + t90
                     + t41 * t94 + t49 * t98 + t46 * t99 + t100 * t41 + t101 * t49
                     + t102 * t46,
@@ -1333,15 +1349,15 @@ pub fn dynamics(
                 t126,
                 sin_lam * (t94 + t100) + cos_lam * (t99 + t102) + t132 + t139,
                 sin_lam * (t118 + t121) + cos_lam * (t120 + t123) + t141 + t143,
-                0.0,
+                S::constant(0.0),
             ],
             [
-                0.0,
+                S::constant(0.0),
                 t126,
                 mR * (t7 * t7) + IRyy + mB * (t7 * t7) + mH * (t7 * t7) + mF * (t7 * t7),
                 t145 + t150 + t151 + t152 + t153,
                 t154,
-                0.0,
+                S::constant(0.0),
             ],
             [
                 t78 + t83 + t90 + t2 * t71 + t0 * t70 + t47 * t92 + t50 * t97 + t51 * t93
@@ -1371,7 +1387,7 @@ pub fn dynamics(
                     + t117 * t120 + t116 * t121 + t117 * t123,
                 t122,
             ],
-            [t52, 0.0, 0.0, t101, t122, IFyy],
+            [t52, S::constant(0.0), S::constant(0.0), t101, t122, IFyy],
         ],
         forcing: [
             sin_pitch * (-t174 - t177) + cos_pitch * (-t179 - t181) + lean_torque
@@ -1394,11 +1410,11 @@ pub fn dynamics(
         ],
         constraint_bias: [
             rF * t281
-                * (t286 + t97 * (-2.0 * t288 * t285 + t283 * t289)
+                * (t286 + t97 * (-S::constant(2.0) * t288 * t285 + t283 * t289)
                     + t290 * t97 * (t288 * t285 + t97 * (-t288 * t97 * t285 + t286)))
                 + t267 - t291 * t292 + t293 * t294,
             rF * t281
-                * (t295 + t97 * (2.0 * t296 * t285 - t283 * t297)
+                * (t295 + t97 * (S::constant(2.0) * t296 * t285 - t283 * t297)
                     + t290 * t97 * (-t296 * t285 + t97 * (t296 * t97 * t285 + t295)))
                 + t253 + t298 * t292 - t293 * t299,
             rF * t281
@@ -1421,7 +1437,7 @@ pub fn dynamics(
                             + t301
                                 * (-sin_lean * t302 - cos_lean * t303
                                     + cos_lean * t304 * (-t303 + t305 * t303)))),
-            sin_lean * rR * (lean_rate + t303 * t301 * (-2.0 + t305 * t304)),
+            sin_lean * rR * (lean_rate + t303 * t301 * (-S::constant(2.0) + t305 * t304)),
         ],
     }
 }
@@ -1888,8 +1904,10 @@ pub fn steady_speeds(p: &[f64; 26usize], v: f64) -> [f64; 3usize] {
 fn canonical_into(p: &[f64], out: &mut [f64]) {
     canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
-fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
-    let a = velocity_constraints(
+fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
+    let a = velocity_constraints::<
+        S,
+    >(
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
@@ -1897,8 +1915,10 @@ fn velocity_constraints_into(p: &[f64], q: &[f64], out: &mut [f64]) {
         *slot = *value;
     }
 }
-fn dynamics_into(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]) {
-    dynamics(
+fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
+    dynamics::<
+        S,
+    >(
             p.try_into().expect("one value per parameter"),
             q.try_into().expect("one value per coordinate"),
             u.try_into().expect("one value per speed"),
@@ -1946,8 +1966,10 @@ pub const MODEL: crate::Model = crate::Model {
         inputs: &INPUTS,
         constraints: 3usize,
         holonomic: 1usize,
-        velocity_constraints_into,
-        dynamics_into,
+        velocity_constraints_into: velocity_constraints_into::<f64>,
+        dynamics_into: dynamics_into::<f64>,
+        velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
+        dynamics_dual_into: dynamics_into::<Dual>,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

@@ -11,6 +11,10 @@
 use std::collections::{BTreeMap, HashMap};
 use std::fmt;
 
+mod scalar;
+
+pub use scalar::{Dual, Scalar};
+
 /// A model parameter as declared in its spec.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameter {
@@ -195,22 +199,23 @@ impl<const N: usize> Canonical<N> {
 }
 
 /// The unconstrained equations M u̇ = f for all U speeds, the rate A u̇ + b = 0 of the
-/// C velocity constraints, and the root wheel's contact velocity in ground axes.
+/// C velocity constraints, and the root wheel's contact velocity in ground axes, in numbers
+/// of type S (f64, or [`Dual`] for derivatives).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dynamics<const U: usize, const C: usize> {
+pub struct Dynamics<const U: usize, const C: usize, S = f64> {
     /// M.
-    pub mass_matrix: [[f64; U]; U],
+    pub mass_matrix: [[S; U]; U],
     /// f.
-    pub forcing: [f64; U],
+    pub forcing: [S; U],
     /// b.
-    pub constraint_bias: [f64; C],
+    pub constraint_bias: [S; C],
     /// The root wheel's contact velocity in ground axes (m/s).
-    pub contact_velocity: [f64; 3],
+    pub contact_velocity: [S; 3],
 }
 
-impl<const U: usize, const C: usize> Dynamics<U, C> {
+impl<const U: usize, const C: usize, S: Copy> Dynamics<U, C, S> {
     /// Writes M (row-major), f, b and the contact velocity into the first U² + U + C + 3 entries of `out`.
-    pub fn write_into(&self, out: &mut [f64]) {
+    pub fn write_into(&self, out: &mut [S]) {
         let values = self
             .mass_matrix
             .iter()
@@ -263,6 +268,10 @@ pub struct Nonlinear {
     pub velocity_constraints_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
     /// Writes M, f, b and the contact velocity as [`Dynamics::write_into`].
     pub dynamics_into: fn(p: &[f64], q: &[f64], u: &[f64], inputs: &[f64], out: &mut [f64]),
+    /// [`Nonlinear::velocity_constraints_into`] on dual numbers: values and derivatives.
+    pub velocity_constraints_dual_into: fn(p: &[Dual], q: &[Dual], out: &mut [Dual]),
+    /// [`Nonlinear::dynamics_into`] on dual numbers: values and derivatives.
+    pub dynamics_dual_into: fn(p: &[Dual], q: &[Dual], u: &[Dual], inputs: &[Dual], out: &mut [Dual]),
     /// Writes the contact heights and their Jacobian as [`Contact::write_into`].
     pub contact_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
     /// The potential energy of gravity and the joint springs (J).

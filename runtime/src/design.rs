@@ -20,7 +20,7 @@
 use std::fmt;
 
 use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, ModeShape, Stability};
-use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, TransferFunction};
+use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, SteadyTurn, TransferFunction, TurnError, Turns};
 use crate::models::{self, Model, ModelError};
 use crate::params::{self, ParamError, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
@@ -207,6 +207,18 @@ impl Design {
     ) -> Result<TransferFunction, AnalysisError> {
         analysis::eigen::check_speed(v)?;
         Ok(TransferFunction::new(&self.form, &self.polynomial, v, input_row, output))
+    }
+
+    /// The steady turn of the nonlinear equations with this lean and steer (rad), with its
+    /// eigenvalues; the feedback, if any, acts on top of the steer torque found.
+    pub fn steady_turn(&self, lean: f64, steer: f64) -> Result<SteadyTurn, TurnError> {
+        Turns::new(self.equations()?, &self.feedback)?.turn(lean, steer)
+    }
+
+    /// Every hands-free steady turn at `lean` (rad) with |steer| < 1.4 rad and speed in
+    /// (0, `max_speed`] (m/s), ordered by speed.
+    pub fn hands_free_turns(&self, lean: f64, max_speed: f64) -> Result<Vec<SteadyTurn>, TurnError> {
+        Turns::new(self.equations()?, &self.feedback)?.hands_free(lean, max_speed)
     }
 
     /// The constrained nonlinear equations of motion on the generated evaluators.

@@ -16,6 +16,7 @@ mod source;
 mod speed;
 mod stability;
 mod sweep;
+mod turn;
 pub mod warnings;
 
 use clap::{Parser, Subcommand};
@@ -79,6 +80,13 @@ pub enum Command {
     /// The transfer function from an input to a canonical coordinate (exact polynomials,
     /// zeros and poles) and its frequency response
     Bode(bode::Args),
+    /// A steady turn of the nonlinear equations (speed, steer torque, yaw rate, radius) and
+    /// the eigenvalues of the equations linearised about it; or every hands-free turn at a lean
+    ///
+    /// The linearisation takes the forward speed as a state, so one eigenvalue is 0: the
+    /// direction along the family of turns at other speeds. Its derivatives are exact (dual
+    /// numbers through the generated equations).
+    Turn(turn::Args),
 }
 
 /// Runs the command line; `Err` carries the message for stderr.
@@ -98,6 +106,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Control(args)) => control::run(&args),
         Some(Command::Bode(args)) => bode::run(&args),
+        Some(Command::Turn(args)) => turn::run(&args),
     }
 }
 

@@ -32,7 +32,7 @@ pub fn parse_speed(text: &str) -> Result<f64, String> {
 }
 
 /// The highest speed to analyse, in m/s: a speed as for [`parse_speed`], above 0.
-fn parse_max_speed(text: &str) -> Result<f64, String> {
+pub fn parse_max_speed(text: &str) -> Result<f64, String> {
     let speed = parse_speed(text)?;
     if speed > 0.0 { Ok(speed) } else { Err("the highest speed analysed must be above 0 m/s".to_string()) }
 }

@@ -9,6 +9,8 @@
 
 use std::fmt;
 
+use generated::Scalar;
+
 use crate::CanonicalForm;
 use crate::models::Model;
 
@@ -148,7 +150,7 @@ impl StateVariable {
 
     /// Its value in the nonlinear state: the coordinate from `q` (every coordinate), the rate
     /// from `u` (every speed, or the independent ones, which come first).
-    pub fn nonlinear_value(&self, model: &Model, q: &[f64], u: &[f64]) -> f64 {
+    pub fn nonlinear_value<S: Scalar>(&self, model: &Model, q: &[S], u: &[S]) -> S {
         let name = model.coordinates[self.coordinate];
         let index = model.nonlinear.coordinates.iter().position(|c| c.name == name);
         let coordinate = &model.nonlinear.coordinates[index.expect("canonical coordinates are coordinates")];
@@ -237,9 +239,11 @@ impl Feedback {
 
     /// Adds the feedback at the nonlinear state (`q` every coordinate, `u` the speeds,
     /// independent first) to `inputs` (the model's inputs in order).
-    pub fn add_inputs(&self, model: &Model, q: &[f64], u: &[f64], inputs: &mut [f64]) {
+    /// `S` is f64, or [`generated::Dual`] for the derivatives of the closed loop.
+    pub fn add_inputs<S: Scalar>(&self, model: &Model, q: &[S], u: &[S], inputs: &mut [S]) {
         for gain in &self.gains {
-            inputs[gain.path.input] -= gain.value * gain.path.state.nonlinear_value(model, q, u);
+            let input = &mut inputs[gain.path.input];
+            *input = *input - S::constant(gain.value) * gain.path.state.nonlinear_value(model, q, u);
         }
     }
 }

@@ -15,7 +15,9 @@ pub mod feedback;
 pub mod gains;
 pub mod polynomial;
 pub mod transfer;
+pub mod turn;
 
 pub use feedback::{Feedback, FeedbackError, FeedbackPath, Gain, StateVariable};
 pub use gains::{StabilisingGains, stabilising_gains};
 pub use transfer::{FrequencyResponse, TransferFunction, log_spaced};
+pub use turn::{SteadyTurn, TurnError, Turns};
