@@ -225,6 +225,7 @@ function render() {
   if (!result) return;
   renderHeadline(result.stability);
   renderCheck();
+  renderRiderEffort();
   drawPlot(result);
   drawSideView(result.side_view);
   if (state.push) drawPush(state.push);
@@ -292,6 +293,30 @@ function renderCheck() {
   answer.classList.add(stable ? "yes" : "no");
   answer.dataset.selfStable = stable;
   answer.dataset.speed = verdict.speed;
+}
+
+/// The least lean-rate feedback to the steer torque that balances the bicycle at the checked
+/// speed (steer torque = −K × lean rate), as the server found it.
+function renderRiderEffort() {
+  const panel = $("rider-effort");
+  const effort = state.current && state.current.rider_effort;
+  delete panel.dataset.leastGain;
+  if (!effort || effort.speed !== checkSpeed()) {
+    panel.textContent = "";
+    return;
+  }
+  const at = `${$("check-speed").value} ${$("check-unit").value}`;
+  const gain = effort.least_gain;
+  panel.dataset.leastGain = gain === null ? "none" : String(gain);
+  if (gain === null) {
+    panel.textContent = `At ${at} no feedback of the lean rate to the steer torque balances it.`;
+  } else if (gain === 0) {
+    panel.textContent = `At ${at} the rider need not steer: it balances itself.`;
+  } else {
+    panel.textContent = `At ${at} the rider must steer with at least ${Math.abs(gain).toFixed(2)} N·m per rad/s ` +
+      `of lean rate, ${gain < 0 ? "into" : "against"} the lean (${effort.input} = −K·${effort.state}, ` +
+      `K = ${gain.toFixed(2)}).`;
+  }
 }
 
 // ---- push ------------------------------------------------------------------------------

@@ -160,6 +160,15 @@ async function main() {
       const shown = await page.$eval("#check-answer", (answer) => answer.dataset.selfStable);
       check(shown === String(expected.self_stable), `at ${speed} km/h the page says self-stable = ${shown}, as the CLI`);
 
+      // The rider effort panel shows the least lean-rate gain of `bikedyn control`.
+      const control = cli("control", "--geometry", geometryFile(scratch, trail), "--speed", `${speed}km/h`,
+        "--gain-on", "steer_torque/lean_rate");
+      const least = await page.$eval("#rider-effort", (panel) => panel.dataset.leastGain);
+      const agrees = control.least_gain === null ? least === "none"
+        : Math.abs(Number(least) - control.least_gain) <= 1e-9 * Math.max(1, Math.abs(control.least_gain));
+      check(agrees,
+        `at ${speed} km/h the rider effort panel shows K = ${least}, as \`bikedyn control\` (${control.least_gain})`);
+
       // The push at that speed: the page's simulation falls or not as `bikedyn simulate`'s.
       const mps = Number(speed) / KMH_PER_MPS;
       await page.waitForFunction((mps) => {

@@ -184,6 +184,15 @@ impl FeedbackPath {
         Ok(FeedbackPath { input, row, state: StateVariable::find(model, state.trim())? })
     }
 
+    /// The rider's balancing path, from the model's roles: the input on the steer fed the
+    /// lean's rate (the steer torque against the lean rate of the Whipple model). `None` when
+    /// the model declares no lean or steer, or has no input on the steer.
+    pub fn steer_on_lean_rate(model: &Model) -> Option<Self> {
+        let (lean, steer) = (model.lean_index()?, model.steer_index()?);
+        let input = model.nonlinear.inputs.iter().position(|i| Some(i.coordinate) == model.roles.steer)?;
+        Some(FeedbackPath { input, row: steer, state: StateVariable { coordinate: lean, rate: true } })
+    }
+
     /// The input's name.
     pub fn input_name(&self, model: &Model) -> &'static str {
         model.nonlinear.inputs[self.input].name
@@ -261,6 +270,7 @@ mod tests {
         assert_eq!(gain.path.name(whipple), "steer_torque/lean_rate");
         assert_eq!(gain.path.row, whipple.steer_index().unwrap());
         assert_eq!(gain.path.state, StateVariable { coordinate: whipple.lean_index().unwrap(), rate: true });
+        assert_eq!(FeedbackPath::steer_on_lean_rate(whipple), Some(gain.path));
         let lean = FeedbackPath::parse(whipple, "lean_torque/steer").unwrap();
         assert_eq!(lean.state.name(whipple), "steer");
 

@@ -36,7 +36,7 @@ use super::feedback::Feedback;
 /// turned across the bicycle (the simulations' steer limit).
 pub const STEER_LIMIT: f64 = 1.4;
 
-/// Steer angles (rad) on which hands-free turns are bracketed over (−1.4, 1.4) rad.
+/// Steer angles on which hands-free turns are bracketed over (−1.4, 1.4) rad.
 const HANDS_FREE_GRID: usize = 560;
 
 /// A steady turn and its eigenvalues.
@@ -435,7 +435,11 @@ impl<'a> Turns<'a> {
             return Err(TurnError::Argument(format!("maximum speed {max_speed} m/s: expected a number above 0")));
         }
         self.configuration(lean, 0.0)?;
-        let steer_at = |k: usize| STEER_LIMIT * (2.0 * k as f64 / HANDS_FREE_GRID as f64 - 1.0);
+        // δ = c·sinh(s), s evenly spaced: steps of about c near 0, where the turns of a small
+        // lean have a steer proportional to it, and of a few per cent of δ beyond.
+        let c = (0.01 * lean.abs()).max(1e-6);
+        let reach = (STEER_LIMIT / c).asinh();
+        let steer_at = |k: usize| c * (reach * (2.0 * k as f64 / HANDS_FREE_GRID as f64 - 1.0)).sinh();
         // T(δ), NaN where the balance is singular or there is no contact.
         let torque = |turns: &mut Self, steer: f64| turns.balance(lean, steer).map_or(f64::NAN, |b| b.steer_torque);
         let mut roots = Vec::new();

@@ -13,6 +13,7 @@ use super::AppState;
 use super::benchmark_side_view::side_view;
 use super::error::ApiError;
 use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED};
+use crate::control::FeedbackPath;
 use crate::geometry::{Geometry, GeometryError};
 use crate::inverse_design::{self, DesignInput, Target};
 use crate::params::library;
@@ -127,6 +128,21 @@ pub(super) async fn analyse(
     let analysed_to = request.check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED));
     let stability = design.stability(analysed_to).map_err(|error| ApiError::invalid(error.to_string()))?;
     let speed_check = request.check_speed.map(|speed| stability.at(speed));
+    let rider_effort = match (request.check_speed, FeedbackPath::steer_on_lean_rate(state.model)) {
+        (Some(speed), Some(path)) => {
+            let gains = design.stabilising_gains(speed, path).map_err(|error| ApiError::invalid(error.to_string()))?;
+            let model = design.model();
+            let intervals: Vec<[Option<f64>; 2]> = gains.intervals.iter().map(|&(lo, hi)| [lo, hi]).collect();
+            json!({
+                "speed": speed,
+                "input": path.input_name(model),
+                "state": path.state.name(model),
+                "stabilising_gains": intervals,
+                "least_gain": gains.least_gain,
+            })
+        }
+        _ => Value::Null,
+    };
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
     let eigenvalues = design.eigenvalue_sweep(&speeds);
     let mut warnings: Vec<String> = match &geometry {
@@ -139,6 +155,7 @@ pub(super) async fn analyse(
         "source": parameters.source,
         "stability": stability,
         "speed_check": speed_check,
+        "rider_effort": rider_effort,
         "speeds": speeds,
         "eigenvalues": eigenvalues,
         "side_view": side_view(parameters, geometry.as_ref()).map_err(geometry_error)?,

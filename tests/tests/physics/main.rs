@@ -4,6 +4,7 @@
 mod appendix_a_reference;
 mod benchmark_reference;
 mod cargo_bike;
+mod control;
 mod independent_derivation;
 mod nonlinear_consistency;
 mod rider_lean;
