@@ -303,7 +303,8 @@ impl<'a> Turns<'a> {
         for (name, value) in [("lean", lean), ("steer", steer)] {
             if !(value.is_finite() && value.abs() < std::f64::consts::FRAC_PI_2) {
                 return Err(TurnError::Argument(format!(
-                    "{name} {value} rad: expected a finite angle with |{name}| < π/2 rad"
+                    "{name} {value} rad: expected a finite angle with |{name}| < π/2 rad (beyond, the bicycle lies on \
+                     the ground or its front wheel is turned back to front)"
                 )));
             }
         }
@@ -332,6 +333,8 @@ impl<'a> Turns<'a> {
         if !(det.abs() > 1e-12 * scale) {
             return Err(TurnError::NoTurn(if lean == 0.0 && steer == 0.0 {
                 "lean 0 and steer 0 is straight running, steady at every speed with no steer torque".into()
+            } else if steer == 0.0 {
+                format!("steer 0 does not turn the bicycle, so no speed balances a lean of {lean} rad")
             } else {
                 format!("lean {lean} rad with steer {steer} rad: the balance does not depend on the speed here")
             }));

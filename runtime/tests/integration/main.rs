@@ -4,6 +4,7 @@
 mod common;
 
 mod cli_contract;
+mod cli_control;
 mod cli_design;
 mod cli_geometry;
 mod cli_models;

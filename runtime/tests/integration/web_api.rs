@@ -170,6 +170,23 @@ fn analyses_match_the_library() {
 }
 
 #[test]
+fn the_rider_effort_is_the_least_lean_rate_gain_of_the_library() {
+    assert_eq!(post_json("/api/analyse", &json!({ "bicycle": "Benchmark" }))["rider_effort"], Value::Null);
+    let library = bikedyn::Design::new(whipple(), bikedyn::params::library::benchmark()).unwrap();
+    let path = bikedyn::control::FeedbackPath::parse(whipple(), "steer_torque/lean_rate").unwrap();
+    for speed in [10.0 / 3.6, 5.0, 7.0] {
+        let effort =
+            &post_json("/api/analyse", &json!({ "bicycle": "Benchmark", "check_speed": speed }))["rider_effort"];
+        let expected = library.stabilising_gains(speed, path).unwrap();
+        assert_eq!(effort["input"], "steer_torque");
+        assert_eq!(effort["state"], "lean_rate");
+        assert_eq!(effort["least_gain"], json!(expected.least_gain), "{speed} m/s: {effort}");
+        let intervals: Vec<[Option<f64>; 2]> = expected.intervals.iter().map(|&(lo, hi)| [lo, hi]).collect();
+        assert_eq!(effort["stabilising_gains"], json!(intervals));
+    }
+}
+
+#[test]
 fn a_design_matches_the_library() {
     let target = Target::new(3.4, None).unwrap();
     let Outcome::Met(expected) =
