@@ -55,10 +55,12 @@ fn check_json(s: &Stability, speed: f64) -> serde_json::Map<String, Value> {
     map
 }
 
-fn check_sentence(s: &Stability, speed: f64) -> String {
+/// The answer to the speed check; `closed_loop` when feedback (`--gain`) does the balancing.
+fn check_sentence(s: &Stability, speed: f64, closed_loop: bool) -> String {
     let c = s.at(speed);
     let at = format!("{speed:.3} m/s ({:.1} km/h)", speed * 3.6);
     match (c.self_stable, c.below_weave_by, c.above_capsize_by.and(s.capsize_speed)) {
+        (true, _, _) if closed_loop => format!("Yes: at {at} this bicycle balances with the feedback given."),
         (true, _, _) => format!("Yes: at {at} this bicycle balances itself (hands free)."),
         (false, Some(d), _) => {
             format!("No: {at} is {d:.3} m/s ({:.1} km/h) below the weave speed, where self-stability begins.", d * 3.6)
@@ -83,7 +85,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             map.insert("speed".into(), json!(speed));
             return print_json(&Value::Object(map));
         }
-        println!("{}", check_sentence(&s, speed));
+        println!("{}", check_sentence(&s, speed, !design.feedback().is_empty()));
         println!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
         return Ok(());
     }

@@ -2,8 +2,6 @@
 //! cofactors of `A(s) = M s² + C(v) s + K(v)` as exact polynomials (sums of products of the
 //! entries, no division).
 
-use nalgebra::Complex;
-
 use crate::CanonicalForm;
 
 /// The product of two polynomials.
@@ -15,11 +13,6 @@ pub fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
         }
     }
     product
-}
-
-/// The value at the complex `z`, by Horner's rule.
-pub fn evaluate(c: &[f64], z: Complex<f64>) -> Complex<f64> {
-    c.iter().rev().fold(Complex::new(0.0, 0.0), |sum, &a| sum * z + a)
 }
 
 /// The polynomial without its exact zero coefficients of highest degree.

@@ -15,7 +15,7 @@ use crate::CanonicalForm;
 use crate::analysis::eigen::polynomial_roots;
 use crate::analysis::{CharacteristicPolynomial, Eigenvalue};
 
-use super::polynomial::{cofactor, evaluate, trimmed};
+use super::polynomial::{cofactor, trimmed};
 
 /// Most frequencies one response is evaluated at.
 pub const MAX_FREQUENCIES: usize = 1_000_000;
@@ -115,9 +115,8 @@ impl TransferFunction {
 
     /// X(iω) at the angular frequency `omega` (rad/s).
     pub fn at(&self, omega: f64) -> Complex<f64> {
-        let ascending = |c: &[f64]| c.iter().rev().copied().collect::<Vec<f64>>();
         let s = Complex::new(0.0, omega);
-        evaluate(&ascending(&self.numerator), s) / evaluate(&ascending(&self.denominator), s)
+        descending(&self.numerator, s) / descending(&self.denominator, s)
     }
 
     /// The response at each of `frequencies` (rad/s, increasing).
@@ -141,6 +140,11 @@ impl TransferFunction {
             phase_deg,
         }
     }
+}
+
+/// The polynomial with coefficients `c` in descending powers at `z`, by Horner's rule.
+fn descending(c: &[f64], z: Complex<f64>) -> Complex<f64> {
+    c.iter().fold(Complex::new(0.0, 0.0), |sum, &a| sum * z + a)
 }
 
 #[cfg(test)]

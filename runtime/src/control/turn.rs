@@ -360,10 +360,12 @@ impl<'a> Turns<'a> {
         let Balance { q, speed_squared, steer_torque } = balance;
         let speed = speed_squared.sqrt();
         let independent = self.equations.steady_speeds(speed);
-        let rates = self.rates_at(&q, &independent, steer_torque)?;
-        let yaw_rate = rates.speeds[self.model.nonlinear.coordinates[self.heading].speed];
-        let ground_speed = rates.contact_velocity[0].hypot(rates.contact_velocity[1]);
+        let (jacobian, rates) = self.jacobian(&q, &independent, steer_torque)?;
+        let mut eigenvalues: Vec<Eigenvalue> = jacobian.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
+        eigenvalues.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
         let coordinates = self.model.nonlinear.coordinates;
+        let yaw_rate = rates.speeds[coordinates[self.heading].speed];
+        let ground_speed = rates.contact_velocity[0].hypot(rates.contact_velocity[1]);
         Ok(SteadyTurn {
             lean: q[self.lean],
             steer: q[self.steer],
@@ -375,13 +377,13 @@ impl<'a> Turns<'a> {
             steer_torque,
             yaw_rate,
             radius: ground_speed / yaw_rate.abs(),
-            eigenvalues: self.eigenvalues(&q, &independent, steer_torque)?,
+            eigenvalues,
         })
     }
 
     /// The Jacobian of ẋ = (q̇_lean, q̇_steer, u̇_i) in x = (lean, steer, u_i) at a state, by dual
-    /// numbers: one column per pass.
-    pub(crate) fn jacobian(&self, q: &[f64], independent: &[f64], torque: f64) -> Result<DMatrix<f64>, TurnError> {
+    /// numbers, one column per pass, and the rates there (the passes' values).
+    fn jacobian(&self, q: &[f64], independent: &[f64], torque: f64) -> Result<(DMatrix<f64>, Rates<f64>), TurnError> {
         let n = &self.model.nonlinear;
         let (nq, ni) = (n.coordinates.len(), n.independent_speeds);
         let dependent: Vec<usize> = (0..nq).filter(|&k| n.coordinates[k].role == Role::Dependent).collect();
@@ -399,6 +401,7 @@ impl<'a> Turns<'a> {
         let p: Vec<Dual> = self.equations.parameters().iter().map(|&x| Dual::constant(x)).collect();
         let size = 2 + ni;
         let mut matrix = DMatrix::zeros(size, size);
+        let mut values = None;
         for column in 0..size {
             let mut dq: Vec<Dual> = q.iter().map(|&x| Dual::constant(x)).collect();
             let mut du: Vec<Dual> = independent.iter().map(|&x| Dual::constant(x)).collect();
@@ -420,15 +423,13 @@ impl<'a> Turns<'a> {
             for (i, a) in rates.accelerations.iter().enumerate() {
                 matrix[(2 + i, column)] = a.derivative;
             }
+            values.get_or_insert_with(|| Rates {
+                speeds: rates.speeds.iter().map(|x| x.value).collect(),
+                accelerations: rates.accelerations.iter().map(|x| x.value).collect(),
+                contact_velocity: rates.contact_velocity.map(|x| x.value),
+            });
         }
-        Ok(matrix)
-    }
-
-    fn eigenvalues(&self, q: &[f64], independent: &[f64], torque: f64) -> Result<Vec<Eigenvalue>, TurnError> {
-        let mut values: Vec<Eigenvalue> =
-            self.jacobian(q, independent, torque)?.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
-        values.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        Ok(values)
+        Ok((matrix, values.expect("the state has at least one direction")))
     }
 
     /// Every hands-free steady turn (no steer torque beyond the feedback) at `lean` (rad) with

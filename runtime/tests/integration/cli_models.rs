@@ -71,6 +71,19 @@ fn every_command_with_model_runs_on_every_generated_model() {
         }
         let sweep = run(&["sweep", "--vary", "c", "--from", "0.06", "--to", "0.1", "--steps", "3", "--json"]);
         assert_eq!(sweep["rows"].as_array().map(Vec::len), Some(3), "{model}: {sweep}");
+        let control = run(&["control", "--speed", "10km/h", "--gain-on", "steer_torque/lean_rate", "--json"]);
+        assert!(control["least_gain"].is_number(), "{model}: lean-rate feedback balances it at 10 km/h: {control}");
+        let bode = run(&["bode", "--speed", "3", "--input", "steer_torque", "--output", "lean", "--json"]);
+        assert_eq!(bode["poles"].as_array().map(Vec::len), Some(2 * n), "{model}");
+        if n == 2 {
+            let turn = run(&["turn", "--lean", "0.1", "--steer", "0.05", "--json"]);
+            assert_eq!(turn["steady"], true, "{model}: {turn}");
+        } else {
+            let refused = rejected(
+                &with(&["turn", "--lean", "0.1", "--steer", "0.05"]).iter().map(String::as_str).collect::<Vec<_>>(),
+            );
+            assert!(refused.contains("canonical coordinates are"), "{model}: {refused}");
+        }
         let table = success(&with(&["stability"]).iter().map(String::as_str).collect::<Vec<_>>());
         assert!(table.starts_with(&format!("{model} (")), "{table}");
     }
