@@ -4,7 +4,7 @@
 //! canonical coordinate or its rate, named as the model names them (the rate by the speed
 //! that is the coordinate's derivative). In the linearised equations
 //! `M q̈ + C q̇ + K q = T` the feedback on the input acting on coordinate r moves to the left
-//! side: a gain on coordinate c adds K to Ks[r][c], a gain on its rate adds K to C0[r][c]. In
+//! side: a gain on coordinate c adds K to Ks(r, c), a gain on its rate adds K to C0(r, c). In
 //! the nonlinear equations it is evaluated on the state at every step.
 
 use std::fmt;

@@ -67,7 +67,7 @@ pub fn cofactor(form: &CanonicalForm, v: f64, row: usize, column: usize) -> Vec<
     let n = form.dof();
     let rows: Vec<usize> = (0..n).filter(|&r| r != row).collect();
     let columns: Vec<usize> = (0..n).filter(|&c| c != column).collect();
-    let sign = if (row + column) % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = if (row + column).is_multiple_of(2) { 1.0 } else { -1.0 };
     determinant(&rows, &columns, |r, c| entry(form, v, r, c)).into_iter().map(|a| sign * a).collect()
 }
 

@@ -92,22 +92,27 @@ impl From<EquationsError> for TurnError {
     }
 }
 
+/// A generated evaluator of the velocity constraints on numbers S: (p, q, out).
+type ConstraintsInto<S> = fn(&[S], &[S], &mut [S]);
+/// A generated evaluator of the dynamics on numbers S: (p, q, u, inputs, out).
+type DynamicsInto<S> = fn(&[S], &[S], &[S], &[S], &mut [S]);
+
 /// The numbers the constrained equations are evaluated on: f64, and dual numbers for
 /// derivatives.
 trait Number: Scalar + Default {
     fn value(self) -> f64;
-    fn constraints(model: &Model) -> fn(&[Self], &[Self], &mut [Self]);
-    fn dynamics(model: &Model) -> fn(&[Self], &[Self], &[Self], &[Self], &mut [Self]);
+    fn constraints(model: &Model) -> ConstraintsInto<Self>;
+    fn dynamics(model: &Model) -> DynamicsInto<Self>;
 }
 
 impl Number for f64 {
     fn value(self) -> f64 {
         self
     }
-    fn constraints(model: &Model) -> fn(&[f64], &[f64], &mut [f64]) {
+    fn constraints(model: &Model) -> ConstraintsInto<f64> {
         model.nonlinear.velocity_constraints_into
     }
-    fn dynamics(model: &Model) -> fn(&[f64], &[f64], &[f64], &[f64], &mut [f64]) {
+    fn dynamics(model: &Model) -> DynamicsInto<f64> {
         model.nonlinear.dynamics_into
     }
 }
@@ -116,10 +121,10 @@ impl Number for Dual {
     fn value(self) -> f64 {
         self.value
     }
-    fn constraints(model: &Model) -> fn(&[Dual], &[Dual], &mut [Dual]) {
+    fn constraints(model: &Model) -> ConstraintsInto<Dual> {
         model.nonlinear.velocity_constraints_dual_into
     }
-    fn dynamics(model: &Model) -> fn(&[Dual], &[Dual], &[Dual], &[Dual], &mut [Dual]) {
+    fn dynamics(model: &Model) -> DynamicsInto<Dual> {
         model.nonlinear.dynamics_dual_into
     }
 }
@@ -330,7 +335,8 @@ impl<'a> Turns<'a> {
         let by_torque = [torqued[0] - at_rest[0], torqued[1] - at_rest[1]];
         let det = by_speed[0] * by_torque[1] - by_speed[1] * by_torque[0];
         let scale = (by_speed[0].abs() + by_speed[1].abs()) * (by_torque[0].abs() + by_torque[1].abs());
-        if !(det.abs() > 1e-12 * scale) {
+        // Also refuses a NaN determinant.
+        if det.is_nan() || det.abs() <= 1e-12 * scale {
             return Err(TurnError::NoTurn(if lean == 0.0 && steer == 0.0 {
                 "lean 0 and steer 0 is straight running, steady at every speed with no steer torque".into()
             } else if steer == 0.0 {
