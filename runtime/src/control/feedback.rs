@@ -57,8 +57,8 @@ pub enum FeedbackError {
     Syntax {
         /// The text given.
         text: String,
-        /// What was expected.
-        expected: &'static str,
+        /// What was expected, with an example of the model.
+        expected: String,
     },
     /// No input of the model has this name.
     UnknownInput {
@@ -158,6 +158,14 @@ impl StateVariable {
     }
 }
 
+/// `, e.g. INPUT/STATE{suffix}` with the model's first input on a canonical coordinate and the
+/// rate of its first canonical coordinate; empty when it has no such input.
+fn example(model: &Model, suffix: &str) -> String {
+    let input = model.nonlinear.inputs.iter().find(|i| model.canonical_index(i.coordinate).is_some());
+    let state = StateVariable { coordinate: 0, rate: true };
+    input.map_or(String::new(), |input| format!(", e.g. {}/{}{suffix}", input.name, state.name(model)))
+}
+
 /// The input called `name` and the canonical index of the coordinate it acts on.
 pub fn canonical_input(model: &'static Model, name: &str) -> Result<(usize, usize), FeedbackError> {
     let inputs = model.nonlinear.inputs;
@@ -178,7 +186,7 @@ impl FeedbackPath {
     pub fn parse(model: &'static Model, text: &str) -> Result<Self, FeedbackError> {
         let (input, state) = text.split_once('/').ok_or_else(|| FeedbackError::Syntax {
             text: text.to_string(),
-            expected: "INPUT/STATE, e.g. steer_torque/lean_rate",
+            expected: format!("INPUT/STATE{}", example(model, "")),
         })?;
         let (input, row) = canonical_input(model, input.trim())?;
         Ok(FeedbackPath { input, row, state: StateVariable::find(model, state.trim())? })
@@ -209,7 +217,7 @@ impl Gain {
     pub fn parse(model: &'static Model, text: &str) -> Result<Self, FeedbackError> {
         let (path, value) = text.split_once('=').ok_or_else(|| FeedbackError::Syntax {
             text: text.to_string(),
-            expected: "INPUT/STATE=K, e.g. steer_torque/lean_rate=-50",
+            expected: format!("INPUT/STATE=K{}", example(model, "=K")),
         })?;
         let path = FeedbackPath::parse(model, path)?;
         match value.trim().parse::<f64>() {
