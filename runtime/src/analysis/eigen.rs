@@ -36,7 +36,7 @@ pub fn eigenvalue_sweep(form: &CanonicalForm, speeds: &[f64]) -> Result<Vec<Vec<
     Ok(CharacteristicPolynomial::new(form)?.sweep(speeds))
 }
 
-pub(super) fn check_speed(v: f64) -> Result<(), AnalysisError> {
+pub(crate) fn check_speed(v: f64) -> Result<(), AnalysisError> {
     if !v.is_finite() {
         Err(AnalysisError::InvalidSpeed { what: "speed", expected: "finite", value: v })
     } else if v.abs() > MAX_SPEED {
@@ -177,9 +177,9 @@ impl RootFinder {
     }
 }
 
-/// The roots of `Σ c[k] s^k` by a fresh [`RootFinder`].
-#[cfg(test)]
-fn polynomial_roots(c: &[f64]) -> Vec<Complex<f64>> {
+/// Roots of the real polynomial `Σ c[k] s^k` (`c` constant term first, last entry non-zero):
+/// real roots with a zero imaginary part, complex ones as exact conjugate pairs.
+pub(crate) fn polynomial_roots(c: &[f64]) -> Vec<Complex<f64>> {
     RootFinder::default().solve(c).to_vec()
 }
 

@@ -15,6 +15,7 @@ use bikedyn::analysis::Stability;
 use bikedyn::geometry::Geometry;
 use bikedyn::models::Model;
 use bikedyn::params::Strictness;
+use bikedyn::control::Feedback;
 use bikedyn::{Design, ParameterSet};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -47,6 +48,8 @@ pub struct Batch<'a> {
     pub columns: Columns,
     /// Whether warnings refuse a design.
     pub strictness: Strictness,
+    /// The `--gain` feedback closed on every design.
+    pub feedback: Feedback,
     /// The highest speed analysed (m/s).
     pub max_speed: f64,
     /// The speed of the `self_stable_at` column (m/s), if asked for.
@@ -190,8 +193,12 @@ impl Batch<'_> {
             Columns::Geometry(base) => geometry_parameters(base, columns, values, &mut warned),
         };
         let stability = parameters.and_then(|parameters| {
-            let design = Design::with_strictness(self.model, parameters, self.strictness).map_err(|e| e.to_string())?;
+            let mut design =
+                Design::with_strictness(self.model, parameters, self.strictness).map_err(|e| e.to_string())?;
             warned.extend(design.warnings().iter().map(ToString::to_string));
+            if !self.feedback.is_empty() {
+                design = design.with_feedback(self.feedback.clone()).map_err(|e| e.to_string())?;
+            }
             design.stability(self.max_speed).map_err(|e| e.to_string())
         });
         Row { stability, warnings: warned }

@@ -5,6 +5,8 @@
 pub mod output;
 
 mod batch;
+mod bode;
+mod control;
 mod design;
 mod eig;
 mod eom;
@@ -19,6 +21,7 @@ mod source;
 mod speed;
 mod stability;
 mod sweep;
+mod turn;
 pub mod warnings;
 
 use clap::{Parser, Subcommand};
@@ -78,6 +81,23 @@ pub enum Command {
     /// and says so, when |lean| reaches --fall-lean or |steer| --steer-limit; that fall is
     /// the last sample. Angles in rad, rates in rad/s, torques in N·m, times in s.
     Simulate(simulate::Args),
+    /// The feedback gains of one path (INPUT = −K·STATE) that balance the bicycle at a speed,
+    /// and the least of them
+    ///
+    /// The stabilising gains are open intervals bounded by roots of Routh–Hurwitz conditions
+    /// (an eigenvalue on the imaginary axis), refined to full precision; the least gain is 0
+    /// where the bicycle balances itself.
+    Control(control::Args),
+    /// The transfer function from an input to a canonical coordinate (exact polynomials,
+    /// zeros and poles) and its frequency response
+    Bode(bode::Args),
+    /// A steady turn of the nonlinear equations (speed, steer torque, yaw rate, radius) and
+    /// the eigenvalues of the equations linearised about it; or every hands-free turn at a lean
+    ///
+    /// The linearisation takes the forward speed as a state, so one eigenvalue is 0: the
+    /// direction along the family of turns at other speeds. Its derivatives are exact (dual
+    /// numbers through the generated equations).
+    Turn(turn::Args),
 }
 
 /// Runs the command line; `Err` carries the message for stderr.
@@ -96,5 +116,8 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Some(Command::Sweep(args)) => sweep::run(&args),
         Some(Command::Eom(args)) => eom::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Control(args)) => control::run(&args),
+        Some(Command::Bode(args)) => bode::run(&args),
+        Some(Command::Turn(args)) => turn::run(&args),
     }
 }

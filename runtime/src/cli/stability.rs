@@ -73,10 +73,12 @@ fn check_json(s: &Stability, speed: f64) -> serde_json::Map<String, Value> {
     map
 }
 
-fn check_sentence(s: &Stability, speed: f64) -> String {
+/// The answer to the speed check; `closed_loop` when feedback (`--gain`) does the balancing.
+fn check_sentence(s: &Stability, speed: f64, closed_loop: bool) -> String {
     let c = s.at(speed);
     let at = format!("{speed:.3} m/s ({:.1} km/h)", speed * 3.6);
     match (c.self_stable, c.below_weave_by, c.above_capsize_by.and(s.capsize_speed)) {
+        (true, _, _) if closed_loop => format!("Yes: at {at} this bicycle balances with the feedback given."),
         (true, _, _) => format!("Yes: at {at} this bicycle balances itself (hands free)."),
         (false, Some(d), _) => {
             format!("No: {at} is {d:.3} m/s ({:.1} km/h) below the weave speed, where self-stability begins.", d * 3.6)
@@ -104,7 +106,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             map.insert("speed".into(), json!(speed));
             return print_json(&Value::Object(map));
         }
-        outln!("{}", check_sentence(&s, speed));
+        outln!("{}", check_sentence(&s, speed, !design.feedback().is_empty()));
         outln!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
         return Ok(());
     }
@@ -177,6 +179,7 @@ fn batch(args: &Args, path: &Path) -> Result<(), String> {
         model: args.source.model()?,
         columns,
         strictness: args.source.strictness(),
+        feedback: args.source.feedback(args.source.model()?)?,
         max_speed: analysed_up_to(args),
         check_speed: args.check_speed,
         json: args.json.then(output::json_layout),
@@ -188,8 +191,14 @@ fn batch(args: &Args, path: &Path) -> Result<(), String> {
 
 /// The main job: the benchmark bicycle's stable range and eigenvalue table.
 pub fn summary() -> Result<(), String> {
-    let source =
-        Source { model: models::DEFAULT_MODEL.to_string(), params: None, bicycle: None, geometry: None, strict: false };
+    let source = Source {
+        model: models::DEFAULT_MODEL.to_string(),
+        params: None,
+        bicycle: None,
+        geometry: None,
+        strict: false,
+        gain: Vec::new(),
+    };
     let design = source.load()?;
     let s = analyse(&design, analysis::DEFAULT_MAX_SPEED)?;
     outln!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");

@@ -14,6 +14,7 @@ use super::benchmark_side_view::side_view;
 use super::error::ApiError;
 use super::sliders::{Slider, changed_geometry};
 use crate::analysis::{DEFAULT_MAX_SPEED, MAX_SPEED, Stability};
+use crate::control::FeedbackPath;
 use crate::geometry::Geometry;
 use crate::inverse_design::{self, DesignInput, Target};
 use crate::models::Model;
@@ -118,11 +119,26 @@ fn analysis_with_eigenvalues(
     check_speed: Option<f64>,
 ) -> Result<Value, ApiError> {
     let Analysis { design, stability, side_view, warnings } = Analysis::new(model, parameters, geometry, check_speed)?;
+    let rider_effort = match (check_speed, FeedbackPath::steer_on_lean_rate(model)) {
+        (Some(speed), Some(path)) => {
+            let gains = design.stabilising_gains(speed, path).map_err(|error| ApiError::invalid(error.to_string()))?;
+            let intervals: Vec<[Option<f64>; 2]> = gains.intervals.iter().map(|&(lo, hi)| [lo, hi]).collect();
+            json!({
+                "speed": speed,
+                "input": path.input_name(model),
+                "state": path.state.name(model),
+                "stabilising_gains": intervals,
+                "least_gain": gains.least_gain,
+            })
+        }
+        _ => Value::Null,
+    };
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
     Ok(json!({
         "source": design.parameters().source,
         "stability": stability,
         "speed_check": check_speed.map(|speed| stability.at(speed)),
+        "rider_effort": rider_effort,
         "speeds": speeds,
         "eigenvalues": design.eigenvalue_sweep(&speeds),
         "side_view": side_view,
