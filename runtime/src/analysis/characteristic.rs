@@ -93,7 +93,10 @@ impl CharacteristicPolynomial {
     /// speeds are even in v.
     pub(super) fn is_speed_symmetric(&self) -> bool {
         let width = self.degree() + 1;
-        self.coefficients.iter().enumerate().all(|(index, &c)| c == 0.0 || (index / width + index % width) % 2 == 0)
+        self.coefficients
+            .iter()
+            .enumerate()
+            .all(|(index, &c)| c == 0.0 || (index / width + index % width).is_multiple_of(2))
     }
 
     /// The coefficient of `s^k` as a polynomial in `v`.

@@ -286,7 +286,8 @@ impl<'a> EventFunctions<'a> {
                 break;
             }
             let next = x1 - f1 * (x1 - x0) / (f1 - f0);
-            if !((next - estimate).abs() <= SECANT_REACH * scale) {
+            let within = (next - estimate).abs() <= SECANT_REACH * scale;
+            if !within {
                 return estimate;
             }
             (x0, f0) = (x1, f1);

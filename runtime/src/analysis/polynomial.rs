@@ -153,8 +153,9 @@ impl Polynomial {
     fn quadratic_roots(&self, upper: f64, roots: &mut Vec<f64>) {
         let [c0, c1, c2] = self.0[..] else { unreachable!("a quadratic") };
         let discriminant = c1 * c1 - 4.0 * c2 * c0;
-        // A double root does not change the sign.
-        if !(discriminant > 0.0) {
+        // A double root does not change the sign (and NaN has no roots).
+        let two_roots = discriminant > 0.0;
+        if !two_roots {
             return;
         }
         let q = -0.5 * (c1 + discriminant.sqrt().copysign(c1));
@@ -181,8 +182,8 @@ impl Polynomial {
         for i in 0..=degree {
             // From row i − 1: C(i, j)/C(d, j) = C(i − 1, j)/C(d, j) · i / (i − j), and
             // C(i, i)/C(d, i) = 1 / C(d, i).
-            for j in 0..i {
-                ratio[j] *= i as f64 / (i - j) as f64;
+            for (j, r) in ratio[..i].iter_mut().enumerate() {
+                *r *= i as f64 / (i - j) as f64;
             }
             ratio[i] = binomial_reciprocal(degree, i);
             bernstein[i] = (0..=i).map(|j| ratio[j] * scaled[j]).sum();
@@ -291,11 +292,11 @@ fn de_casteljau_halves(coefficients: &[f64], left: &mut [f64], right: &mut [f64]
     let degree = coefficients.len() - 1;
     right.copy_from_slice(coefficients);
     left[0] = right[0];
-    for level in 1..=degree {
+    for (level, first) in left.iter_mut().enumerate().skip(1) {
         for i in 0..=degree - level {
             right[i] = 0.5 * (right[i] + right[i + 1]);
         }
-        left[level] = right[0];
+        *first = right[0];
     }
 }
 

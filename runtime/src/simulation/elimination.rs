@@ -90,7 +90,7 @@ impl<const I: usize, const D: usize> Elimination for Fixed<I, D> {
     fn accelerations(&mut self, dynamics: &[f64], rates: &mut Rates) -> Result<(), EquationsError> {
         let u = I + D;
         let mass = |row: usize, column: usize| dynamics[row * u + column];
-        let m_ii = SMatrix::<f64, I, I>::from_fn(|r, c| mass(r, c));
+        let m_ii = SMatrix::<f64, I, I>::from_fn(mass);
         let m_id = SMatrix::<f64, I, D>::from_fn(|r, c| mass(r, I + c));
         let m_di = SMatrix::<f64, D, I>::from_fn(|r, c| mass(I + r, c));
         let m_dd = SMatrix::<f64, D, D>::from_fn(|r, c| mass(I + r, I + c));
