@@ -16,7 +16,7 @@
 //!
 //! The coefficients of `p` are polynomials in `v`, so both functions and the discriminant are
 //! too: det K(v) a polynomial in v², the resultants polynomials in v expanded once per design
-//! (products and sums of the coefficient polynomials, see [`polynomial`](super::polynomial)).
+//! (products and sums of the coefficient polynomials, in the private module `polynomial`).
 //! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
 //! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
 //! takes the closed form. A resultant's root is then refined by the secant method on the

@@ -5,8 +5,8 @@
 //! the contact heights h(q) = 0. Here they are eliminated numerically:
 //! u_d = B u_i with B = −A_d⁻¹ A_i, u̇ = T u̇_i + t with T = [I; B], t = [0; −A_d⁻¹ b], and
 //! Kane's constrained equations (Tᵀ M T) u̇_i = Tᵀ (f − M t), on stack matrices of the
-//! model's sizes ([`super::elimination`]). The dependent coordinates are found from h(q) = 0
-//! by Newton's method.
+//! model's sizes (the private module `elimination`). The dependent coordinates are found
+//! from h(q) = 0 by Newton's method.
 
 use std::fmt;
 
