@@ -16,7 +16,7 @@
 //!
 //! The coefficients of `p` are polynomials in `v`, so both functions and the discriminant are
 //! too: det K(v) a polynomial in v², the resultants polynomials in v expanded once per design
-//! (products and sums of the coefficient polynomials, see [`polynomial`](super::polynomial)).
+//! (products and sums of the coefficient polynomials, in the private module `polynomial`).
 //! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
 //! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
 //! takes the closed form. A resultant's root is then refined by the secant method on the
@@ -286,7 +286,8 @@ impl<'a> EventFunctions<'a> {
                 break;
             }
             let next = x1 - f1 * (x1 - x0) / (f1 - f0);
-            if !((next - estimate).abs() <= SECANT_REACH * scale) {
+            let within = (next - estimate).abs() <= SECANT_REACH * scale;
+            if !within {
                 return estimate;
             }
             (x0, f0) = (x1, f1);
