@@ -249,6 +249,10 @@ pub fn model_module(
     let potential_energy = &potential.results[0];
     let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed])?;
     let steady_speeds = &steady.results;
+    let located = nonlinear.positions.len();
+    let positions = evaluator(nonlinear.positions.iter().flatten().cloned().collect(), &[Parameters, Coordinates])?;
+    let position_rows = matrix(&positions.results, located);
+    let down = model.down.index();
     let statements = [
         &linear.statements,
         &constraints.statements,
@@ -256,8 +260,10 @@ pub fn model_module(
         &contact.statements,
         &potential.statements,
         &steady.statements,
+        &positions.statements,
     ];
-    let [linear_lets, constraint_lets, motion_lets, contact_lets, potential_lets, steady_lets] = statements;
+    let [linear_lets, constraint_lets, motion_lets, contact_lets, potential_lets, steady_lets, position_lets] =
+        statements;
 
     let p = model.parameters.len();
     let inputs = model.inputs.len();
@@ -270,7 +276,11 @@ pub fn model_module(
     let params = model.parameters.iter().map(|x| {
         let (n, u, m) = (&x.name, &x.unit, &x.meaning);
         let (above, below) = (optional(x.above), optional(x.below));
-        quote!(Parameter { name: #n, unit: #u, meaning: #m, above: #above, below: #below })
+        let plausible = match x.plausible {
+            Some((low, high)) => quote!(Some((#low, #high))),
+            None => quote!(None),
+        };
+        quote!(Parameter { name: #n, unit: #u, meaning: #m, above: #above, below: #below, plausible: #plausible })
     });
     let declared = description_items(model);
     let typed = typed_parameters(model, n);
@@ -307,6 +317,8 @@ pub fn model_module(
         describe("contact heights and their Jacobian", &contact),
         String::new(),
         describe("potential energy", &potential),
+        String::new(),
+        describe("positions", &positions),
     ]);
     let tokens = quote! {
         #head
@@ -379,6 +391,14 @@ pub fn model_module(
             [#(#steady_speeds),*]
         }
 
+        /// Every body's mass centre, then every wheel's centre, relative to the root wheel's
+        /// contact point in heading axes (m).
+        #[allow(non_snake_case, clippy::all)]
+        pub fn positions(p: &[f64; #p], q: &[f64; #nq]) -> [[f64; 3]; #located] {
+            #position_lets
+            #position_rows
+        }
+
         fn canonical_into(p: &[f64], out: &mut [f64]) {
             canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
         }
@@ -406,6 +426,13 @@ pub fn model_module(
 
         fn potential_energy_of(p: &[f64], q: &[f64]) -> f64 {
             potential_energy(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"))
+        }
+
+        fn positions_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+            let x = positions(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
+            for (slot, value) in out.iter_mut().zip(x.iter().flatten()) {
+                *slot = *value;
+            }
         }
 
         fn steady_speeds_into(p: &[f64], v: f64, out: &mut [f64]) {
@@ -438,6 +465,8 @@ pub fn model_module(
                 contact_into,
                 potential_energy: potential_energy_of,
                 steady_speeds_into,
+                positions_into,
+                down: #down,
             },
         };
     };

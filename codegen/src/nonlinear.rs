@@ -43,6 +43,9 @@ pub struct NonlinearForm {
     pub potential_energy: Atom,
     /// The independent speeds of the steady motion at the forward speed.
     pub steady_speeds: Vec<Atom>,
+    /// Every body's mass centre, then every wheel's centre, relative to the root wheel's
+    /// contact point in working components.
+    pub positions: Vec<Vector>,
 }
 
 /// `e` itself when it is a number or a single symbol, else a new named intermediate.
@@ -261,6 +264,14 @@ pub fn nonlinear(
         })
         .collect::<Result<Vec<_>, _>>()?;
 
+    let positions = model
+        .bodies
+        .iter()
+        .map(|b| b.mass_centre)
+        .chain(model.wheels.iter().map(|w| w.centre))
+        .map(|point| algebra.reduce_vector(&kin.position[point]))
+        .collect();
+
     Ok(NonlinearForm {
         definitions,
         mass_matrix,
@@ -272,5 +283,6 @@ pub fn nonlinear(
         holonomic_jacobian,
         potential_energy,
         steady_speeds,
+        positions,
     })
 }

@@ -2,7 +2,7 @@
 //!
 //! Regenerate with `cargo run -p bikedyn-codegen --release`.
 //!
-//! spec-sha256: 61626851d82856609330210b1ec4f52676f9b55100360e33aa5486ca5acd6f98
+//! spec-sha256: aa65eb7205276f8cec2b26648d0acb1339fad894f5f04e646fed5209111aebc7
 pub use model_description::*;
 pub mod cargo_bike;
 pub mod rider_lean;

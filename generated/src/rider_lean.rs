@@ -2,7 +2,7 @@
 //!
 //! Regenerate with `cargo run -p bikedyn-codegen --release`.
 //!
-//! spec-sha256: 532ca7e1a1644846d2670e861245a21c148e4c8a471ffb30d7546f6409ecf63c
+//! spec-sha256: 78e8ceb59457072e8b6184ffc04e4cdccc79e27708928f33f658b30f0f56cd49
 //!
 //! canonical form: 120 additions, 192 multiplications, 4 divisions, 0 square roots, 2 trigonometric calls
 //!
@@ -13,6 +13,8 @@
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 45 additions, 70 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
+//!
+//! positions: 96 additions, 147 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
 use crate::{
     Body, Canonical, Contact, Coordinate, Dynamics, Input, JointSpring, MissingParameter,
     Nonlinear, Parameter, ParameterSource, Role, Roles, Wheel,
@@ -28,6 +30,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "wheelbase",
         above: Some(0f64),
         below: None,
+        plausible: Some((0.1f64, 10f64)),
     },
     Parameter {
         name: "c",
@@ -35,6 +38,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "trail",
         above: None,
         below: None,
+        plausible: Some((-2f64, 2f64)),
     },
     Parameter {
         name: "lam",
@@ -42,6 +46,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "steer axis tilt from vertical",
         above: Some(-1.5707963267948966f64),
         below: Some(1.5707963267948966f64),
+        plausible: None,
     },
     Parameter {
         name: "g",
@@ -49,6 +54,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "gravitational acceleration",
         above: None,
         below: None,
+        plausible: Some((0.1f64, 100f64)),
     },
     Parameter {
         name: "rR",
@@ -56,6 +62,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear wheel radius",
         above: None,
         below: None,
+        plausible: Some((0.01f64, 5f64)),
     },
     Parameter {
         name: "mR",
@@ -63,6 +70,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear wheel mass",
         above: None,
         below: None,
+        plausible: Some((0f64, 1000f64)),
     },
     Parameter {
         name: "IRxx",
@@ -70,6 +78,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear wheel diametral moment of inertia",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IRyy",
@@ -77,6 +86,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear wheel axial moment of inertia",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "xB",
@@ -84,6 +94,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame mass centre, forward of the rear contact",
         above: None,
         below: None,
+        plausible: Some((-10f64, 10f64)),
     },
     Parameter {
         name: "zB",
@@ -91,6 +102,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame mass centre, below the ground (negative: above)",
         above: None,
         below: None,
+        plausible: Some((-10f64, 0f64)),
     },
     Parameter {
         name: "mB",
@@ -98,6 +110,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame and rider lower body mass",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IBxx",
@@ -105,6 +118,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame moment of inertia about x at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IByy",
@@ -112,6 +126,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame moment of inertia about y at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IBzz",
@@ -119,6 +134,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame moment of inertia about z at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IBxz",
@@ -126,6 +142,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rear frame inertia tensor entry xz at its mass centre",
         above: None,
         below: None,
+        plausible: Some((-10000f64, 10000f64)),
     },
     Parameter {
         name: "xH",
@@ -133,6 +150,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame mass centre, forward of the rear contact",
         above: None,
         below: None,
+        plausible: Some((-10f64, 10f64)),
     },
     Parameter {
         name: "zH",
@@ -140,6 +158,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame mass centre, below the ground (negative: above)",
         above: None,
         below: None,
+        plausible: Some((-10f64, 0f64)),
     },
     Parameter {
         name: "mH",
@@ -147,6 +166,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame (fork and handlebar) mass",
         above: None,
         below: None,
+        plausible: Some((0f64, 1000f64)),
     },
     Parameter {
         name: "IHxx",
@@ -154,6 +174,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame moment of inertia about x at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IHyy",
@@ -161,6 +182,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame moment of inertia about y at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IHzz",
@@ -168,6 +190,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame moment of inertia about z at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IHxz",
@@ -175,6 +198,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front frame inertia tensor entry xz at its mass centre",
         above: None,
         below: None,
+        plausible: Some((-10000f64, 10000f64)),
     },
     Parameter {
         name: "rF",
@@ -182,6 +206,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front wheel radius",
         above: None,
         below: None,
+        plausible: Some((0.01f64, 5f64)),
     },
     Parameter {
         name: "mF",
@@ -189,6 +214,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front wheel mass",
         above: None,
         below: None,
+        plausible: Some((0f64, 1000f64)),
     },
     Parameter {
         name: "IFxx",
@@ -196,6 +222,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front wheel diametral moment of inertia",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IFyy",
@@ -203,6 +230,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "front wheel axial moment of inertia",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "mU",
@@ -210,6 +238,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "rider upper body mass",
         above: None,
         below: None,
+        plausible: Some((0f64, 1000f64)),
     },
     Parameter {
         name: "xU",
@@ -217,6 +246,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body mass centre, forward of the rear contact",
         above: None,
         below: None,
+        plausible: Some((-10f64, 10f64)),
     },
     Parameter {
         name: "zU",
@@ -224,6 +254,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body mass centre, below the ground (negative: above)",
         above: None,
         below: None,
+        plausible: Some((-10f64, 0f64)),
     },
     Parameter {
         name: "IUxx",
@@ -231,6 +262,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body moment of inertia about x at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IUyy",
@@ -238,6 +270,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body moment of inertia about y at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IUzz",
@@ -245,6 +278,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body moment of inertia about z at its mass centre",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000f64)),
     },
     Parameter {
         name: "IUxz",
@@ -252,6 +286,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "upper body inertia tensor entry xz at its mass centre",
         above: None,
         below: None,
+        plausible: Some((-10000f64, 10000f64)),
     },
     Parameter {
         name: "zP",
@@ -259,6 +294,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "hip roll axis height, below the ground (negative: above)",
         above: None,
         below: None,
+        plausible: Some((-10f64, 0f64)),
     },
     Parameter {
         name: "kP",
@@ -266,6 +302,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "hip roll stiffness",
         above: None,
         below: None,
+        plausible: Some((0f64, 1000000000f64)),
     },
     Parameter {
         name: "cP",
@@ -273,6 +310,7 @@ pub const PARAMETERS: [Parameter; 36usize] = [
         meaning: "hip roll damping",
         above: None,
         below: None,
+        plausible: Some((0f64, 10000000f64)),
     },
 ];
 /// The canonical coordinates q, in matrix order.
@@ -2217,6 +2255,106 @@ pub fn steady_speeds(p: &[f64; 36usize], v: f64) -> [f64; 4usize] {
     _, _, _, _, _, _, _, _, _, _] = *p;
     [0.0, 0.0, 0.0, -(1.0 / rR) * v]
 }
+/// Every body's mass centre, then every wheel's centre, relative to the root wheel's
+/// contact point in heading axes (m).
+#[allow(non_snake_case, clippy::all)]
+pub fn positions(p: &[f64; 36usize], q: &[f64; 7usize]) -> [[f64; 3]; 5usize] {
+    let [w, c, lam, _, rR, _, _, _, xB, zB, _, _, _, _, _, xH, zH, _, _, _, _, _, rF, _,
+    _, _, _, xU, zU, _, _, _, _, zP, _, _] = *p;
+    let [_, lean, pitch, steer, _, _, rider_lean] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_rider_lean, cos_rider_lean) = rider_lean.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = -rR;
+    let t1 = rR + zB;
+    let t2 = cos_steer * zH;
+    let t3 = t2 + rR;
+    let t4 = -xH;
+    let t5 = w + c + t4;
+    let t6 = -w;
+    let t7 = -c;
+    let t8 = t6 + t7 + xH;
+    let t9 = -cos_steer * zH;
+    let t10 = t9 + zH;
+    let t11 = cos_steer * t8 + w + c + t4;
+    let t12 = t2 - zH;
+    let t13 = cos_steer * t5 + t6 + t7 + xH;
+    let t14 = -cos_steer * rF + rR;
+    let t15 = cos_steer * rF;
+    let t16 = -cos_steer * c + c;
+    let t17 = -1.0 + cos_steer;
+    let t18 = 1.0 - cos_steer;
+    let t19 = cos_steer * c + t7;
+    [
+        [
+            sin_pitch * (rR + cos_rider_lean * (zU - zP) + zP) + cos_pitch * xU,
+            sin_lean
+                * (sin_pitch * xU
+                    + cos_pitch
+                        * (t0 - cos_rider_lean * zU + zP * (-1.0 + cos_rider_lean)) + rR)
+                - cos_lean * sin_rider_lean * zU + cos_lean * sin_rider_lean * zP,
+            -sin_lean * sin_rider_lean * zU + sin_lean * sin_rider_lean * zP
+                + cos_lean
+                    * (-sin_pitch * xU
+                        + cos_pitch
+                            * (rR + cos_rider_lean * zU + zP * (1.0 - cos_rider_lean))
+                        + t0),
+        ],
+        [
+            sin_pitch * t1 + cos_pitch * xB,
+            sin_lean * (sin_pitch * xB + cos_pitch * (t0 - zB) + rR),
+            cos_lean * (-sin_pitch * xB + cos_pitch * t1 + t0),
+        ],
+        [
+            sin_pitch * t3 + cos_pitch * xH
+                + cos_lam
+                    * (sin_pitch * (sin_lam * cos_steer * t5 + sin_lam * t8)
+                        + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+                        + cos_lam * (sin_pitch * t10 + cos_pitch * t11)),
+            sin_lean
+                * (sin_pitch * xH + cos_pitch * (t9 + t0)
+                    + cos_lam
+                        * (sin_pitch * sin_lam * t10 + cos_pitch * sin_lam * t11
+                            + cos_lam * (sin_pitch * t11 + cos_pitch * t12)) + rR)
+                - cos_lean * sin_lam * sin_steer * zH
+                + cos_lam
+                    * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+                        + cos_lean * sin_steer * xH),
+            -sin_lean * sin_lam * sin_steer * zH
+                + cos_lean
+                    * (-sin_pitch * xH + cos_pitch * t3
+                        + cos_lam
+                            * (sin_pitch * sin_lam * t12 + cos_pitch * sin_lam * t13
+                                + cos_lam * (sin_pitch * t13 + cos_pitch * t10)) + t0)
+                + cos_lam
+                    * (-sin_lean * sin_steer * w - sin_lean * sin_steer * c
+                        + sin_lean * sin_steer * xH),
+        ],
+        [0.0, sin_lean * rR, -cos_lean * rR],
+        [
+            sin_pitch * t14 + cos_pitch * w
+                + cos_lam
+                    * (sin_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                        + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                        + cos_lam * (sin_pitch * (t15 - rF) + cos_pitch * t16)),
+            sin_lean
+                * (sin_pitch * w + cos_pitch * (t15 + t0)
+                    + cos_lam
+                        * (sin_pitch * sin_lam * rF * t17 + cos_pitch * sin_lam * t16
+                            + cos_lam * (sin_pitch * t16 + cos_pitch * rF * t18)) + rR)
+                + cos_lean * sin_lam * sin_steer * rF
+                - cos_lean * cos_lam * sin_steer * c,
+            sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+                + cos_lean
+                    * (-sin_pitch * w + cos_pitch * t14
+                        + cos_lam
+                            * (sin_pitch * sin_lam * rF * t18 + cos_pitch * sin_lam * t19
+                                + cos_lam * (sin_pitch * t19 + cos_pitch * rF * t17)) + t0),
+        ],
+    ]
+}
 fn canonical_into(p: &[f64], out: &mut [f64]) {
     canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
@@ -2251,6 +2389,15 @@ fn potential_energy_of(p: &[f64], q: &[f64]) -> f64 {
         q.try_into().expect("one value per coordinate"),
     )
 }
+fn positions_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let x = positions(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    for (slot, value) in out.iter_mut().zip(x.iter().flatten()) {
+        *slot = *value;
+    }
+}
 fn steady_speeds_into(p: &[f64], v: f64, out: &mut [f64]) {
     for (slot, value) in out
         .iter_mut()
@@ -2283,5 +2430,7 @@ pub const MODEL: crate::Model = crate::Model {
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,
+        positions_into,
+        down: 2usize,
     },
 };

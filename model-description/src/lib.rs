@@ -25,6 +25,9 @@ pub struct Parameter {
     pub above: Option<f64>,
     /// Exclusive upper bound of the physically possible values, where the spec declares one.
     pub below: Option<f64>,
+    /// The closed range `(lo, hi)` of plausible values, where the spec declares one: a value
+    /// outside it is possible but suspect (a slip of unit or sign), and analysed with a warning.
+    pub plausible: Option<(f64, f64)>,
 }
 
 /// How a coordinate is determined.
@@ -269,6 +272,13 @@ pub struct Nonlinear {
     pub potential_energy: fn(p: &[f64], q: &[f64]) -> f64,
     /// Writes the independent speeds of the steady motion at a forward speed.
     pub steady_speeds_into: fn(p: &[f64], v: f64, out: &mut [f64]),
+    /// Writes the positions (m) of every body's mass centre, then every wheel's centre, in
+    /// [`Model::bodies`] and [`Model::wheels`] order, 3 values each: relative to the root
+    /// wheel's contact point, in heading axes (the ground's axes turned by the heading).
+    pub positions_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
+    /// The heading axis pointing down into the ground (0, 1, 2 for x, y, z): a point is above
+    /// the ground where this component of its position is negative.
+    pub down: usize,
 }
 
 /// A generated model: what its spec declares, and its evaluators.

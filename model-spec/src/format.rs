@@ -53,6 +53,9 @@ pub struct Parameter {
     pub above: Option<Spanned<f64>>,
     /// Exclusive upper bound of the physically possible values.
     pub below: Option<Spanned<f64>>,
+    /// `[lo, hi]`: the closed range of plausible values; a value outside is analysed with a
+    /// warning.
+    pub plausible: Option<Spanned<Vec<f64>>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -41,6 +41,8 @@ pub struct Parameter {
     /// Exclusive bounds of the physically possible values, where the spec declares them.
     pub above: Option<f64>,
     pub below: Option<f64>,
+    /// The closed range `(lo, hi)` of plausible values, where the spec declares one.
+    pub plausible: Option<(f64, f64)>,
 }
 
 #[derive(Debug, Clone, PartialEq)]

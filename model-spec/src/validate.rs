@@ -248,12 +248,28 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
             return Err(ctx
                 .error(at, format!("parameter `{}`: `below` = {high} must exceed `above` = {low}", p.name.get_ref())));
         }
+        let plausible = match &p.plausible {
+            None => None,
+            Some(range) => match range.get_ref().as_slice() {
+                &[low, high] if low.is_finite() && high.is_finite() && low < high => Some((low, high)),
+                _ => {
+                    return Err(ctx.error(
+                        range,
+                        format!(
+                            "parameter `{}`: `plausible` must be [lo, hi], two finite numbers with lo < hi",
+                            p.name.get_ref()
+                        ),
+                    ));
+                }
+            },
+        };
         parameters.push(Parameter {
             name: p.name.get_ref().clone(),
             unit: p.unit.clone(),
             meaning: p.meaning.clone(),
             above,
             below,
+            plausible,
         });
     }
 

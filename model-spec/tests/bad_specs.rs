@@ -122,3 +122,16 @@ fn roles_and_meanings_reach_the_ir() {
     let bare = parse(&text[..at], Path::new("bare.toml")).expect("valid without roles");
     assert_eq!(bare.roles, model_spec::ir::Roles::default());
 }
+
+#[test]
+fn plausible_range_must_be_two_increasing_finite_numbers() {
+    let at = "name = \"c\"\nunit = \"m\"\nmeaning = \"trail\"";
+    for range in ["[1.0]", "[2.0, -2.0]", "[0.0, 1.0, 2.0]", "[0.0, inf]", "[nan, 1.0]"] {
+        let e = edited(at, &format!("{at}\nplausible = {range}"));
+        assert_names(
+            &e,
+            line_of(&whipple(), "meaning = \"trail\"") + 1,
+            &["parameter `c`", "`plausible` must be [lo, hi]"],
+        );
+    }
+}

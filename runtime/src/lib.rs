@@ -7,6 +7,7 @@ pub mod analysis;
 pub mod canonical;
 pub mod design;
 pub mod geometry;
+pub mod input_file;
 pub mod inverse_design;
 pub mod models;
 pub mod params;

@@ -8,7 +8,11 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    match cli::run(cli::Cli::parse()) {
+    let arguments = match cli::Cli::try_parse() {
+        Ok(arguments) => arguments,
+        Err(error) => return command_line_error(error),
+    };
+    match cli::run(arguments) {
         Ok(()) => {
             for warning in cli::warnings::all() {
                 eprintln!("warning: {warning}");
@@ -20,6 +24,23 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// `--help` and `--version` print as clap writes them; a malformed command line is one
+/// `error: …` line on standard error (clap's first line, without its usage notes) and exit
+/// status 2.
+fn command_line_error(error: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(
+        error.kind(),
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        error.exit();
+    }
+    let rendered = error.to_string();
+    let first = rendered.lines().next().unwrap_or_default();
+    eprintln!("error: {}", first.strip_prefix("error: ").unwrap_or(first));
+    ExitCode::from(2)
 }
 
 /// Output piped into `head` and closed early ends the program quietly, as for other Unix

@@ -34,6 +34,11 @@ impl SpeedGrid {
                 return Err(SpeedGridError::NotFinite { field, value });
             }
         }
+        for (field, value) in [("START", start), ("STOP", stop), ("STEP", step)] {
+            if value.is_subnormal() {
+                return Err(SpeedGridError::Subnormal { field, value });
+            }
+        }
         for (field, value) in [("START", start), ("STOP", stop)] {
             if value.abs() > MAX_SPEED {
                 return Err(SpeedGridError::AboveLimit { field, value });
@@ -101,6 +106,13 @@ pub enum SpeedGridError {
         /// Its value.
         value: f64,
     },
+    /// A field that is non-zero but below the smallest normal double in magnitude.
+    Subnormal {
+        /// Which field: `START`, `STOP` or `STEP`.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// START or STOP beyond ±[`MAX_SPEED`].
     AboveLimit {
         /// Which field: `START` or `STOP`.
@@ -139,6 +151,13 @@ impl fmt::Display for SpeedGridError {
             SpeedGridError::NotFinite { field, value } => {
                 write!(f, "speed grid {field} must be finite, got {value}")
             }
+            SpeedGridError::Subnormal { field, value } => {
+                write!(
+                    f,
+                    "speed grid {field} must be 0 or at least {:e} in magnitude, got {value:e}",
+                    f64::MIN_POSITIVE
+                )
+            }
             SpeedGridError::AboveLimit { field, value } => {
                 write!(f, "speed grid {field} must lie within ±{MAX_SPEED} m/s, got {value:e}")
             }
@@ -173,6 +192,10 @@ mod tests {
         assert_eq!(tenths[3], 3.0 * 0.1);
         assert_eq!(tenths[10], 1.0);
         assert_eq!(speeds(" 2 : 2 : 0.5 "), [2.0]);
+        for subnormal in ["1e-320:1:0.1", "0:1e-310:0.1", "0:1:5e-324"] {
+            let error = subnormal.parse::<SpeedGrid>().unwrap_err().to_string();
+            assert!(error.contains("must be 0 or at least 2.2250738585072014e-308 in magnitude"), "{error}");
+        }
     }
 
     #[test]

@@ -9,7 +9,8 @@ use super::source::Source;
 pub struct StartArgs {
     #[command(flatten)]
     pub source: Source,
-    /// Forward speed v = −rR·θ̇R, the rear wheel centre's forward speed (m/s)
+    /// Forward speed v = −rR·θ̇R, the rear wheel centre's forward speed (m/s; |v| at most
+    /// 10 000 m/s)
     #[arg(long, value_name = "M/S", allow_hyphen_values = true)]
     pub speed: f64,
     /// Lean (roll) of the rear frame, positive to the right (rad)

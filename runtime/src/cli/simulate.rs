@@ -112,9 +112,9 @@ fn summary_lines(t: &Trajectory) -> Vec<String> {
     lines.push(format!("end time: {} s", s.end_time));
     lines.push(format!("max constraint residual: {:.3e} m", s.max_constraint_residual));
     let work = if s.inputs_applied { " (the inputs do work)" } else { "" };
-    let relative = match s.relative_energy_drift {
-        Some(r) => format!(", {r:.3e} of the initial kinetic energy"),
-        None => ", the initial kinetic energy is zero".to_string(),
+    let relative = match (s.relative_energy_drift, &s.relative_energy_drift_unavailable) {
+        (Some(r), _) => format!(", {r:.3e} of the initial kinetic energy"),
+        (None, reason) => format!(", {}", reason.as_deref().unwrap_or_default()),
     };
     lines.push(format!("energy drift: {:.3e} J{relative}{work}", s.energy_drift));
     lines.push(format!("tolerances: relative {:e}, absolute {:e}", s.tolerances.relative, s.tolerances.absolute));

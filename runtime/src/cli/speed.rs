@@ -16,17 +16,19 @@ pub struct SpeedRange {
     pub max_speed: f64,
 }
 
-/// The speed in m/s: at least 0 and at most [`MAX_SPEED`], the highest the analysis covers.
+/// The speed in m/s: 0, or from the smallest normal double to [`MAX_SPEED`], the highest the
+/// analysis covers (a subnormal speed has too few digits to compute with).
 pub fn parse_speed(text: &str) -> Result<f64, String> {
     let t = text.trim().to_ascii_lowercase();
     let units: [(&str, f64); 4] = [("km/h", 1.0 / 3.6), ("kmh", 1.0 / 3.6), ("mph", 0.44704), ("m/s", 1.0)];
     let (number, factor) =
         units.iter().find_map(|(unit, factor)| t.strip_suffix(unit).map(|n| (n.trim(), *factor))).unwrap_or((&t, 1.0));
     match number.parse::<f64>().map(|v| v * factor) {
-        Ok(v) if (0.0..=MAX_SPEED).contains(&v) => Ok(v),
+        Ok(v) if (0.0..=MAX_SPEED).contains(&v) && !v.is_subnormal() => Ok(v),
         _ => Err(format!(
-            "`{text}` is not a speed: expected a number from 0 to {MAX_SPEED} m/s with a unit km/h, m/s or mph \
-             (e.g. 10km/h; a bare number is m/s)"
+            "`{text}` is not a speed: expected a number from 0 to {MAX_SPEED} m/s, 0 or at least {:e}, with a unit \
+             km/h, m/s or mph (e.g. 10km/h; a bare number is m/s)",
+            f64::MIN_POSITIVE
         )),
     }
 }
@@ -58,6 +60,10 @@ mod tests {
             assert!(message.starts_with(&format!("`{bad}` is not a speed")), "{bad}: {message}");
         }
         assert!(parse_speed("0").is_ok());
+        for bad in ["1e-320", "1e-310km/h", "10000.001", "-1e-320"] {
+            assert!(parse_speed(bad).unwrap_err().starts_with(&format!("`{bad}` is not a speed")), "{bad}");
+        }
+        assert_eq!(parse_speed("2.2250738585072014e-308").unwrap(), f64::MIN_POSITIVE);
         assert!(parse_max_speed("0km/h").unwrap_err().contains("above 0 m/s"));
         assert!(parse_max_speed("-1").unwrap_err().contains("`-1` is not a speed"));
     }

@@ -90,7 +90,7 @@ impl Geometry {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, GeometryError> {
         let path = path.as_ref();
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| {
+        let text = crate::input_file::read_to_string(path).map_err(|error| {
             Fault::from(GeometryErrorKind::Unreadable { message: error.to_string() }).located(&source)
         })?;
         Self::from_toml_str(&text, &source)

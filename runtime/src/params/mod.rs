@@ -9,6 +9,7 @@
 mod benchmark_bodies;
 mod error;
 pub mod library;
+mod placement;
 pub mod rider;
 pub mod text_format;
 pub mod toml_format;
@@ -83,7 +84,8 @@ impl ParameterSet {
 /// as BicycleParameters text. Returns the set (its `source` is the path) and warnings about
 /// what was ignored, for the caller to show.
 pub fn load_file(path: &Path, model_parameter_names: &[&str]) -> Result<(ParameterSet, Vec<String>), ParamError> {
-    let text = std::fs::read_to_string(path).map_err(|error| ParamError::Io { path: path.to_path_buf(), error })?;
+    let text =
+        crate::input_file::read_to_string(path).map_err(|error| ParamError::Io { path: path.to_path_buf(), error })?;
     let source = path.display().to_string();
     if is_toml(path, &text) {
         toml_format::parse(&text, &source, model_parameter_names).map(|set| (set, Vec::new()))

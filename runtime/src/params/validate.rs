@@ -1,9 +1,10 @@
 //! Physical sense of a parameter set, for any generated model: the rules come from the model's
-//! description (its gravity parameter, bodies, wheels, joint springs and declared bounds), never
-//! from parameter names.
+//! description (its gravity parameter, bodies, wheels, joint springs, positions, declared
+//! bounds and plausible ranges), never from parameter names.
 
 use nalgebra::{Matrix3, SymmetricEigen};
 
+use super::placement;
 use super::{ParamError, ParameterSet};
 use crate::models::{Body, Model, Parameter, Wheel};
 
@@ -43,13 +44,16 @@ impl std::fmt::Display for Warning {
 }
 
 /// Checks that `set` gives `model` a physically possible system: every parameter of the model
-/// present and finite; within the bounds its spec declares; gravity positive; every body's
-/// and wheel's mass, and every wheel's radius, positive; joint stiffness and damping
-/// non-negative (a negative spring or damper is an actuator, not a passive joint); every
-/// inertia tensor positive semi-definite. Principal moments that miss the triangle inequality
-/// (which no rigid body has, but measured data can within its uncertainty) are a warning, or
-/// with [`Strictness::Strict`] an error. Errors name the parameter and, for a body, the body as
-/// the spec names it.
+/// present, finite and not subnormal; within the bounds its spec declares; gravity positive;
+/// every body's and wheel's mass, and every wheel's radius, positive; joint stiffness and
+/// damping non-negative (a negative spring or damper is an actuator, not a passive joint);
+/// every inertia tensor positive semi-definite, and no wheel's axial moment above its mass
+/// times its radius squared; in the upright reference configuration every body's mass centre
+/// above the ground and no two wheels overlapping. A value outside the plausible range its
+/// spec declares is a warning, and so are principal moments that miss the triangle inequality
+/// (which no rigid body has, but measured data can within its uncertainty), or with
+/// [`Strictness::Strict`] an error. Errors name the parameter and, for a body, the body as the
+/// spec names it.
 pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Result<Vec<Warning>, ParamError> {
     let missing: Vec<String> =
         model.parameters.iter().filter(|p| set.get(p.name).is_none()).map(|p| p.name.to_string()).collect();
@@ -66,6 +70,16 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
 
     if let Some(p) = model.parameters.iter().find(|p| !value(p.name).is_finite()) {
         return Err(invalid(p.name, "every parameter must be a finite number".to_string()));
+    }
+    if let Some(p) = model.parameters.iter().find(|p| value(p.name).is_subnormal()) {
+        return Err(invalid(
+            p.name,
+            format!(
+                "a subnormal number (non-zero, below {:e} in magnitude) carries too few digits to compute with; \
+                 every parameter must be 0 or at least that large",
+                f64::MIN_POSITIVE
+            ),
+        ));
     }
     for p in model.parameters {
         if let Some(expected) = outside_bounds(p, value(p.name)) {
@@ -98,7 +112,45 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
             }
         }
     }
+    for wheel in model.wheels {
+        let (axial, mass, radius) = (value(wheel.axial_inertia), value(wheel.mass), value(wheel.radius));
+        let rim = mass * radius * radius;
+        if axial > rim * (1.0 + EQUALITY_TOLERANCE) {
+            return Err(invalid(
+                wheel.axial_inertia,
+                format!(
+                    "the {} axial moment must not exceed {}·{}² = {rim} kg m², its moment with all its mass at the \
+                     rim (its mass lies within its radius {} = {radius} m)",
+                    wheel.meaning, wheel.mass, wheel.radius, wheel.radius
+                ),
+            ));
+        }
+    }
+    let p: Vec<f64> = model.parameters.iter().map(|p| value(p.name)).collect();
+    placement::check(model, &p).map_err(|misplaced| invalid(misplaced.parameter, misplaced.expected))?;
+    for parameter in model.parameters {
+        if let Some(message) = implausible(parameter, value(parameter.name)) {
+            warnings.push(Warning {
+                source: set.source.clone(),
+                parameter: parameter.name.to_string(),
+                value: value(parameter.name),
+                message,
+            });
+        }
+    }
     Ok(warnings)
+}
+
+/// What the warning says when `value` is outside the parameter's declared plausible range.
+fn implausible(p: &Parameter, value: f64) -> Option<String> {
+    let (low, high) = p.plausible?;
+    (!(low..=high).contains(&value)).then(|| {
+        format!(
+            "outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?); analysed as given",
+            written(p.unit),
+            p.meaning
+        )
+    })
 }
 
 /// A spec's unit as messages write it: `m/s^2` as `m/s²`.
@@ -313,21 +365,95 @@ mod tests {
     /// called.
     fn ballast_model() -> Model {
         fn unused(_: &[f64], _: &mut [f64]) {}
+        /// The ballast's mass centre 1 m above the ground, the roller's centre at its radius.
+        fn positions(p: &[f64], _: &[f64], out: &mut [f64]) {
+            out[..6].copy_from_slice(&[0.0, 0.0, -1.0, 0.0, 0.0, -p[6]]);
+        }
         static PARAMETERS: [Parameter; 14] = [
-            Parameter { name: "grav", unit: "m/s^2", meaning: "local gravity", above: None, below: None },
-            Parameter { name: "mQ", unit: "kg", meaning: "ballast mass", above: None, below: None },
-            Parameter { name: "IQxx", unit: "kg m^2", meaning: "ballast Ixx", above: None, below: None },
-            Parameter { name: "IQyy", unit: "kg m^2", meaning: "ballast Iyy", above: None, below: None },
-            Parameter { name: "IQzz", unit: "kg m^2", meaning: "ballast Izz", above: None, below: None },
-            Parameter { name: "IQxz", unit: "kg m^2", meaning: "ballast Ixz", above: None, below: None },
-            Parameter { name: "hub", unit: "m", meaning: "roller radius", above: None, below: None },
-            Parameter { name: "mW", unit: "kg", meaning: "roller mass", above: None, below: None },
-            Parameter { name: "Jax", unit: "kg m^2", meaning: "roller axial moment", above: None, below: None },
-            Parameter { name: "Jdi", unit: "kg m^2", meaning: "roller diametral moment", above: None, below: None },
-            Parameter { name: "stiff", unit: "N m/rad", meaning: "tail spring stiffness", above: None, below: None },
-            Parameter { name: "damp", unit: "N m s/rad", meaning: "tail spring damping", above: None, below: None },
-            Parameter { name: "tilt", unit: "rad", meaning: "tilt", above: Some(-1.0), below: Some(1.0) },
-            Parameter { name: "span", unit: "m", meaning: "span", above: Some(0.0), below: None },
+            Parameter {
+                name: "grav",
+                unit: "m/s^2",
+                meaning: "local gravity",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter { name: "mQ", unit: "kg", meaning: "ballast mass", above: None, below: None, plausible: None },
+            Parameter {
+                name: "IQxx",
+                unit: "kg m^2",
+                meaning: "ballast Ixx",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "IQyy",
+                unit: "kg m^2",
+                meaning: "ballast Iyy",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "IQzz",
+                unit: "kg m^2",
+                meaning: "ballast Izz",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "IQxz",
+                unit: "kg m^2",
+                meaning: "ballast Ixz",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter { name: "hub", unit: "m", meaning: "roller radius", above: None, below: None, plausible: None },
+            Parameter { name: "mW", unit: "kg", meaning: "roller mass", above: None, below: None, plausible: None },
+            Parameter {
+                name: "Jax",
+                unit: "kg m^2",
+                meaning: "roller axial moment",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "Jdi",
+                unit: "kg m^2",
+                meaning: "roller diametral moment",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "stiff",
+                unit: "N m/rad",
+                meaning: "tail spring stiffness",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "damp",
+                unit: "N m s/rad",
+                meaning: "tail spring damping",
+                above: None,
+                below: None,
+                plausible: None,
+            },
+            Parameter {
+                name: "tilt",
+                unit: "rad",
+                meaning: "tilt",
+                above: Some(-1.0),
+                below: Some(1.0),
+                plausible: None,
+            },
+            Parameter { name: "span", unit: "m", meaning: "span", above: Some(0.0), below: None, plausible: None },
         ];
         static BODIES: [Body; 1] = [Body {
             name: "ballast",
@@ -359,7 +485,7 @@ mod tests {
             roles: Roles::default(),
             coordinates: &[],
             canonical_into: unused,
-            nonlinear: whipple.nonlinear,
+            nonlinear: crate::models::Nonlinear { positions_into: positions, down: 2, ..whipple.nonlinear },
         }
     }
 
@@ -536,5 +662,53 @@ mod tests {
             .unwrap();
         assert_eq!(warning.parameter, "IRyy");
         assert!(warning.message.contains("diag(IRxx, IRyy, IRxx) violates the triangle inequality"), "{warning}");
+    }
+
+    #[test]
+    fn impossible_placements_and_tiny_values_are_errors_naming_the_parameter() {
+        for (name, value, expected) in [
+            ("zB", 0.9, "the rear frame mass centre is 0.8999999999999999 m below the ground"),
+            ("zB", 0.0, "the rear frame mass centre is 0 m below the ground"),
+            ("zH", 0.1, "the front frame mass centre is"),
+            ("rR", 1.9, "the rear wheel and the front wheel overlap"),
+            ("mB", 1e-320, "a subnormal number"),
+            ("xH", -1e-310, "a subnormal number"),
+            ("rR", 1e-100, "the rear wheel axial moment must not exceed mR·rR²"),
+        ] {
+            let (parameter, message) = invalid_parameter(whipple(), &benchmark_with(name, value));
+            let blamed = if name == "rR" && value < 1.0 { "IRyy" } else { name };
+            assert_eq!(parameter, blamed, "{message}");
+            assert!(message.contains(expected), "{message}");
+        }
+        // Wheels (radii 0.3 and 0.35 m) whose centres are 0.652 m apart clear each other;
+        // at 0.642 m they overlap, and the larger wheel's radius is named.
+        assert!(validate(whipple(), &benchmark_with("w", 0.65), Strictness::Lenient).is_ok());
+        assert_eq!(invalid_parameter(whipple(), &benchmark_with("w", 0.64)).0, "rF");
+    }
+
+    #[test]
+    fn values_outside_the_plausible_range_are_warnings_naming_value_and_range() {
+        for (name, value, range) in [
+            ("g", 1e6, "[0.1, 100] m/s²"),
+            ("c", 1000.0, "[-2, 2] m"),
+            ("w", 1e6, "[0.1, 10] m"),
+            ("mB", 2e4, "[0, 10000] kg"),
+        ] {
+            let warnings = validate(whipple(), &benchmark_with(name, value), Strictness::Strict).unwrap();
+            let [warning] = warnings.as_slice() else { panic!("{name}: {warnings:?}") };
+            assert_eq!((warning.parameter.as_str(), warning.value), (name, value));
+            assert!(warning.message.contains(&format!("outside the plausible range {range}")), "{warning}");
+        }
+    }
+
+    #[test]
+    fn a_hand_written_description_places_its_bodies_by_its_own_positions() {
+        // The hand-written positions put the roller's centre at its radius `hub` and the
+        // ballast 1 m up: a second roller is absent, so only the ground matters.
+        let model = ballast_model();
+        assert!(validate(&model, &ballast_set(&[("hub", 1.0)]), Strictness::Lenient).is_ok());
+        let (parameter, message) = invalid_parameter(&model, &ballast_set(&[("Jax", 1.0)]));
+        assert_eq!(parameter, "Jax");
+        assert!(message.contains("the roller axial moment must not exceed mW·hub² = 0.18"), "{message}");
     }
 }

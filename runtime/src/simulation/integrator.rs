@@ -22,6 +22,16 @@ pub struct Tolerances {
     pub absolute: f64,
 }
 
+/// How accurately, and with how much work at most, to integrate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Control {
+    /// The error tolerances of each step.
+    pub tolerances: Tolerances,
+    /// Most evaluations of the right-hand side: more end the integration with
+    /// [`IntegrationError::TooMuchWork`], so that its run time stays bounded.
+    pub max_evaluations: usize,
+}
+
 /// Work done by one integration.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Statistics {
@@ -57,6 +67,14 @@ pub enum IntegrationError<E> {
         /// The step size that fell below the resolution of `t` (s).
         step: f64,
     },
+    /// The right-hand side was evaluated [`Control::max_evaluations`] times before the last
+    /// output time.
+    TooMuchWork {
+        /// The time reached (s).
+        t: f64,
+        /// The evaluations done, the cap.
+        evaluations: usize,
+    },
     /// Invalid arguments (non-finite or non-positive tolerances, output times not increasing
     /// or before t0, y0 non-finite, ...), with a message saying what is expected.
     Invalid(String),
@@ -72,6 +90,11 @@ impl<E: fmt::Display> fmt::Display for IntegrationError<E> {
             IntegrationError::StepTooSmall { t, step } => write!(
                 f,
                 "the step size {step:e} fell below the resolution of t = {t}: the problem is stiff or singular there"
+            ),
+            IntegrationError::TooMuchWork { t, evaluations } => write!(
+                f,
+                "stopped at t = {t} after {evaluations} evaluations of the equations, the cap: the motion is too fast \
+                 or too stiff to integrate for this long"
             ),
             IntegrationError::Invalid(message) => write!(f, "invalid integration arguments: {message}"),
         }
@@ -115,7 +138,7 @@ pub type RightHandSide<'f, E> = dyn FnMut(f64, &[f64], &mut [f64]) -> Result<(),
 /// A function of (t, y) whose change of sign ends the integration.
 pub type EventFunction<'g> = dyn FnMut(f64, &[f64]) -> f64 + 'g;
 
-/// Integrates y' = f(t, y) from (t0, y0), calling `output(t, y)` at each of `output_times`
+/// Integrates y' = f(t, y) from (t0, y0) within `control`, calling `output(t, y)` at each of `output_times`
 /// (ascending, ≥ t0; an output time equal to t0 gets y0) with the dense-output state, and —
 /// if `event` is Some — stopping at the first sign change of event(t, y) from its value at t0
 /// (from the first non-zero value if it is zero at t0). The sign is checked after every
@@ -129,11 +152,11 @@ pub fn integrate<E>(
     t0: f64,
     y0: &[f64],
     output_times: &[f64],
-    tolerances: Tolerances,
+    control: Control,
     event: Option<&mut EventFunction<'_>>,
     output: &mut dyn FnMut(f64, &[f64]),
 ) -> Result<Solution, IntegrationError<E>> {
-    validate(t0, y0, output_times, tolerances).map_err(IntegrationError::Invalid)?;
+    validate(t0, y0, output_times, control.tolerances).map_err(IntegrationError::Invalid)?;
     let t_end = output_times[output_times.len() - 1];
     let mut next_output = 0;
     if output_times[0] == t0 {
@@ -145,7 +168,7 @@ pub fn integrate<E>(
     }
 
     let mut watch = event.map(|function| EventWatch::new(function, t0, y0)).transpose()?;
-    let mut stepper = Stepper::new(f, t0, y0, t_end, tolerances)?;
+    let mut stepper = Stepper::new(f, t0, y0, t_end, control)?;
     let mut interpolated = vec![0.0; y0.len()];
     loop {
         stepper.step()?;
@@ -267,6 +290,7 @@ const MAX_EVENT_ITERATIONS: usize = 100;
 struct Stepper<'f, E> {
     rhs: &'f mut RightHandSide<'f, E>,
     tolerances: Tolerances,
+    max_evaluations: usize,
     t_end: f64,
     max_step: f64,
     t: f64,
@@ -294,12 +318,13 @@ impl<'f, E> Stepper<'f, E> {
         t0: f64,
         y0: &[f64],
         t_end: f64,
-        tolerances: Tolerances,
+        control: Control,
     ) -> Result<Self, IntegrationError<E>> {
         let n = y0.len();
         let mut stepper = Stepper {
             rhs,
-            tolerances,
+            tolerances: control.tolerances,
+            max_evaluations: control.max_evaluations,
             t_end,
             max_step: t_end - t0,
             t: t0,
@@ -315,7 +340,14 @@ impl<'f, E> Stepper<'f, E> {
             after_rejection: false,
             statistics: Statistics::default(),
         };
-        evaluate(stepper.rhs, &mut stepper.statistics, t0, &stepper.y, &mut stepper.stages[0])?;
+        evaluate(
+            stepper.rhs,
+            &mut stepper.statistics,
+            stepper.max_evaluations,
+            t0,
+            &stepper.y,
+            &mut stepper.stages[0],
+        )?;
         stepper.proposed_step = stepper.initial_step()?;
         Ok(stepper)
     }
@@ -336,7 +368,14 @@ impl<'f, E> Stepper<'f, E> {
             *state = y + euler_step * slope;
         }
         let (initial_slope, rest) = self.stages.split_at_mut(1);
-        evaluate(self.rhs, &mut self.statistics, self.t + euler_step, &self.stage_state, &mut rest[0])?;
+        evaluate(
+            self.rhs,
+            &mut self.statistics,
+            self.max_evaluations,
+            self.t + euler_step,
+            &self.stage_state,
+            &mut rest[0],
+        )?;
         let slope_change = scaled_rms(y.len(), |i| (rest[0][i] - initial_slope[0][i]) / scale(i)) / euler_step;
 
         let derivative_size = slope_size.max(slope_change);
@@ -394,7 +433,7 @@ impl<'f, E> Stepper<'f, E> {
                 let slope: f64 = known.iter().zip(coupling).map(|(k, a)| a * k[i]).sum();
                 *value = y + h * slope;
             }
-            evaluate(self.rhs, &mut self.statistics, self.t + node * h, state, &mut unknown[0])?;
+            evaluate(self.rhs, &mut self.statistics, self.max_evaluations, self.t + node * h, state, &mut unknown[0])?;
         }
         let Tolerances { relative, absolute } = self.tolerances;
         Ok(scaled_rms(self.y.len(), |i| {
@@ -451,12 +490,16 @@ impl<'f, E> Stepper<'f, E> {
 fn evaluate<E>(
     rhs: &mut RightHandSide<'_, E>,
     statistics: &mut Statistics,
+    max_evaluations: usize,
     t: f64,
     y: &[f64],
     derivative: &mut [f64],
 ) -> Result<(), IntegrationError<E>> {
     if y.iter().any(|value| !value.is_finite()) {
         return Err(IntegrationError::NonFinite { t });
+    }
+    if statistics.evaluations >= max_evaluations {
+        return Err(IntegrationError::TooMuchWork { t, evaluations: statistics.evaluations });
     }
     statistics.evaluations += 1;
     rhs(t, y, derivative).map_err(|error| IntegrationError::System { t, error })?;
@@ -567,8 +610,9 @@ mod tests {
 
     use super::*;
 
-    fn tolerances(relative: f64, absolute: f64) -> Tolerances {
-        Tolerances { relative, absolute }
+    /// The tolerances, with no cap on the work.
+    fn tolerances(relative: f64, absolute: f64) -> Control {
+        Control { tolerances: Tolerances { relative, absolute }, max_evaluations: usize::MAX }
     }
 
     /// `count` + 1 equally spaced times from `start` to `end`.
@@ -581,7 +625,7 @@ mod tests {
         mut rhs: impl FnMut(f64, &[f64], &mut [f64]),
         y0: &[f64],
         output_times: &[f64],
-        tolerances: Tolerances,
+        tolerances: Control,
         event: Option<&mut EventFunction<'_>>,
     ) -> (Vec<(f64, Vec<f64>)>, Solution) {
         let mut outputs = Vec::new();
@@ -606,7 +650,7 @@ mod tests {
         rhs: impl FnMut(f64, &[f64], &mut [f64]),
         y0: &[f64],
         output_times: &[f64],
-        tolerances: Tolerances,
+        tolerances: Control,
     ) -> (Vec<(f64, Vec<f64>)>, Solution) {
         solve_with(rhs, y0, output_times, tolerances, None)
     }
@@ -626,7 +670,7 @@ mod tests {
     }
 
     /// Largest |y(t) − exp(−t)| over the outputs of y' = −y at t = 1…10.
-    fn decay_error(tolerances: Tolerances) -> f64 {
+    fn decay_error(tolerances: Control) -> f64 {
         let (outputs, _) = solve(decay, &[1.0], &grid(1.0, 10.0, 9), tolerances);
         assert_eq!(outputs.len(), 10, "one output per output time");
         outputs.iter().map(|(t, y)| (y[0] - (-t).exp()).abs()).fold(0.0, f64::max)
@@ -638,7 +682,7 @@ mod tests {
         let (outputs, _) = solve(decay, &[1.0], &grid(1.0, 10.0, 9), tight);
         for (t, y) in &outputs {
             let exact = (-t).exp();
-            let bound = 10.0 * (tight.absolute + tight.relative * exact);
+            let bound = 10.0 * (tight.tolerances.absolute + tight.tolerances.relative * exact);
             let error = (y[0] - exact).abs();
             assert!(error <= bound, "y({t}) = {} is off by {error:e}, more than {bound:e}", y[0]);
         }
@@ -694,7 +738,7 @@ mod tests {
         assert_eq!(solution.statistics, at_step_end.statistics, "the output grid must not change the steps");
         for (t, y) in &outputs {
             let exact = t.sin().exp();
-            let bound = 10.0 * (tolerance.absolute + tolerance.relative * exact);
+            let bound = 10.0 * (tolerance.tolerances.absolute + tolerance.tolerances.relative * exact);
             let error = (y[0] - exact).abs();
             assert!(error <= bound, "dense y({t}) is off by {error:e}, more than {bound:e}");
         }
@@ -810,8 +854,27 @@ mod tests {
     }
 
     #[test]
+    fn the_work_cap_ends_the_integration_where_it_is_reached() {
+        let capped = Control { max_evaluations: 100, ..tolerances(1e-12, 1e-12) };
+        let result = integrate::<Infallible>(
+            &mut |_, y, dy| {
+                oscillator(0.0, y, dy);
+                Ok(())
+            },
+            0.0,
+            &[1.0, 0.0],
+            &[1000.0],
+            capped,
+            None,
+            &mut |_, _| {},
+        );
+        let Err(IntegrationError::TooMuchWork { t, evaluations: 100 }) = result else { panic!("{result:?}") };
+        assert!(t > 0.0 && t < 1000.0, "{t}");
+    }
+
+    #[test]
     fn invalid_arguments_are_refused_with_what_is_expected() {
-        let attempt = |y0: &[f64], output_times: &[f64], tolerances: Tolerances| {
+        let attempt = |y0: &[f64], output_times: &[f64], tolerances: Control| {
             let result = integrate::<Infallible>(
                 &mut |_, _, _| panic!("the right-hand side must not be called"),
                 0.0,

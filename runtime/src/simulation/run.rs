@@ -6,7 +6,8 @@ use std::fmt;
 use serde::Serialize;
 
 use super::equations::{Equations, EquationsError};
-use super::integrator::{IntegrationError, Outcome, Statistics, Tolerances, integrate};
+use super::integrator::{Control, IntegrationError, Outcome, Statistics, Tolerances, integrate};
+use crate::analysis::MAX_SPEED;
 
 /// The lean beyond which the bicycle counts as fallen, by default (rad).
 pub const DEFAULT_FALL_LEAN: f64 = std::f64::consts::FRAC_PI_3;
@@ -57,8 +58,17 @@ fn argument(name: &str, message: impl Into<String>) -> SimulationError {
     SimulationError::Argument { name: name.to_string(), message: message.into() }
 }
 
+/// `value` when it is finite and zero or normal: a subnormal value has too few digits to
+/// compute with.
 fn finite(name: &str, value: f64) -> Result<f64, SimulationError> {
-    if value.is_finite() { Ok(value) } else { Err(argument(name, format!("must be a finite number, got {value}"))) }
+    if value.is_finite() && !value.is_subnormal() {
+        Ok(value)
+    } else {
+        Err(argument(
+            name,
+            format!("must be a finite number, 0 or at least {:e} in magnitude, got {value:e}", f64::MIN_POSITIVE),
+        ))
+    }
 }
 
 /// A starting motion: steady straight running at `speed` (m/s), with the named coordinates
@@ -87,6 +97,9 @@ impl Start {
     /// The state this start describes.
     pub fn state(&self, equations: &mut Equations) -> Result<State, SimulationError> {
         let speed = finite("speed", self.speed)?;
+        if speed.abs() > MAX_SPEED {
+            return Err(argument("speed", format!("must be at most {MAX_SPEED} m/s in magnitude, got {speed:e}")));
+        }
         let n = &equations.model.nonlinear;
         let mut q = vec![0.0; n.coordinates.len()];
         for (name, value) in &self.coordinates {
@@ -292,6 +305,20 @@ pub struct Settings {
 /// Most samples one simulation may return.
 pub const MAX_SAMPLES: usize = 1_000_000;
 
+/// The longest simulated time (s): an hour.
+pub const MAX_DURATION: f64 = 3600.0;
+
+/// Most evaluations of the equations in one simulation, about 1.5 s of work for the Whipple
+/// model (2.5 s for three coordinates): what the step size control needs grows with the speed
+/// and the stiffness of joint springs, so the cap bounds the run time whatever the options.
+/// A 10 s run at 5 m/s takes about 5 700.
+pub const MAX_EVALUATIONS: usize = 1_000_000;
+
+/// The initial kinetic energy must be at least this fraction of the energy scale (kinetic
+/// plus the magnitude of the potential) for the drift relative to it to mean more than the
+/// round-off of the total energy.
+const RELATIVE_DRIFT_FLOOR: f64 = 1e-6;
+
 impl Settings {
     /// `duration` (s) sampled every `step` (s), with [`DEFAULT_TOLERANCES`],
     /// [`DEFAULT_FALL_LEAN`] and [`DEFAULT_STEER_LIMIT`].
@@ -311,6 +338,9 @@ impl Settings {
         let step = finite("step", self.step)?;
         if duration < 0.0 {
             return Err(argument("duration", format!("must be ≥ 0 s, got {duration}")));
+        }
+        if duration > MAX_DURATION {
+            return Err(argument("duration", format!("must be at most {MAX_DURATION} s, got {duration}")));
         }
         if step <= 0.0 {
             return Err(argument("step", format!("must be > 0 s, got {step}")));
@@ -344,7 +374,8 @@ impl Settings {
         let whole = (duration / step * (1.0 + 1e-12)).floor() as usize;
         let mut times: Vec<f64> = (0..=whole).map(|k| (k as f64 * step).min(duration)).collect();
         let last = *times.last().expect("t = 0");
-        if duration - last > 1e-12 * duration.max(step) {
+        // t = 0 stays, however short the duration.
+        if duration - last > 1e-12 * duration.max(step) || (last == 0.0 && duration > 0.0) {
             times.push(duration);
         } else if let Some(end) = times.last_mut() {
             *end = duration;
@@ -394,8 +425,12 @@ pub struct Summary {
     pub max_constraint_residual: f64,
     /// Largest |E(t) − E(0)| over the samples (J).
     pub energy_drift: f64,
-    /// The same relative to the initial kinetic energy (none when that is zero).
+    /// The same relative to the initial kinetic energy; none when that is below a millionth
+    /// of the energy scale (the initial kinetic energy plus the magnitude of the potential),
+    /// where the ratio would measure round-off, not conservation.
     pub relative_energy_drift: Option<f64>,
+    /// Why there is no relative drift, when there is none.
+    pub relative_energy_drift_unavailable: Option<String>,
     /// Whether any input acted. E is kinetic energy plus the potential of gravity and the
     /// joint springs, so the drift measures conservation only without inputs or joint dampers.
     pub inputs_applied: bool,
@@ -461,6 +496,21 @@ fn layout(equations: &Equations) -> Vec<(String, &'static str, Source)> {
     out.push(("speed".to_string(), "m/s", Source::ForwardSpeed));
     out.push(("energy".to_string(), "J", Source::Energy));
     out
+}
+
+/// Why the drift relative to the initial kinetic energy `kinetic` (J) would not mean anything
+/// against the energy `scale` (J), or `None` when it does.
+fn relative_drift_unavailable(kinetic: f64, scale: f64) -> Option<String> {
+    if kinetic == 0.0 {
+        Some("the initial kinetic energy is zero".to_string())
+    } else if kinetic < RELATIVE_DRIFT_FLOOR * scale {
+        Some(format!(
+            "the initial kinetic energy, {kinetic:.3e} J, is below {RELATIVE_DRIFT_FLOOR:e} of the energy scale {scale:.3e} J \
+             (kinetic plus the magnitude of the potential): the ratio would measure round-off"
+        ))
+    } else {
+        None
+    }
 }
 
 /// Times within rounding of each other or of the ends count as one.
@@ -558,7 +608,18 @@ pub fn simulate(
             }
             piece_end.copy_from_slice(state);
         };
-        let solution = integrate(&mut rhs, t0, &y, &outputs, settings.tolerances, Some(&mut fall_event), &mut record)
+        let control = Control {
+            tolerances: settings.tolerances,
+            max_evaluations: MAX_EVALUATIONS.saturating_sub(statistics.evaluations),
+        };
+        let solution = integrate(&mut rhs, t0, &y, &outputs, control, Some(&mut fall_event), &mut record)
+            .map_err(|error| match error {
+                // Report the work of the whole simulation, not of its last piece.
+                IntegrationError::TooMuchWork { t, .. } => {
+                    IntegrationError::TooMuchWork { t, evaluations: MAX_EVALUATIONS }
+                }
+                other => other,
+            })
             .map_err(SimulationError::Integration)?;
         statistics.accepted_steps += solution.statistics.accepted_steps;
         statistics.rejected_steps += solution.statistics.rejected_steps;
@@ -589,6 +650,7 @@ pub fn simulate(
         max_constraint_residual: 0.0,
         energy_drift: 0.0,
         relative_energy_drift: None,
+        relative_energy_drift_unavailable: None,
         inputs_applied,
         tolerances: settings.tolerances,
         statistics,
@@ -597,11 +659,15 @@ pub fn simulate(
     for (t, state) in sample_times.iter().zip(sampled.chunks(width)) {
         let (q, u) = (&state[2..2 + nq], &state[2 + nq..]);
         let kinetic = equations.rates(q, u, &no_inputs)?.kinetic_energy;
-        let energy = kinetic + equations.potential_energy(q);
-        let (e0, k0) = *initial.get_or_insert((energy, kinetic));
+        let potential = equations.potential_energy(q);
+        let energy = kinetic + potential;
+        let (e0, k0) = *initial.get_or_insert_with(|| {
+            summary.relative_energy_drift_unavailable = relative_drift_unavailable(kinetic, kinetic + potential.abs());
+            (energy, kinetic)
+        });
         summary.energy_drift = summary.energy_drift.max((energy - e0).abs());
         summary.max_constraint_residual = summary.max_constraint_residual.max(equations.contact_residual(q));
-        if k0 > 0.0 {
+        if summary.relative_energy_drift_unavailable.is_none() {
             summary.relative_energy_drift = Some(summary.energy_drift / k0);
         }
         for (column, (_, _, source)) in columns.iter_mut().zip(&layout) {
