@@ -30,7 +30,8 @@ pub fn draws(base: &BenchmarkParameters, n: usize, seed: u64) -> Result<Vec<Benc
 /// [`INERTIA_FACTORS`]; g is kept.
 ///
 /// Positive factors keep every sign, and a common factor keeps an inertia tensor positive
-/// definite and within the triangle inequalities, so a draw can only leave the physical
+/// definite and within the triangle inequalities (a wheel's tensor is then scaled down where
+/// its axial moment would exceed its mass times its radius squared), so a draw can only leave the physical
 /// region through the steer axis tilt, for a base tilted more than 75°. Such draws are
 /// redrawn; every tilt factor up to 1 is accepted, so at least half of all draws are.
 ///
@@ -58,7 +59,17 @@ fn scaled(rng: &mut impl Rng, base: &BenchmarkParameters) -> BenchmarkParameters
     scale_together(rng, [&mut p.IBxx, &mut p.IByy, &mut p.IBzz, &mut p.IBxz], INERTIA_FACTORS);
     scale_together(rng, [&mut p.IHxx, &mut p.IHyy, &mut p.IHzz, &mut p.IHxz], INERTIA_FACTORS);
     scale_together(rng, [&mut p.IFxx, &mut p.IFyy], INERTIA_FACTORS);
+    within_rim(&mut p.IRxx, &mut p.IRyy, p.mR, p.rR);
+    within_rim(&mut p.IFxx, &mut p.IFyy, p.mF, p.rF);
     p
+}
+
+/// Scales a wheel's tensor down, keeping its shape, where its axial moment exceeds m r²,
+/// the moment with all its mass at the rim, which no wheel of that mass and radius exceeds.
+fn within_rim(diametral: &mut f64, axial: &mut f64, mass: f64, radius: f64) {
+    let factor = (mass * radius * radius / *axial).min(1.0);
+    *diametral *= factor;
+    *axial *= factor;
 }
 
 fn scale_together<const N: usize>(rng: &mut impl Rng, values: [&mut f64; N], factors: RangeInclusive<f64>) {

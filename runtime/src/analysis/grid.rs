@@ -5,8 +5,9 @@ use std::str::FromStr;
 
 use super::MAX_SPEED;
 
-/// Most speeds one grid may hold, so that a slip in STEP fails instead of exhausting memory.
-pub const MAX_SPEEDS: usize = 1_000_000;
+/// Most speeds one grid may hold, so that a slip in STEP fails instead of exhausting memory
+/// and time: 100 001, e.g. `0:10:0.0001` (`eig` with eigenvectors takes about a second).
+pub const MAX_SPEEDS: usize = 100_001;
 
 /// `(STOP - START) / STEP` closer than this to an integer puts STOP on the grid, so that
 /// `0:1:0.1` ends at 1 although 1 / 0.1 rounds to 9.999999999999998.

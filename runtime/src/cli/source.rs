@@ -27,8 +27,9 @@ pub struct Source {
     /// benchmark parameters are generated; see `bikedyn estimate`
     #[arg(long, value_name = "FILE", conflicts_with_all = ["params", "bicycle"])]
     pub geometry: Option<PathBuf>,
-    /// Refuse, instead of warning about, inertias whose principal moments miss the triangle
-    /// inequality (which measured data can, within its uncertainty)
+    /// Refuse, instead of warning about, values outside the plausible range the model's spec
+    /// declares and inertias whose principal moments miss the triangle inequality (which
+    /// measured data can, within its uncertainty)
     #[arg(long)]
     pub strict: bool,
 }

@@ -17,6 +17,18 @@ const BODY_CODES: [(&str, Body); 4] = [
     ("front_wheel", Body::FrontWheel),
 ];
 
+/// The elements of the method's table (spec §4), ids 1 to 24: each must be given once, as a
+/// body without one of its parts is not the bicycle the method describes.
+const ELEMENT_COUNT: i64 = 24;
+
+/// How far the rider fractions may sum from 1: what a table written with the method's
+/// decimals meets.
+const FRACTION_SUM_TOLERANCE: f64 = 1e-9;
+
+/// The largest plausible cross-section dimension of an element (m): a tube radius, a prism's
+/// thickness or width, a cylinder's radius, a tyre's tube radius.
+const PLAUSIBLE_CROSS_SECTION: f64 = 0.5;
+
 /// One `[[element]]` entry.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct ElementSpec {
@@ -116,9 +128,46 @@ pub(super) fn read_table(text: &str, document: &mut Document) -> Result<Vec<Elem
         if let Some((_, first_line)) = ids.iter().find(|(other, _)| *other == id) {
             return Err(invalid(line, &label, format!("the id {id} is already used at line {first_line}")));
         }
+        if !(1..=ELEMENT_COUNT).contains(&id) {
+            return Err(invalid(
+                line,
+                &label,
+                format!("the id must be one of the method's elements, 1 to {ELEMENT_COUNT}"),
+            ));
+        }
         ids.push((id, line));
         section.relabel(label);
         elements.push(ElementSpec::read(section)?);
+    }
+    let missing: Vec<String> =
+        (1..=ELEMENT_COUNT).filter(|id| ids.iter().all(|(other, _)| other != id)).map(|id| id.to_string()).collect();
+    if !missing.is_empty() {
+        return Err(GeometryErrorKind::InvalidElement {
+            element: "the element table".to_string(),
+            message: format!(
+                "element(s) {} missing: the method's table has the elements 1 to {ELEMENT_COUNT}, each once",
+                missing.join(", ")
+            ),
+        }
+        .into());
+    }
+    let fractions: f64 = elements
+        .iter()
+        .map(|element| match element.mass_rule {
+            MassRule::RiderFraction(fraction) => fraction,
+            _ => 0.0,
+        })
+        .sum();
+    if (fractions - 1.0).abs() > FRACTION_SUM_TOLERANCE {
+        return Err(GeometryErrorKind::InvalidElement {
+            element: "the element table".to_string(),
+            message: format!(
+                "the rider fractions sum to {fractions}, not 1 (within {FRACTION_SUM_TOLERANCE:e}): the rider's \
+                 segments would weigh {:.4} % of rider.mass",
+                100.0 * fractions
+            ),
+        }
+        .into());
     }
     for (code, body) in BODY_CODES {
         if !elements.iter().any(|element| element.body == body) {
@@ -250,6 +299,31 @@ impl ElementSpec {
         };
         section.finish()?;
         Ok(ElementSpec { label, line, from, to, body, local_y, shape, mass_rule })
+    }
+
+    /// The element's cross-section dimensions above [`PLAUSIBLE_CROSS_SECTION`], as
+    /// `element 7 (down_tube): outer_radius = 11 m`.
+    pub fn implausible_dimensions(&self) -> Vec<String> {
+        let dimensions: Vec<(&str, f64)> = match self.shape {
+            Shape::Torus { tube_radius, .. } => vec![("tube_radius", tube_radius)],
+            Shape::Tube { outer_radius, wall_thickness } => {
+                vec![("outer_radius", outer_radius), ("wall_thickness", wall_thickness)]
+            }
+            Shape::Prism { thickness, width } => vec![("thickness", thickness), ("width", width)],
+            Shape::Cylinder { radius } => vec![("radius", radius)],
+            Shape::Sphere { .. } => Vec::new(),
+        };
+        dimensions
+            .into_iter()
+            .filter(|(_, value)| *value > PLAUSIBLE_CROSS_SECTION)
+            .map(|(key, value)| {
+                format!(
+                    "{}: {key} = {value} m is above the plausible {PLAUSIBLE_CROSS_SECTION} m of a bicycle part's \
+                     cross-section (a slip of unit?); used as given",
+                    self.label
+                )
+            })
+            .collect()
     }
 
     /// Length, centre, axes, mass and inertia for the given inputs and points.

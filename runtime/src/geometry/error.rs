@@ -106,6 +106,13 @@ pub enum GeometryErrorKind {
         /// Every input, as `table.key`.
         known: Vec<String>,
     },
+    /// An optional table (`[points]`, `[paper]`) that says something other than what it must.
+    InvalidTable {
+        /// The table, e.g. `[points]`.
+        table: String,
+        /// What it must say.
+        message: String,
+    },
     /// An element of the table is inconsistent: a repeated id, end points that do not suit
     /// the shape, a mass rule for another shape, a wall thicker than the tube's radius,
     /// local axes that cannot be formed, or a body without elements.
@@ -252,6 +259,7 @@ impl fmt::Display for GeometryErrorKind {
                 write!(f, "`{key}` is not a geometry input; the inputs are: {}", known.join(", "))
             }
             InvalidElement { element, message } => write!(f, "{element}: {message}"),
+            InvalidTable { table, message } => write!(f, "{table}: {message}"),
             ChainStayTooShort { chain_stay_length, height_difference } => write!(
                 f,
                 "frame.chain_stay_length = {chain_stay_length} m does not exceed the height difference \

@@ -12,14 +12,42 @@ use crate::params::line_of;
 /// A TOML table with the position of every value.
 pub(super) type SpannedTable = BTreeMap<String, Spanned<Value>>;
 
-/// The sections of a geometry file that the generator reads.
+/// The sections of a geometry file; [`check_tables`] refuses any other.
 #[derive(Deserialize)]
 pub(super) struct Document {
     pub frame: Option<Spanned<SpannedTable>>,
     pub rider: Option<Spanned<SpannedTable>>,
     pub study: Option<Spanned<SpannedTable>>,
+    pub points: Option<Spanned<SpannedTable>>,
+    pub paper: Option<Spanned<SpannedTable>>,
     #[serde(default, rename = "element")]
     pub elements: Vec<Spanned<SpannedTable>>,
+}
+
+/// The top-level tables of a geometry file, as written.
+const TABLES: [&str; 6] = ["frame", "rider", "study", "points", "paper", "element"];
+
+/// Fails on the first top-level key of `text` (valid TOML) that is not one of [`TABLES`],
+/// e.g. a misspelt `[studdy]` whose contents would otherwise go unread.
+pub(super) fn check_tables(text: &str) -> Result<(), Fault> {
+    let Ok(table) = text.parse::<toml::Table>() else { return Ok(()) };
+    let Some(unknown) = table.keys().find(|key| !TABLES.contains(&key.as_str())) else { return Ok(()) };
+    let line = text
+        .lines()
+        .position(|line| {
+            let line = line.trim_start().trim_start_matches('[').trim_start();
+            line.starts_with(unknown.as_str())
+        })
+        .map(|index| index + 1);
+    Err(Fault {
+        line,
+        kind: GeometryErrorKind::InvalidTable {
+            table: format!("`{unknown}`"),
+            message: "not a table of a geometry file; the tables are [frame], [rider], [study], [points], [paper] \
+                      and [[element]]"
+                .to_string(),
+        },
+    })
 }
 
 impl Document {
@@ -78,6 +106,19 @@ impl Domain {
             Domain::Mass => "a mass > 0 (kg)",
             Domain::MassPerLength => "a mass per metre of wheel radius > 0 (kg/m)",
             Domain::Fraction => "a fraction of the rider mass in (0, 1]",
+        }
+    }
+
+    /// The closed range of plausible values, where the domain has one narrower than itself:
+    /// lengths within 10 m, tubing between balsa and tungsten, masses to a tonne.
+    fn plausible(self) -> Option<(f64, f64)> {
+        match self {
+            Domain::Length | Domain::LengthOrZero => Some((0.0, 10.0)),
+            Domain::SignedLength => Some((-10.0, 10.0)),
+            Domain::Density => Some((100.0, 20000.0)),
+            Domain::Mass => Some((0.0, 1000.0)),
+            Domain::MassPerLength => Some((0.0, 100.0)),
+            Domain::FrameAngle | Domain::TorsoAngle | Domain::Fraction => None,
         }
     }
 
@@ -291,6 +332,26 @@ impl Inputs {
             .collect()
     }
 
+    /// `table.key = value unit is outside the plausible range …` for each input outside its
+    /// domain's plausible range.
+    pub fn implausible(&self) -> Vec<String> {
+        Input::ALL
+            .into_iter()
+            .filter_map(|input| {
+                let (low, high) = input.domain().plausible()?;
+                let value = self[input];
+                let unit = input.domain().unit();
+                (!(low..=high).contains(&value)).then(|| {
+                    format!(
+                        "{} = {value} {unit} is outside the plausible range [{low}, {high}] {unit} (a slip of unit?); \
+                         used as given",
+                        input.qualified_key()
+                    )
+                })
+            })
+            .collect()
+    }
+
     /// The input in radians (for the angle inputs, which the file gives in degrees).
     pub fn radians(&self, input: Input) -> f64 {
         self[input].to_radians()
@@ -342,9 +403,62 @@ pub(super) fn read_study(text: &str, document: &mut Document) -> Result<Vec<Inpu
                 )
             })
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<Vec<Input>, _>>()?;
+    if let Some(twice) = inputs.iter().enumerate().find_map(|(k, input)| inputs[..k].contains(input).then_some(input)) {
+        return Err(Fault::at(
+            line,
+            GeometryErrorKind::InvalidTable {
+                table: "[study]".to_string(),
+                message: format!("`varied` lists `{}` twice", twice.key()),
+            },
+        ));
+    }
     reader.finish()?;
     Ok(inputs)
+}
+
+/// Checks the optional `[points]` table: its `names` must be the method's point names in
+/// order, so that the element table's point numbers mean what the file says they mean.
+pub(super) fn check_points(text: &str, document: &mut Document, names: &[&str]) -> Result<(), Fault> {
+    let Some(section) = document.points.take() else { return Ok(()) };
+    let mut reader = Section::new(text, "[points]".to_string(), section);
+    let (value, line) = reader.take("names")?;
+    let given: Option<Vec<&str>> = value.as_array().and_then(|list| list.iter().map(Value::as_str).collect());
+    if given.as_deref() != Some(names) {
+        let expected = format!("the method's {} point names in order: {}", names.len(), names.join(", "));
+        return Err(Fault::at(
+            line,
+            GeometryErrorKind::InvalidTable {
+                table: "[points]".to_string(),
+                message: format!("`names` must be {expected}"),
+            },
+        ));
+    }
+    reader.finish()
+}
+
+/// Checks the optional `[paper]` table: `nominal_stable_speed_range = [low, high]`, the
+/// published weave and capsize speeds, 0 ≤ low < high ≤ `max_speed` (m/s).
+pub(super) fn check_paper(text: &str, document: &mut Document, max_speed: f64) -> Result<(), Fault> {
+    let Some(section) = document.paper.take() else { return Ok(()) };
+    let mut reader = Section::new(text, "[paper]".to_string(), section);
+    let (value, line) = reader.take("nominal_stable_speed_range")?;
+    let speeds: Option<Vec<f64>> = value
+        .as_array()
+        .and_then(|list| list.iter().map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64))).collect());
+    match speeds.as_deref() {
+        Some(&[low, high]) if 0.0 <= low && low < high && high <= max_speed => reader.finish(),
+        _ => Err(Fault::at(
+            line,
+            GeometryErrorKind::InvalidTable {
+                table: "[paper]".to_string(),
+                message: format!(
+                    "`nominal_stable_speed_range` must be [weave, capsize]: two speeds with \
+                     0 <= weave < capsize <= {max_speed} m/s"
+                ),
+            },
+        )),
+    }
 }
 
 /// Reads the keys of one table, each at most once, with errors naming the table, the key

@@ -99,7 +99,10 @@ impl Geometry {
     fn parse(text: &str, source: &str) -> Result<Self, Fault> {
         let mut document = Document::parse(text)?;
         let inputs = Inputs::read(text, &mut document)?;
+        input::check_tables(text)?;
         let study = input::read_study(text, &mut document)?;
+        input::check_points(text, &mut document, &points::POINT_NAMES)?;
+        input::check_paper(text, &mut document, crate::analysis::MAX_SPEED)?;
         let elements = elements::read_table(text, &mut document)?;
         Ok(Self { file_name: source.to_string(), inputs, elements, study })
     }
@@ -165,9 +168,18 @@ impl Geometry {
         Ok(points::POINT_NAMES.iter().enumerate().map(|(index, &name)| (name, points.get(index + 1))).collect())
     }
 
-    /// Unusual but admissible features of the geometry (spec §10, caveat 1).
+    /// Unusual but admissible features of the geometry (spec §10, caveat 1), and inputs and
+    /// element dimensions outside their plausible ranges.
     pub fn warnings(&self) -> Result<Vec<GeometryWarning>, GeometryError> {
-        Ok(self.build()?.points.warnings())
+        let implausible =
+            self.inputs.implausible().into_iter().chain(self.elements.iter().flat_map(|e| e.implausible_dimensions()));
+        Ok(self
+            .build()?
+            .points
+            .warnings()
+            .into_iter()
+            .chain(implausible.map(|message| GeometryWarning::Implausible { message }))
+            .collect())
     }
 
     fn build(&self) -> Result<Build, GeometryError> {

@@ -44,7 +44,7 @@ pub(super) fn point_label(number: usize) -> String {
 }
 
 /// Something unusual but admissible about the geometry, for the caller to report.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum GeometryWarning {
     /// The fork crown is above the head tube top, whose height is pinned to the seat
     /// cluster's (spec §10, caveat 1): the head tube runs down from the crown and the
@@ -61,6 +61,12 @@ pub enum GeometryWarning {
         crown_height: f64,
         /// The height of the handlebar centre above the ground (m).
         handlebar_height: f64,
+    },
+    /// An input or an element dimension outside its plausible range (a slip of unit or
+    /// sign?), used as given: what it is and the range.
+    Implausible {
+        /// The value, where it is and the range, in words.
+        message: String,
     },
 }
 
@@ -79,6 +85,7 @@ impl fmt::Display for GeometryWarning {
                  the steerer runs downward from the crown; a smaller frame.front_wheel_diameter or a \
                  longer frame.stem_height avoids this"
             ),
+            GeometryWarning::Implausible { message } => f.write_str(message),
         }
     }
 }

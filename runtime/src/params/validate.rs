@@ -13,13 +13,15 @@ use crate::models::{Body, Model, Parameter, Wheel};
 /// its mid-plane: it absorbs round-off in the source's decimals, not physical error.
 const EQUALITY_TOLERANCE: f64 = 1e-12;
 
-/// How strictly [`validate`] treats what measured data can miss within its uncertainty.
+/// How strictly [`validate`] treats what is possible but implausible: values outside their
+/// plausible range, and what measured data can miss within its uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Strictness {
-    /// Principal moments that miss the triangle inequality are a warning.
+    /// Values outside their plausible range, and principal moments that miss the triangle
+    /// inequality, are warnings.
     #[default]
     Lenient,
-    /// They are an error.
+    /// They are errors.
     Strict,
 }
 
@@ -130,6 +132,9 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
     placement::check(model, &p).map_err(|misplaced| invalid(misplaced.parameter, misplaced.expected))?;
     for parameter in model.parameters {
         if let Some(message) = implausible(parameter, value(parameter.name)) {
+            if strictness == Strictness::Strict {
+                return Err(invalid(parameter.name, message));
+            }
             warnings.push(Warning {
                 source: set.source.clone(),
                 parameter: parameter.name.to_string(),
@@ -146,7 +151,7 @@ fn implausible(p: &Parameter, value: f64) -> Option<String> {
     let (low, high) = p.plausible?;
     (!(low..=high).contains(&value)).then(|| {
         format!(
-            "outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?); analysed as given",
+            "outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?)",
             written(p.unit),
             p.meaning
         )
@@ -694,10 +699,18 @@ mod tests {
             ("w", 1e6, "[0.1, 10] m"),
             ("mB", 2e4, "[0, 10000] kg"),
         ] {
-            let warnings = validate(whipple(), &benchmark_with(name, value), Strictness::Strict).unwrap();
+            let warnings = validate(whipple(), &benchmark_with(name, value), Strictness::Lenient).unwrap();
             let [warning] = warnings.as_slice() else { panic!("{name}: {warnings:?}") };
             assert_eq!((warning.parameter.as_str(), warning.value), (name, value));
             assert!(warning.message.contains(&format!("outside the plausible range {range}")), "{warning}");
+            let (parameter, message) = {
+                let error = validate(whipple(), &benchmark_with(name, value), Strictness::Strict).unwrap_err();
+                let message = error.to_string();
+                let ParamError::Invalid { parameter, .. } = error else { panic!("{message}") };
+                (parameter, message)
+            };
+            assert_eq!(parameter, name, "{message}");
+            assert!(message.contains("outside the plausible range"), "{message}");
         }
     }
 

@@ -308,11 +308,11 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// The longest simulated time (s): an hour.
 pub const MAX_DURATION: f64 = 3600.0;
 
-/// Most evaluations of the equations in one simulation, about 1.5 s of work for the Whipple
-/// model (2.5 s for three coordinates): what the step size control needs grows with the speed
+/// Most evaluations of the equations in one simulation, about 0.7 s of work for the Whipple
+/// model on an idle machine: what the step size control needs grows with the speed
 /// and the stiffness of joint springs, so the cap bounds the run time whatever the options.
 /// A 10 s run at 5 m/s takes about 5 700.
-pub const MAX_EVALUATIONS: usize = 1_000_000;
+pub const MAX_EVALUATIONS: usize = 500_000;
 
 /// The initial kinetic energy must be at least this fraction of the energy scale (kinetic
 /// plus the magnitude of the potential) for the drift relative to it to mean more than the

@@ -9,4 +9,5 @@ mod cli_geometry;
 mod cli_models;
 mod cli_simulate;
 mod cli_speed_check;
+mod reproducers;
 mod web_api;
