@@ -30,7 +30,7 @@ use std::fmt;
 pub use characteristic::CharacteristicPolynomial;
 pub use critical::{DEFAULT_MAX_SPEED, MAX_SPEED, SpeedCheck, Stability, stability};
 pub use eigen::{Eigenvalue, eigenvalue_sweep, eigenvalues};
-pub use grid::{SpeedGrid, SpeedGridError};
+pub use grid::{MAX_SPEEDS, SpeedGrid, SpeedGridError};
 pub use modes::{Mode, ModeName, modes, named_modes};
 pub use shapes::{ModeShape, mode_shape, mode_shapes};
 

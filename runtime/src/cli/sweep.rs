@@ -60,7 +60,20 @@ fn parse_point_count(text: &str) -> Result<usize, String> {
         .ok_or_else(|| format!("`{text}` is not a number of points: expected a whole number from 2 to {MAX_POINTS}"))
 }
 
+/// The most work one sweep may ask for: points × highest speed analysed (m/s), as the cost of
+/// a point's critical speeds grows with the speed range. 10⁶ admits 50 000 points to the
+/// default 20 m/s, or 100 to 10 000 m/s, each a few seconds' work at most.
+const MAX_POINT_SPEEDS: f64 = 1e6;
+
 pub fn run(args: &Args) -> Result<(), String> {
+    let work = args.steps as f64 * args.speeds.max_speed;
+    if work > MAX_POINT_SPEEDS {
+        return Err(format!(
+            "--steps {} up to --max-speed {} m/s is {work:e} point·m/s of work, more than the cap of \
+             {MAX_POINT_SPEEDS:e}: use fewer steps or a lower --max-speed",
+            args.steps, args.speeds.max_speed
+        ));
+    }
     let sweep =
         Sweep::evenly_spaced(args.from, args.to, args.steps, args.speeds.max_speed).map_err(|e| e.to_string())?;
     let study = match &args.source.geometry {

@@ -9,5 +9,6 @@ mod cli_geometry;
 mod cli_models;
 mod cli_simulate;
 mod cli_speed_check;
+mod fuzz;
 mod reproducers;
 mod web_api;

@@ -70,6 +70,17 @@ fn every_speed_option_is_capped_at_10000_m_s_and_refuses_subnormal_speeds() {
 }
 
 #[test]
+fn sweeps_are_capped_in_points_times_the_highest_speed() {
+    let stderr =
+        failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "101", "--max-speed", "10000"]);
+    one_error(&stderr, "more than the cap of 1e6: use fewer steps or a lower --max-speed");
+    one_error(
+        &failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "50001"]),
+        "the cap of 1e6",
+    );
+}
+
+#[test]
 fn simulations_are_capped_in_duration_and_a_tiny_one_keeps_t_0() {
     one_error(&failure(&["simulate", "--speed", "5", "--duration", "3601"]), "duration: must be at most 3600 s");
     one_error(&failure(&["simulate", "--speed", "5", "--duration", "1e-320"]), "duration: must be a finite number");
@@ -176,7 +187,12 @@ fn input_files_are_capped_at_1_mib() {
 #[test]
 fn geometry_files_are_checked_in_every_table() {
     let cases = [
-        ("fractions.toml", "rider_fraction = 0.10", "rider_fraction = 0.0001", "the rider fractions sum to 0.9000999999999998, not 1 (within 1e-9)"),
+        (
+            "fractions.toml",
+            "rider_fraction = 0.10",
+            "rider_fraction = 0.0001",
+            "the rider fractions sum to 0.9000999999999998, not 1 (within 1e-9)",
+        ),
         (
             "points.toml",
             "\"rear_contact\",",
