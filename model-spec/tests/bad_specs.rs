@@ -125,9 +125,9 @@ fn roles_and_meanings_reach_the_ir() {
 
 #[test]
 fn plausible_range_must_be_two_increasing_finite_numbers() {
-    let at = "name = \"c\"\nunit = \"m\"\nmeaning = \"trail\"";
+    let at = "meaning = \"trail\"\nplausible = [-2.0, 2.0]";
     for range in ["[1.0]", "[2.0, -2.0]", "[0.0, 1.0, 2.0]", "[0.0, inf]", "[nan, 1.0]"] {
-        let e = edited(at, &format!("{at}\nplausible = {range}"));
+        let e = edited(at, &format!("meaning = \"trail\"\nplausible = {range}"));
         assert_names(
             &e,
             line_of(&whipple(), "meaning = \"trail\"") + 1,

@@ -101,7 +101,7 @@ pub fn models(args: &ModelsArgs) -> Result<(), String> {
                 let parameters: Vec<_> = m
                     .parameters
                     .iter()
-                    .map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning, "above": p.above, "below": p.below}))
+                    .map(|p| json!({"name": p.name, "unit": p.unit, "meaning": p.meaning, "above": p.above, "below": p.below, "plausible": p.plausible.map(|(low, high)| [low, high])}))
                     .collect();
                 let mut entry = json!({ "name": m.name, "description": m.description, "coordinates": m.coordinates,
                                         "parameters": parameters, "nonlinear": nonlinear_json(&m.nonlinear) });

@@ -41,6 +41,8 @@ fn parse_max_speed(text: &str) -> Result<f64, String> {
 
 #[cfg(test)]
 mod tests {
+    use proptest::strategy::Strategy;
+
     use super::*;
 
     #[test]
@@ -66,5 +68,24 @@ mod tests {
         assert_eq!(parse_speed("2.2250738585072014e-308").unwrap(), f64::MIN_POSITIVE);
         assert!(parse_max_speed("0km/h").unwrap_err().contains("above 0 m/s"));
         assert!(parse_max_speed("-1").unwrap_err().contains("`-1` is not a speed"));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config { cases: 2_000, failure_persistence: None, ..Default::default() })]
+
+        /// Random numbers with and without units, and random text: a speed in range, or an
+        /// error that quotes the text.
+        #[test]
+        fn any_text_is_a_speed_in_range_or_refused_by_quoting_it(
+            text in proptest::prop_oneof![
+                (proptest::num::f64::ANY, "(| ?km/h| ?m/s| ?mph| ?kmh)").prop_map(|(v, unit)| format!("{v:e}{unit}")),
+                "[-+0-9.e kmhps/A-Z]{0,12}",
+            ]
+        ) {
+            match parse_speed(&text) {
+                Ok(v) => proptest::prop_assert!((0.0..=MAX_SPEED).contains(&v) && !v.is_subnormal(), "{text}: {v}"),
+                Err(message) => proptest::prop_assert!(message.starts_with(&format!("`{text}` is not a speed")), "{message}"),
+            }
+        }
     }
 }

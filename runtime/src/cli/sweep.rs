@@ -61,9 +61,9 @@ fn parse_point_count(text: &str) -> Result<usize, String> {
 }
 
 /// The most work one sweep may ask for: points × highest speed analysed (m/s), as the cost of
-/// a point's critical speeds grows with the speed range. 10⁶ admits 50 000 points to the
-/// default 20 m/s, or 100 to 10 000 m/s, each a few seconds' work at most.
-const MAX_POINT_SPEEDS: f64 = 1e6;
+/// a point's critical speeds grows with the speed range. 5·10⁵ admits 25 000 points to the
+/// default 20 m/s, or 50 to 10 000 m/s, each about a second's work on two cores.
+const MAX_POINT_SPEEDS: f64 = 5e5;
 
 pub fn run(args: &Args) -> Result<(), String> {
     let work = args.steps as f64 * args.speeds.max_speed;

@@ -72,11 +72,11 @@ fn every_speed_option_is_capped_at_10000_m_s_and_refuses_subnormal_speeds() {
 #[test]
 fn sweeps_are_capped_in_points_times_the_highest_speed() {
     let stderr =
-        failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "101", "--max-speed", "10000"]);
-    one_error(&stderr, "more than the cap of 1e6: use fewer steps or a lower --max-speed");
+        failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "51", "--max-speed", "10000"]);
+    one_error(&stderr, "more than the cap of 5e5: use fewer steps or a lower --max-speed");
     one_error(
-        &failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "50001"]),
-        "the cap of 1e6",
+        &failure(&["sweep", "--vary", "w", "--from", "0.9", "--to", "1.2", "--steps", "25001"]),
+        "the cap of 5e5",
     );
 }
 
