@@ -27,8 +27,8 @@ fn main() -> ExitCode {
 }
 
 /// `--help` and `--version` print as clap writes them; a malformed command line is one
-/// `error: …` line on standard error (clap's first line, without its usage notes) and exit
-/// status 2.
+/// `error: …` line on standard error (clap's first paragraph, without its usage notes) and
+/// exit status 2.
 fn command_line_error(error: clap::Error) -> ExitCode {
     use clap::error::ErrorKind;
     if matches!(
@@ -37,9 +37,11 @@ fn command_line_error(error: clap::Error) -> ExitCode {
     ) {
         error.exit();
     }
+    // The first paragraph (e.g. the missing arguments listed under it), on one line.
     let rendered = error.to_string();
-    let first = rendered.lines().next().unwrap_or_default();
-    eprintln!("error: {}", first.strip_prefix("error: ").unwrap_or(first));
+    let paragraph: Vec<&str> = rendered.lines().take_while(|line| !line.trim().is_empty()).map(str::trim).collect();
+    let message = paragraph.join(" ");
+    eprintln!("error: {}", message.strip_prefix("error: ").unwrap_or(&message));
     ExitCode::from(2)
 }
 

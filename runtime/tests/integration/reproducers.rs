@@ -64,6 +64,8 @@ fn every_speed_option_is_capped_at_10000_m_s_and_refuses_subnormal_speeds() {
         }
     }
     one_error(&rejected(&["design", "--weave-below", "1e-310"]), "is not a speed");
+    // Malformed command lines are one line too, naming what is missing.
+    one_error(&rejected(&["simulate", "--speed", "5"]), "required arguments were not provided: --duration <T>");
     // The largest accepted speeds still work.
     json(&["eom", "--speed", "10000", "--json"]);
     json(&["stability", "--check-speed", "10000", "--json"]);
