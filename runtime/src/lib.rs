@@ -8,6 +8,7 @@ pub mod canonical;
 pub mod control;
 pub mod design;
 pub mod geometry;
+pub mod input_file;
 pub mod inverse_design;
 pub mod models;
 pub mod params;

@@ -60,11 +60,24 @@ fn parse_point_count(text: &str) -> Result<usize, String> {
         .ok_or_else(|| format!("`{text}` is not a number of points: expected a whole number from 2 to {MAX_POINTS}"))
 }
 
+/// The most work one sweep may ask for: points × highest speed analysed (m/s), as the cost of
+/// a point's critical speeds grows with the speed range. 5·10⁵ admits 25 000 points to the
+/// default 20 m/s, or 50 to 10 000 m/s, each about a second's work on two cores.
+const MAX_POINT_SPEEDS: f64 = 5e5;
+
 pub fn run(args: &Args) -> Result<(), String> {
     if !args.source.gain.is_empty() {
         return Err("--gain: sweep varies the hands-free bicycle; for a closed loop use eig, stability or control at \
                     each design"
             .to_string());
+    }
+    let work = args.steps as f64 * args.speeds.max_speed;
+    if work > MAX_POINT_SPEEDS {
+        return Err(format!(
+            "--steps {} up to --max-speed {} m/s is {work:e} point·m/s of work, more than the cap of \
+             {MAX_POINT_SPEEDS:e}: use fewer steps or a lower --max-speed",
+            args.steps, args.speeds.max_speed
+        ));
     }
     let sweep =
         Sweep::evenly_spaced(args.from, args.to, args.steps, args.speeds.max_speed).map_err(|e| e.to_string())?;

@@ -12,6 +12,8 @@ mod cli_models;
 mod cli_output;
 mod cli_simulate;
 mod cli_speed_check;
+mod fuzz;
+mod reproducers;
 mod web_api;
 mod web_client;
 mod web_fuzz;
