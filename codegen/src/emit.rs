@@ -255,7 +255,8 @@ pub fn model_module(
     let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed], false)?;
     let steady_speeds = &steady.results;
     let located = nonlinear.positions.len();
-    let positions = evaluator(nonlinear.positions.iter().flatten().cloned().collect(), &[Parameters, Coordinates])?;
+    let positions =
+        evaluator(nonlinear.positions.iter().flatten().cloned().collect(), &[Parameters, Coordinates], false)?;
     let position_rows = matrix(&positions.results, located);
     let down = model.down.index();
     let statements = [

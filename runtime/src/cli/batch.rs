@@ -12,10 +12,10 @@ use std::io::{self, BufRead, BufReader, Read};
 use std::path::Path;
 
 use bikedyn::analysis::Stability;
+use bikedyn::control::Feedback;
 use bikedyn::geometry::Geometry;
 use bikedyn::models::Model;
 use bikedyn::params::Strictness;
-use bikedyn::control::Feedback;
 use bikedyn::{Design, ParameterSet};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;

@@ -107,7 +107,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     for k in 0..response.frequencies.len() {
         outln!(
             "{:>14.6} {:>16.6e} {:>12.4} {:>12.4}",
-            response.frequencies[k], response.magnitude[k], response.magnitude_db[k], response.phase_deg[k]
+            response.frequencies[k],
+            response.magnitude[k],
+            response.magnitude_db[k],
+            response.phase_deg[k]
         );
     }
     Ok(())
