@@ -141,47 +141,37 @@ impl Table<'_> {
     /// `{"eigenvalues": [...], "eigenvectors": [...], "speeds": [...]}` (keys in the order
     /// `serde_json` writes them, and the command's `"warnings"` last).
     fn write_json(&self, layout: JsonLayout) -> Result<(), String> {
-        let key = |index: usize, name: &str| {
-            let mut out = if index == 0 { b"{".to_vec() } else { Vec::new() };
-            layout.key(&mut out, index, 1, name);
-            out.push(b'[');
-            output::write_bytes(&out)
-        };
-        let end = |count: usize| {
-            let mut out = Vec::new();
-            layout.close(&mut out, count, 1, b']');
-            output::write_bytes(&out)
-        };
-        let count = self.speeds.len();
-        key(0, "eigenvalues")?;
-        self.stream(Needs::Eigenvalues, |first, _, eigenvalues, _, out| {
-            for (i, row) in eigenvalues.iter().enumerate() {
-                layout.element(out, first + i, 2);
-                row.write_json(out, layout, 2);
-            }
-        })?;
-        end(count)?;
-        let mut members = 1;
+        let mut members = vec![("eigenvalues", Needs::Eigenvalues)];
         if self.vectors {
-            key(members, "eigenvectors")?;
-            self.stream(Needs::Shapes, |first, _, _, shapes, out| {
-                for (i, row) in shapes.iter().enumerate() {
-                    layout.element(out, first + i, 2);
-                    row.write_json(out, layout, 2);
-                }
-            })?;
-            end(count)?;
-            members += 1;
+            members.push(("eigenvectors", Needs::Shapes));
         }
-        key(members, "speeds")?;
-        self.stream(Needs::Speeds, |first, speeds, _, _, out| {
-            for (i, v) in speeds.iter().enumerate() {
+        members.push(("speeds", Needs::Speeds));
+        for (index, &(name, needs)) in members.iter().enumerate() {
+            self.write_json_array(layout, index, name, needs)?;
+        }
+        output::close_json_document(layout, members.len())
+    }
+
+    /// Member `index` of the top-level object: `name` and an array of what `needs` asks for,
+    /// an element a speed.
+    fn write_json_array(&self, layout: JsonLayout, index: usize, name: &str, needs: Needs) -> Result<(), String> {
+        let mut out = if index == 0 { b"{".to_vec() } else { Vec::new() };
+        layout.key(&mut out, index, 1, name);
+        out.push(b'[');
+        output::write_bytes(&out)?;
+        self.stream(needs, |first, speeds, eigenvalues, shapes, out| {
+            for i in 0..speeds.len() {
                 layout.element(out, first + i, 2);
-                v.write_json(out, layout, 2);
+                match needs {
+                    Needs::Speeds => speeds[i].write_json(out, layout, 2),
+                    Needs::Eigenvalues => eigenvalues[i].write_json(out, layout, 2),
+                    Needs::Shapes => shapes[i].write_json(out, layout, 2),
+                }
             }
         })?;
-        end(count)?;
-        output::close_json_document(layout, members + 1)
+        let mut out = Vec::new();
+        layout.close(&mut out, self.speeds.len(), 1, b']');
+        output::write_bytes(&out)
     }
 
     /// A header line, then the speed and `re`, `im` of each eigenvalue a line (and with
