@@ -25,6 +25,8 @@ import time
 
 import numpy as np
 
+from compare import random_designs
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
@@ -37,22 +39,6 @@ def whole_process(command, runs):
         times.append(time.perf_counter() - start)
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     return min(times), statistics.median(times), peak
-
-
-def benchmark_parameters():
-    values = {}
-    for line in (ROOT / "runtime/data/benchmark.toml").read_text().splitlines():
-        line = line.split("#")[0].strip()
-        if "=" in line:
-            name, value = (part.strip() for part in line.split("="))
-            values[name] = float(value)
-    return values
-
-
-def random_designs(n, seed=0):
-    rng = np.random.default_rng(seed)
-    base = benchmark_parameters()
-    return {k: (np.full(n, v) if k == "g" else v * rng.uniform(0.9, 1.1, n)) for k, v in base.items()}
 
 
 def write_csv(path, columns):

@@ -21,7 +21,12 @@ import bikedyn
 def random_designs(n, seed=0):
     rng = np.random.default_rng(seed)
     benchmark = bikedyn.Bicycle.from_library("Benchmark").parameters
-    return {k: (np.full(n, v) if k == "g" else v * rng.uniform(0.9, 1.1, n)) for k, v in benchmark.items()}
+    designs = {k: (np.full(n, v) if k == "g" else v * rng.uniform(0.9, 1.1, n)) for k, v in benchmark.items()}
+    # A wheel's axial moment cannot exceed its mass times its radius squared: keep it inside.
+    for wheel in "RF":
+        limit = 0.999 * designs[f"m{wheel}"] * designs[f"r{wheel}"] ** 2
+        designs[f"I{wheel}yy"] = np.minimum(designs[f"I{wheel}yy"], limit)
+    return designs
 
 
 def timed(f, repeat=1):

@@ -37,14 +37,20 @@ def cli():
 
 def random_designs(n, seed=0):
     """n designs around the benchmark bicycle: every parameter but g scaled by a factor in
-    [0.9, 1.1], as a dict of arrays."""
+    [0.9, 1.1] (a wheel's axial moment kept within m r²), as a dict of arrays."""
     import numpy as np
 
     import bikedyn
 
     rng = np.random.default_rng(seed)
     benchmark = bikedyn.Bicycle.from_library("Benchmark").parameters
-    return {k: (np.full(n, v) if k == "g" else v * rng.uniform(0.9, 1.1, n)) for k, v in benchmark.items()}
+    designs = {k: (np.full(n, v) if k == "g" else v * rng.uniform(0.9, 1.1, n)) for k, v in benchmark.items()}
+    # A wheel's axial moment cannot exceed its mass times its radius squared (all of the mass
+    # at the rim), which independent factors can break: keep it just inside.
+    for wheel in "RF":
+        limit = 0.999 * designs[f"m{wheel}"] * designs[f"r{wheel}"] ** 2
+        designs[f"I{wheel}yy"] = np.minimum(designs[f"I{wheel}yy"], limit)
+    return designs
 
 
 # With BIKEDYN_REQUIRE_ALL set (as in CI, where every extra is installed), a skipped test or
