@@ -35,7 +35,8 @@ mod tests {
         std::fs::write(&path, vec![b'#'; MAX_INPUT_FILE_BYTES as usize]).unwrap();
         assert_eq!(read_to_string(&path).unwrap().len(), MAX_INPUT_FILE_BYTES as usize);
         std::fs::write(&path, vec![b'#'; MAX_INPUT_FILE_BYTES as usize + 1]).unwrap();
-        assert!(read_to_string(&path).is_err());
+        let refused = read_to_string(&path);
         std::fs::remove_file(&path).unwrap();
+        assert!(refused.is_err());
     }
 }

@@ -144,12 +144,27 @@ pub(crate) fn line_of(text: &str, offset: usize) -> usize {
 mod tests {
     use super::*;
 
-    fn temporary_file(name: &str, contents: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("bikedyn-params-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join(name);
-        std::fs::write(&path, contents).unwrap();
-        path
+    /// A test's directory of files, removed when dropped.
+    struct TestFiles(std::path::PathBuf);
+
+    impl TestFiles {
+        fn new(test: &str) -> Self {
+            let dir = std::env::temp_dir().join(format!("bikedyn-params-{}-{test}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            Self(dir)
+        }
+
+        fn write(&self, name: &str, contents: &str) -> std::path::PathBuf {
+            let path = self.0.join(name);
+            std::fs::write(&path, contents).unwrap();
+            path
+        }
+    }
+
+    impl Drop for TestFiles {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
     }
 
     const TEXT: &str = "w = 1.02+/-0.01\nc = 0.08\n";
@@ -157,7 +172,8 @@ mod tests {
 
     #[test]
     fn load_file_reads_text_format_and_keeps_uncertainties() {
-        let path = temporary_file("plain.txt", TEXT);
+        let files = TestFiles::new("text");
+        let path = files.write("plain.txt", TEXT);
         let (set, warnings) = load_file(&path, &NAMES).unwrap();
         assert_eq!(set.source, path.display().to_string());
         assert_eq!(set.get("w"), Some(1.02));
@@ -167,14 +183,15 @@ mod tests {
 
     #[test]
     fn load_file_detects_toml_by_extension_and_by_content() {
-        let by_extension = temporary_file("set.toml", "w = 1.02\nc = 0.08\n");
-        let by_content = temporary_file("set.params", "# a bicycle\nw = 1.02\nc = 0.08\n");
+        let files = TestFiles::new("toml");
+        let by_extension = files.write("set.toml", "w = 1.02\nc = 0.08\n");
+        let by_content = files.write("set.params", "# a bicycle\nw = 1.02\nc = 0.08\n");
         for path in [by_extension, by_content] {
             let (set, _) = load_file(&path, &NAMES).unwrap();
             assert_eq!(set.get("c"), Some(0.08), "{}", path.display());
         }
         // `+/-` is not TOML: a `.toml` file must be read as TOML and fail.
-        let not_toml = temporary_file("wrong.toml", TEXT);
+        let not_toml = files.write("wrong.toml", TEXT);
         let error = load_file(&not_toml, &NAMES).unwrap_err().to_string();
         assert!(error.starts_with(&not_toml.display().to_string()), "{error}");
     }

@@ -3,7 +3,7 @@
 //! refused naming the column and the line.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 
 use bikedyn::geometry::Geometry;
@@ -12,14 +12,12 @@ use bikedyn::params::library;
 use bikedyn::{Design, ParameterSet};
 use serde_json::Value;
 
-use super::common::{failure, json, success};
+use super::common::{ScratchDir, failure, json, success};
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");
 
-fn scratch_dir(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bikedyn-batch-{}-{test}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch_dir(test: &str) -> ScratchDir {
+    ScratchDir::new(&format!("batch-{test}"))
 }
 
 fn whipple() -> &'static models::Model {

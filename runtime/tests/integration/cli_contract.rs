@@ -1,18 +1,12 @@
 //! The CLI contract scripts rely on: JSON shapes, exit codes, and errors that name the file,
 //! line and parameter.
 
-use std::path::PathBuf;
-
-use crate::common::{benchmark_toml, bikedyn, json, rejected as fails, rider_lean_toml};
+use crate::common::{ScratchDir, ScratchFile, benchmark_toml, bikedyn, json, rejected as fails, rider_lean_toml};
 use serde_json::Value;
 
 /// A parameter file in a fresh temporary directory.
-fn file(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bikedyn-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, contents).expect("write");
-    path
+fn file(name: &str, contents: &str) -> ScratchFile {
+    ScratchFile::new(name, contents)
 }
 
 #[test]
@@ -321,10 +315,8 @@ fn eigenvectors_come_with_the_eigenvalues_when_asked() {
 
 #[test]
 fn mode_shapes_are_plotted_with_the_mode_names() {
-    let dir = std::env::temp_dir().join(format!("bikedyn-cli-{}-modes", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = ScratchDir::new("cli-modes");
     let path = dir.join("modes.svg");
-    let _ = std::fs::remove_file(&path);
     let out = bikedyn(&["eig", "--speeds", "0:10:1", "--plot-modes", path.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let svg = std::fs::read_to_string(&path).expect("the plot is written");

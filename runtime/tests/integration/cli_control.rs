@@ -1,7 +1,7 @@
 //! `bikedyn control`, `bode`, `turn` and `--gain`: their JSON contracts, agreement between
 //! commands, and errors for bad input.
 
-use crate::common::{failure, json, number, success};
+use crate::common::{ScratchDir, failure, json, number, success};
 use serde_json::Value;
 
 fn pairs(value: &Value) -> Vec<(f64, f64)> {
@@ -31,7 +31,8 @@ fn control_at_10_kmh_needs_lean_rate_feedback_and_none_in_the_self_stable_range(
     let rows = rows["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
     assert_eq!(rows.last().unwrap()["least_gain"], 0.0, "{:?}", rows.last());
-    let plot = std::env::temp_dir().join(format!("bikedyn-control-{}.svg", std::process::id()));
+    let dir = ScratchDir::new("control");
+    let plot = dir.join("control.svg");
     success(&[
         "control",
         "--speeds",
@@ -42,7 +43,6 @@ fn control_at_10_kmh_needs_lean_rate_feedback_and_none_in_the_self_stable_range(
         plot.to_str().unwrap(),
     ]);
     assert!(std::fs::read_to_string(&plot).unwrap().contains("least stabilising gain"));
-    std::fs::remove_file(plot).ok();
 }
 
 #[test]
@@ -105,7 +105,8 @@ fn bode_poles_are_the_eigenvalues_of_eig() {
         let phase: Vec<f64> = bode["phase_deg"].as_array().unwrap().iter().map(|p| p.as_f64().unwrap()).collect();
         assert!(phase.windows(2).all(|w| (w[1] - w[0]).abs() < 180.0), "the phase is continuous");
     }
-    let plot = std::env::temp_dir().join(format!("bikedyn-bode-{}.svg", std::process::id()));
+    let dir = ScratchDir::new("bode");
+    let plot = dir.join("bode.svg");
     success(&[
         "bode",
         "--speed",
@@ -118,7 +119,6 @@ fn bode_poles_are_the_eigenvalues_of_eig() {
         plot.to_str().unwrap(),
     ]);
     assert!(std::fs::read_to_string(&plot).unwrap().contains("phase (degrees)"));
-    std::fs::remove_file(plot).ok();
 }
 
 #[test]

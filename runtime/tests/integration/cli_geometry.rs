@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::common::{bikedyn, failure, json, success};
+use crate::common::{ScratchDir, bikedyn, failure, json, success};
 use bikedyn::analysis::CharacteristicPolynomial;
 use bikedyn::geometry::Geometry;
 use bikedyn::models;
@@ -14,10 +14,8 @@ const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle
 const BENCHMARK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/benchmark.toml");
 
 /// A fresh directory for this test's files.
-fn scratch_dir(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bikedyn-cli-geometry-{}-{test}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch_dir(test: &str) -> ScratchDir {
+    ScratchDir::new(&format!("cli-geometry-{test}"))
 }
 
 /// The nominal geometry file with one line's text replaced.

@@ -1,22 +1,16 @@
 //! Every command that takes `--model` on every generated model, the `cargo_bike` model's
 //! added bodies validated by their spec names: nothing in the runtime is written for a model.
 
-use std::path::PathBuf;
-
 use serde_json::Value;
 
-use crate::common::{cargo_bike_toml, json, rejected, rider_lean_toml, success};
+use crate::common::{ScratchFile, cargo_bike_toml, json, rejected, rider_lean_toml, success};
 
-fn file(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bikedyn-models-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, contents).unwrap();
-    path
+fn file(name: &str, contents: &str) -> ScratchFile {
+    ScratchFile::new(name, contents)
 }
 
 /// A parameter file for each generated model other than the default, by name.
-fn parameter_file(model: &str) -> PathBuf {
+fn parameter_file(model: &str) -> ScratchFile {
     match model {
         "cargo_bike" => file("cargo.toml", &cargo_bike_toml()),
         "rider_lean" => file("rider.toml", &rider_lean_toml()),

@@ -129,8 +129,7 @@ fn peak_memory(args: &[&str]) -> u64 {
 #[test]
 #[cfg(target_os = "linux")]
 fn the_largest_eigenvalue_output_stays_within_64_mib() {
-    let path = std::env::temp_dir().join(format!("bikedyn-output-rider-lean-{}.toml", std::process::id()));
-    std::fs::write(&path, super::common::rider_lean_toml()).unwrap();
+    let path = super::common::ScratchFile::new("rider-lean.toml", super::common::rider_lean_toml());
     let rider_lean = path.to_str().unwrap();
     let largest = bikedyn::analysis::grid::MAX_SPEEDS;
     let speeds = format!("0:{}:0.0001", (largest - 1) as f64 * 1e-4);

@@ -1,7 +1,7 @@
 //! `bikedyn eom` and `bikedyn simulate`: the JSON and CSV contracts, and bad input refused
 //! with the reason.
 
-use crate::common::{failure, json, number, rider_lean_toml, success};
+use crate::common::{ScratchDir, ScratchFile, failure, json, number, rider_lean_toml, success};
 use serde_json::Value;
 
 const COLUMNS: [&str; 11] =
@@ -94,8 +94,7 @@ fn a_steer_torque_pulse_turns_the_bicycle() {
 
 #[test]
 fn other_models_take_their_own_coordinates_and_inputs_by_name() {
-    let path = std::env::temp_dir().join(format!("bikedyn-simulate-rider-{}.toml", std::process::id()));
-    std::fs::write(&path, rider_lean_toml()).expect("write");
+    let path = ScratchFile::new("rider-lean.toml", rider_lean_toml());
     let file = path.to_str().expect("UTF-8 path");
     let out = json(&[
         "simulate",
@@ -124,7 +123,6 @@ fn other_models_take_their_own_coordinates_and_inputs_by_name() {
     assert_eq!(hip[0], 0.05);
     assert!(hip[2] != 0.05, "{hip:?}");
     assert!(out["rider_lean_rate"].is_array(), "{out}");
-    std::fs::remove_file(&path).ok();
 }
 
 /// The "t" column of a `simulate --json` run.
@@ -184,12 +182,12 @@ fn a_fall_is_reported_and_stops_the_series() {
 
 #[test]
 fn the_plot_is_an_svg_of_lean_and_steer() {
-    let path = std::env::temp_dir().join(format!("bikedyn-simulate-{}.svg", std::process::id()));
+    let dir = ScratchDir::new("simulate-plot");
+    let path = dir.join("simulate.svg");
     let path_text = path.to_str().expect("UTF-8 path");
     success(&["simulate", "--speed", "3", "--lean-rate", "0.5", "--duration", "5", "--plot", path_text]);
     let svg = std::fs::read_to_string(&path).expect("the plot was written");
     assert!(svg.starts_with("<svg") && svg.contains("time t (s)") && svg.contains("lean") && svg.contains("fell at"));
-    std::fs::remove_file(&path).ok();
 }
 
 #[test]

@@ -2,7 +2,10 @@
 
 #![allow(dead_code)] // each test module uses its own subset
 
+use std::ops::Deref;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use serde_json::Value;
 
@@ -70,4 +73,62 @@ pub fn rider_lean_toml() -> String {
         .replace("IBzz = 2.8", "IBzz = 2.4")
         .replace("IBxz = 2.4", "IBxz = 2.3")
         + "mU = 30.0\nxU = 0.3\nzU = -1.2\nIUxx = 1.2\nIUyy = 1.2\nIUzz = 0.4\nIUxz = 0.1\nzP = -0.9\nkP = 1000.0\ncP = 50.0\n"
+}
+
+/// A fresh temporary directory, removed with its contents when dropped, so the tests leave
+/// nothing behind.
+pub struct ScratchDir(PathBuf);
+
+impl ScratchDir {
+    /// A new empty directory whose name starts with `label`, unique within the test run.
+    pub fn new(label: &str) -> Self {
+        static COUNT: AtomicUsize = AtomicUsize::new(0);
+        let unique = COUNT.fetch_add(1, Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!("bikedyn-{label}-{}-{unique}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("a temporary directory");
+        Self(dir)
+    }
+
+    /// Writes `contents` to the file `name` in the directory; returns its path.
+    pub fn write(&self, name: &str, contents: impl AsRef<[u8]>) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::write(&path, contents).expect("a temporary file");
+        path
+    }
+}
+
+impl Deref for ScratchDir {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for ScratchDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A file in its own [`ScratchDir`], removed when dropped; derefs to its path.
+pub struct ScratchFile {
+    path: PathBuf,
+    _dir: ScratchDir,
+}
+
+impl ScratchFile {
+    /// The file `name` holding `contents`.
+    pub fn new(name: &str, contents: impl AsRef<[u8]>) -> Self {
+        let dir = ScratchDir::new("file");
+        Self { path: dir.write(name, contents), _dir: dir }
+    }
+}
+
+impl Deref for ScratchFile {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        &self.path
+    }
 }

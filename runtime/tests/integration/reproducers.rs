@@ -2,30 +2,26 @@
 //! and file sizes; outputs that stay meaningful at the edges; parameter sets and geometry files
 //! that no bicycle can have refused by name, implausible ones analysed with a warning.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use crate::common::{benchmark_toml, bikedyn, failure, json, rejected};
+use crate::common::{ScratchFile, benchmark_toml, bikedyn, failure, json, rejected};
 use serde_json::Value;
 
 const NOMINAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nominal-bicycle.toml");
 
-fn scratch(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bikedyn-reproducers-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, contents).unwrap();
-    path
+fn scratch(name: &str, contents: &str) -> ScratchFile {
+    ScratchFile::new(name, contents)
 }
 
 /// The benchmark parameter file with `name`'s value replaced.
-fn benchmark_with(name: &str, value: &str) -> PathBuf {
+fn benchmark_with(name: &str, value: &str) -> ScratchFile {
     let text = benchmark_toml();
     let line = text.lines().find(|l| l.starts_with(&format!("{name} = "))).expect("the parameter is in the file");
     scratch(&format!("{name}-{value}.toml"), &text.replacen(line, &format!("{name} = {value}"), 1))
 }
 
 /// The nominal geometry file with `old` (once in it) replaced by `new`.
-fn nominal_with(name: &str, old: &str, new: &str) -> PathBuf {
+fn nominal_with(name: &str, old: &str, new: &str) -> ScratchFile {
     let text = std::fs::read_to_string(NOMINAL).unwrap();
     assert_eq!(text.matches(old).count(), 1, "`{old}` must occur once");
     scratch(name, &text.replacen(old, new, 1))
