@@ -9,6 +9,7 @@
 //! bound of the real axis are returned as real, the others as exact conjugate pairs.
 
 use std::f64::consts::TAU;
+use std::ops::{Add, Mul, Sub};
 
 use nalgebra::Complex;
 
@@ -22,6 +23,10 @@ pub type Eigenvalue = (f64, f64);
 /// Aberth iterations allowed before the current approximations are returned; well-separated
 /// roots converge in well under ten, a double root linearly in a few dozen.
 const MAX_ITERATIONS: usize = 80;
+
+/// Newton iterations a warm-started root may take before the Aberth iteration takes over:
+/// from a start extrapolated along a fine grid two or three suffice.
+const NEWTON_ITERATIONS: usize = 6;
 
 /// The 2n eigenvalues of A(v) at forward speed `v` (m/s), sorted by real part, then
 /// imaginary part.
@@ -86,8 +91,10 @@ impl CharacteristicPolynomial {
             if i % SWEEP_RUN == 0 {
                 finder.forget();
             }
+            // Each root moves about as far as it moved over the last step, scaled by the steps.
+            let stride = if i >= 2 { (v - speeds[i - 1]) / (speeds[i - 1] - speeds[i - 2]) } else { 0.0 };
             self.coefficients_at(v, &mut coefficients);
-            finder.solve(&coefficients);
+            finder.solve_next(&coefficients, if stride.is_finite() { stride } else { 0.0 });
             visit(i, finder.sorted_pairs());
         }
     }
@@ -99,6 +106,10 @@ impl CharacteristicPolynomial {
 struct RootFinder {
     /// The roots of the last polynomial solved.
     z: Vec<Complex<f64>>,
+    /// The roots of the polynomial before, in the order of `z`, when it had as many.
+    before: Vec<Complex<f64>>,
+    /// Where [`Self::solve_next`] starts Newton's method.
+    start: Vec<Complex<f64>>,
     converged: Vec<bool>,
     /// Radius of a disc about each converged `z[i]` known to contain a root.
     uncertainty: Vec<f64>,
@@ -111,6 +122,54 @@ impl RootFinder {
     /// Starts the next polynomial afresh, not from the last one's roots.
     fn forget(&mut self) {
         self.z.clear();
+        self.before.clear();
+    }
+
+    /// [`Self::solve`] for the next polynomial of a family whose roots move smoothly: each
+    /// previous root, moved on by `stride` times its last move, starts Newton's method on its
+    /// own. The result is kept only when every root's inclusion disc is disjoint from the
+    /// others', which proves that each holds a root of its own, so that no root is found twice
+    /// or missed; otherwise (a pair about to split or merge) the Aberth iteration takes over.
+    fn solve_next(&mut self, c: &[f64], stride: f64) -> &[Complex<f64>] {
+        let degree = c.len() - 1;
+        let warm = self.z.len() == degree && c[0] != 0.0 && self.z.iter().all(|z| z.norm_sqr() > 0.0);
+        if !warm {
+            self.before.clear();
+            return self.solve(c);
+        }
+        self.start.clear();
+        if self.before.len() == degree {
+            self.start.extend(self.z.iter().zip(&self.before).map(|(&z, &before)| z + (z - before) * stride));
+        } else {
+            self.start.extend_from_slice(&self.z);
+        }
+        std::mem::swap(&mut self.before, &mut self.z);
+        self.uncertainty.clear();
+        self.uncertainty.resize(degree, f64::INFINITY);
+        // The polynomial is real: a start that is the exact conjugate of an earlier one ends
+        // at the conjugate of where that one ended.
+        let origin = &mut self.z;
+        origin.clone_from(&self.start);
+        let start = &mut self.start;
+        let radii = &mut self.uncertainty;
+        let mut found = true;
+        for i in 0..degree {
+            if let Some(j) = (0..i).find(|&j| origin[i].im < 0.0 && origin[j] == origin[i].conj()) {
+                (start[i], radii[i]) = (start[j].conj(), radii[j]);
+            } else if !newton(c, &mut start[i], &mut radii[i]) {
+                found = false;
+                break;
+            }
+        }
+        let separated = |i: usize, j: usize| (start[i] - start[j]).norm_sqr().sqrt() > radii[i] + radii[j];
+        if found && (0..degree).all(|i| (i + 1..degree).all(|j| separated(i, j))) {
+            make_conjugate_symmetric(start, radii);
+            std::mem::swap(&mut self.z, start);
+        } else {
+            self.z.clone_from(&self.before);
+            self.solve(c);
+        }
+        &self.z
     }
 
     /// Roots of the real polynomial `Σ c[k] s^k` (`c` constant term first, last entry
@@ -183,6 +242,78 @@ pub(crate) fn polynomial_roots(c: &[f64]) -> Vec<Complex<f64>> {
     RootFinder::default().solve(c).to_vec()
 }
 
+/// Polishes `z` towards a root of `Σ c[k] s^k` by Newton's method, with the acceptance test
+/// of the Aberth iteration; sets `radius` to that of a disc about the result that contains a
+/// root. `false` when it does not converge within [`NEWTON_ITERATIONS`]. A real start stays
+/// real, so it is iterated in real arithmetic, a quarter of the work.
+fn newton(c: &[f64], z: &mut Complex<f64>, radius: &mut f64) -> bool {
+    if z.im == 0.0 {
+        let mut x = z.re;
+        let found = newton_in(c, &mut x, radius);
+        z.re = x;
+        found
+    } else {
+        newton_in(c, z, radius)
+    }
+}
+
+fn newton_in<T: Point>(c: &[f64], z: &mut T, radius: &mut f64) -> bool {
+    let degree = c.len() - 1;
+    for _ in 0..NEWTON_ITERATIONS {
+        let horner = Horner::at(c, *z);
+        if horner.at_rounding_level() {
+            *radius = horner.inclusion_radius(degree);
+            return true;
+        }
+        if horner.derivative.modulus_squared() == 0.0 {
+            return false;
+        }
+        let step = horner.value.over(horner.derivative);
+        *z = *z - step;
+        if step.modulus_squared() <= (f64::EPSILON * f64::EPSILON) * z.modulus_squared() {
+            *radius = horner.inclusion_radius(degree) + step.modulus_squared().sqrt();
+            return true;
+        }
+    }
+    false
+}
+
+/// A point at which a real polynomial is evaluated: a real number or a complex one.
+trait Point: Copy + Add<Output = Self> + Add<f64, Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+    fn from_real(x: f64) -> Self;
+    fn modulus_squared(self) -> f64;
+    /// `self / divisor`, `divisor` not zero.
+    fn over(self, divisor: Self) -> Self;
+}
+
+impl Point for f64 {
+    fn from_real(x: f64) -> Self {
+        x
+    }
+
+    fn modulus_squared(self) -> f64 {
+        self * self
+    }
+
+    fn over(self, divisor: Self) -> Self {
+        self / divisor
+    }
+}
+
+impl Point for Complex<f64> {
+    fn from_real(x: f64) -> Self {
+        Complex::new(x, 0.0)
+    }
+
+    fn modulus_squared(self) -> f64 {
+        self.norm_sqr()
+    }
+
+    fn over(self, divisor: Self) -> Self {
+        self * reciprocal(divisor)
+    }
+}
+
 /// The correction to `z[i]`, from `p` and `p'` there: Newton's step `p / p'` corrected for
 /// the other approximations, `p / (p' - p Σ_j 1/(z_i - z_j))`. `None` when `p(z_i)` is at the
 /// rounding level, or at a stationary point where there is no direction to move in.
@@ -202,18 +333,18 @@ fn reciprocal(z: Complex<f64>) -> Complex<f64> {
 }
 
 /// `p(z)`, `p'(z)` and a bound on the rounding error of the computed `p(z)`.
-struct Horner {
-    value: Complex<f64>,
-    derivative: Complex<f64>,
+struct Horner<T = Complex<f64>> {
+    value: T,
+    derivative: T,
     error_bound: f64,
 }
 
-impl Horner {
-    fn at(c: &[f64], z: Complex<f64>) -> Self {
+impl<T: Point> Horner<T> {
+    fn at(c: &[f64], z: T) -> Self {
         let degree = c.len() - 1;
-        let modulus = z.norm_sqr().sqrt();
-        let mut value = Complex::new(c[degree], 0.0);
-        let mut derivative = Complex::new(0.0, 0.0);
+        let modulus = z.modulus_squared().sqrt();
+        let mut value = T::from_real(c[degree]);
+        let mut derivative = T::from_real(0.0);
         let mut magnitude = c[degree].abs();
         for &a in c[..degree].iter().rev() {
             derivative = derivative * z + value;
@@ -227,13 +358,14 @@ impl Horner {
     }
 
     fn at_rounding_level(&self) -> bool {
-        self.value.norm_sqr() <= self.error_bound * self.error_bound
+        self.value.modulus_squared() <= self.error_bound * self.error_bound
     }
 
     /// Radius of a disc about `z` that contains a root: degree · |p/p'| (with p inflated by
     /// its rounding error).
     fn inclusion_radius(&self, degree: usize) -> f64 {
-        degree as f64 * (self.value.norm_sqr().sqrt() + self.error_bound) / self.derivative.norm_sqr().sqrt()
+        degree as f64 * (self.value.modulus_squared().sqrt() + self.error_bound)
+            / self.derivative.modulus_squared().sqrt()
     }
 }
 
@@ -365,6 +497,40 @@ mod tests {
             let error = max_distance(&swept, &polynomial.eigenvalues(v));
             assert!(error <= tolerance, "v = {v}: error {error:e}");
         }
+    }
+
+    #[test]
+    fn a_fine_sweep_follows_pairs_that_split_and_merge() {
+        // Across the weave pair's birth (0.684 m/s) both ways, with and without a coupled third
+        // coordinate, on a grid fine enough that the extrapolated starts are excellent.
+        let forms = [benchmark_form(), with_extra_coordinate(benchmark_form(), 0.3)];
+        for form in forms {
+            let polynomial = CharacteristicPolynomial::new(&form).unwrap();
+            let rising: Vec<f64> = (0..40_000).map(|i| 0.6 + 2.5e-5 * i as f64).collect();
+            let falling: Vec<f64> = rising.iter().rev().copied().collect();
+            for (&v, swept) in rising
+                .iter()
+                .chain(&falling)
+                .zip(polynomial.sweep(&rising).into_iter().chain(polynomial.sweep(&falling)))
+            {
+                let alone = polynomial.eigenvalues(v);
+                let complex = |values: &[Eigenvalue]| values.iter().filter(|e| e.1 != 0.0).count();
+                assert_eq!(complex(&swept), complex(&alone), "v = {v}: {swept:?} against {alone:?}");
+                let scale = alone.iter().map(|e| e.0.hypot(e.1)).fold(1.0, f64::max);
+                let error = max_distance(&swept, &alone);
+                assert!(error <= 1e-6 * scale, "v = {v}: error {error:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn warm_starts_that_find_one_root_twice_are_solved_afresh() {
+        // Both starts lie next to the root 1 of (s - 1)(s - 2): Newton's method alone would
+        // find it twice and miss 2.
+        let mut finder =
+            RootFinder { z: vec![Complex::new(1.0, 0.0), Complex::new(1.0 + 1e-7, 0.0)], ..Default::default() };
+        finder.solve_next(&[2.0, -3.0, 1.0], 0.0);
+        assert!(max_distance(finder.sorted_pairs(), &[(1.0, 0.0), (2.0, 0.0)]) <= 1e-15, "{:?}", finder.sorted_pairs());
     }
 
     #[test]
