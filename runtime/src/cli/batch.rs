@@ -32,6 +32,9 @@ const ROW_PREFIX: &str = "the row: ";
 /// Rows analysed together on all cores before they are written.
 const BLOCK: usize = 16_384;
 
+/// Rows a core formats into one piece of output.
+const WRITE_PIECE: usize = 1024;
+
 /// What the columns of a batch file set.
 pub enum Columns {
     /// The model's parameters, every one.
@@ -109,23 +112,37 @@ impl Batch<'_> {
             if block.is_empty() {
                 break;
             }
+            // Rows are parsed, analysed and written on all cores; a file error (a bad cell)
+            // is the first in file order.
             let cells = block
-                .iter()
+                .par_iter()
                 .map(|(number, line)| parse_row(&name, *number, line, &columns))
                 .collect::<Result<Vec<_>, String>>()?;
             let rows: Vec<Row> = cells.par_iter().map(|values| self.analyse(&columns, &parameters, values)).collect();
-            let mut out = Vec::with_capacity(256 * rows.len());
-            for ((row, values), (number, line)) in rows.iter().zip(&cells).zip(&block) {
+            for (row, (number, _)) in rows.iter().zip(&block) {
                 if let Some(first) = row.warnings.first() {
                     if warned == 0 {
                         warnings::warn(format!("{name} line {number}: {}", first.trim_start_matches(ROW_PREFIX)));
                     }
                     warned += 1;
                 }
-                self.write_row(&mut out, written, &columns, values, line, row);
-                written += 1;
             }
-            output::write_bytes(&out)?;
+            let pieces: Vec<Vec<u8>> = (0..rows.len())
+                .into_par_iter()
+                .step_by(WRITE_PIECE)
+                .map(|first| {
+                    let last = (first + WRITE_PIECE).min(rows.len());
+                    let mut out = Vec::with_capacity(256 * (last - first));
+                    for k in first..last {
+                        self.write_row(&mut out, written + k, &columns, &cells[k], &block[k].1, &rows[k]);
+                    }
+                    out
+                })
+                .collect();
+            for piece in pieces {
+                output::write_bytes(&piece)?;
+            }
+            written += rows.len();
         }
         progress.finish_and_clear();
         if warned > 1 {
