@@ -103,6 +103,17 @@ pub enum ParamError {
         /// Why its parameters are not valid.
         reason: String,
     },
+    /// A parameter set (BicycleParameters' YAML) that gives another model's parameters.
+    ForModel {
+        /// The file path.
+        source: String,
+        /// The set's kind, e.g. `MooreRiderLean2012`.
+        parameterization: &'static str,
+        /// The model whose parameters the set gives.
+        model: &'static str,
+        /// The model asked for, when it is a generated one.
+        asked: Option<&'static str>,
+    },
 }
 
 impl fmt::Display for ParamError {
@@ -133,6 +144,10 @@ impl fmt::Display for ParamError {
             }
             ParamError::UnusableBicycle { name, reason } => {
                 write!(f, "the library bicycle `{name}` is not usable: {reason}")
+            }
+            ParamError::ForModel { source, parameterization, model, asked } => {
+                let asked = asked.map_or_else(|| "the model asked for".to_string(), |name| format!("`{name}`"));
+                write!(f, "{source}: a {parameterization} parameter set is for the model `{model}`, not for {asked}")
             }
         }
     }

@@ -1,19 +1,25 @@
 //! Parameter sets: named values (SI units) with optional measurement uncertainties.
 //!
-//! Two file formats are read: a flat TOML table ([`toml_format`]) and the
-//! `name = value+/-uncertainty` text files of BicycleParameters ([`text_format`]).
+//! Three file formats are read: a flat TOML table ([`toml_format`]), the
+//! `name = value+/-uncertainty` text files of BicycleParameters ([`text_format`]) and
+//! BicycleParameters' YAML parameter sets ([`yaml_format`]: benchmark, principal
+//! ([`principal`]) and leaning-rider ([`leaning_rider`]) sets, converted onto the parameters
+//! of the model they are for).
 //! [`library`] embeds the benchmark bicycle and the measured bicycles (and riders) of
 //! BicycleParameters; [`validate`] checks a parameter set for physical sense against a
 //! model's description.
 
 mod benchmark_bodies;
 mod error;
+pub mod leaning_rider;
 pub mod library;
 mod placement;
+pub mod principal;
 pub mod rider;
 pub mod text_format;
 pub mod toml_format;
 mod validate;
+pub mod yaml_format;
 
 pub(crate) use benchmark_bodies::Body;
 pub use library::BENCHMARK_PARAMETERS;
@@ -112,22 +118,31 @@ impl Hasher for NameHasher {
     }
 }
 
-/// Reads a parameter file in either format, keeping the parameters `model_parameter_names`
-/// lists (all of which the file must give).
+/// Reads a parameter file in any of the formats, keeping the parameters
+/// `model_parameter_names` lists (all of which the file must give).
 ///
-/// A file is read as TOML when its name ends in `.toml` or when it has a TOML table header
-/// (`[…]`) or comment (`#`) line, which the BicycleParameters text format has not; otherwise
-/// as BicycleParameters text. Returns the set (its `source` is the path) and warnings about
-/// what was ignored, for the caller to show.
+/// A file is read as a BicycleParameters YAML parameter set when its name ends in `.yml` or
+/// `.yaml` or when it has a top-level `parameterization:` or `values:` line; as TOML when
+/// its name ends in `.toml` or when it has a TOML table header (`[…]`) or comment (`#`)
+/// line, which the BicycleParameters text format has not; otherwise as BicycleParameters
+/// text. Returns the set (its `source` is the path) and warnings about what was ignored, for
+/// the caller to show.
 pub fn load_file(path: &Path, model_parameter_names: &[&str]) -> Result<(ParameterSet, Vec<String>), ParamError> {
     let text =
         crate::input_file::read_to_string(path).map_err(|error| ParamError::Io { path: path.to_path_buf(), error })?;
     let source = path.display().to_string();
-    if is_toml(path, &text) {
+    if is_yaml(path, &text) {
+        yaml_format::parse(&text, &source, model_parameter_names)
+    } else if is_toml(path, &text) {
         toml_format::parse(&text, &source, model_parameter_names).map(|set| (set, Vec::new()))
     } else {
         text_format::parse(&text, &source, model_parameter_names)
     }
+}
+
+fn is_yaml(path: &Path, text: &str) -> bool {
+    path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("yml") || ext.eq_ignore_ascii_case("yaml"))
+        || yaml_format::looks_like(text)
 }
 
 fn is_toml(path: &Path, text: &str) -> bool {
