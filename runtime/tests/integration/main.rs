@@ -13,6 +13,7 @@ mod cli_output;
 mod cli_simulate;
 mod cli_speed_check;
 mod fuzz;
+mod parameter_sets_yaml;
 mod reproducers;
 mod web_api;
 mod web_client;
