@@ -18,7 +18,9 @@ pub struct Source {
     /// Model to analyse (see `bikedyn models`)
     #[arg(long, value_name = "NAME", default_value = models::DEFAULT_MODEL)]
     pub model: String,
-    /// Parameter file: TOML (`name = value`) or BicycleParameters text (`name = value+/-sigma`)
+    /// Parameter file: TOML (`name = value`), BicycleParameters text (`name = value+/-sigma`)
+    /// or a BicycleParameters YAML parameter set (`.yml`: Meijaard2007, Moore2019, or
+    /// MooreRiderLean2012 for `--model rider_lean`)
     #[arg(long, value_name = "FILE", conflicts_with = "bicycle")]
     pub params: Option<PathBuf>,
     /// A bicycle from the embedded library (see `bikedyn bicycles`), e.g. `Browser+Jason`

@@ -119,7 +119,7 @@ impl LeaningRiderSet {
         let along = self.d1 + self.d3;
         let reach = self.d2.hypot(along);
         let ratio = (self.rr - self.rf) / reach;
-        if !(ratio.abs() <= 1.0) {
+        if ratio.is_nan() || ratio.abs() > 1.0 {
             return Err(ParamError::Invalid {
                 source: source.to_string(),
                 parameter: "the wheel offsets".to_string(),

@@ -96,14 +96,14 @@ impl PrincipalBody {
             value,
             expected: expected.to_string(),
         };
-        if !(body.mass > 0.0) {
+        if body.mass.is_nan() || body.mass <= 0.0 {
             return Err(invalid("mass", body.mass, "must be > 0 kg"));
         }
         let mean = (body.ixx + body.izz) / 2.0;
         let half_difference = ((body.ixx - body.izz) / 2.0).hypot(body.ixz);
         let (iaa, ibb) = (mean + half_difference, mean - half_difference);
         for (name, moment) in [("smaller principal moment in the x–z plane", ibb), ("moment about y", body.iyy)] {
-            if !(moment >= 0.0) {
+            if moment.is_nan() || moment < 0.0 {
                 return Err(invalid(name, moment, "must be ≥ 0 kg m² (a tensor a rigid body can have)"));
             }
         }
@@ -219,8 +219,10 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    /// BicycleParameters' `parameter_dicts.moore2019_browser_jason` (Jason on the Browser).
-    pub(crate) const BROWSER_JASON: PrincipalSet = PrincipalSet {
+    /// BicycleParameters' `parameter_dicts.moore2019_browser_jason` (Jason on the Browser),
+    /// digits as it writes them.
+    #[allow(clippy::excessive_precision)]
+    const BROWSER_JASON: PrincipalSet = PrincipalSet {
         w: 1.121,
         c: 0.0685808540382,
         lam: 0.399680398707,

@@ -474,3 +474,93 @@ fn check_fixed(entries: &[Entry], source: &str) -> Result<(), ParamError> {
 fn sign_of(sign: f64) -> &'static str {
     if sign < 0.0 { "−" } else { "" }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BENCHMARK: &str = include_str!("../../data/bicycleparameters/parameter-sets/meijaard2007-benchmark.yml");
+
+    fn benchmark_names() -> Vec<&'static str> {
+        whipple::PARAMETERS.iter().map(|p| p.name).collect()
+    }
+
+    fn error_of(text: &str) -> String {
+        read(text, "set.yml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn the_meijaard2007_keys_are_the_benchmark_parameters() {
+        let mut keys: Vec<&str> = MEIJAARD2007.iter().map(|(key, _)| *key).collect();
+        let mut names = crate::params::BENCHMARK_PARAMETERS.to_vec();
+        keys.sort_unstable();
+        names.sort_unstable();
+        assert_eq!(keys, names);
+        // Each key sets the parameter of its own name.
+        for (index, (key, set)) in MEIJAARD2007.iter().enumerate() {
+            let mut p = whipple::Parameters::from_array(&[0.0; whipple::PARAMETERS.len()]);
+            set(&mut p, index as f64 + 1.0);
+            let position = benchmark_names().iter().position(|name| name == key).unwrap();
+            assert_eq!(p.to_array()[position], index as f64 + 1.0, "{key}");
+        }
+    }
+
+    #[test]
+    fn every_key_sets_its_own_value() {
+        fn distinct<T: Default + PartialEq + std::fmt::Debug + Copy>(table: &[(&str, Setter<T>)]) {
+            let mut seen: Vec<T> = Vec::new();
+            for (key, set) in table {
+                let mut value = T::default();
+                set(&mut value, 1.0);
+                assert!(value != T::default() && !seen.contains(&value), "{key} sets nothing or what another sets");
+                seen.push(value);
+            }
+        }
+        distinct(&MOORE2019);
+        distinct(&MOORE_RIDER_LEAN2012);
+    }
+
+    #[test]
+    fn the_older_names_and_integers_are_read() {
+        let older = BENCHMARK.replace("parameterization: Meijaard2007", "parameterization: benchmark");
+        let older = older.replace("  mB: 85.0", "  mB: 85");
+        let (kind, set) = read(&older, "set.yml").unwrap();
+        assert_eq!(kind, Parameterization::Meijaard2007);
+        let YamlSet::Benchmark(p) = set else { panic!("a benchmark set") };
+        assert_eq!(p.mB, 85.0);
+    }
+
+    #[test]
+    fn the_document_must_be_one_mapping_with_known_keys() {
+        assert_eq!(error_of(""), "set.yml:1: expected one YAML document, found 0");
+        assert!(error_of(&format!("{BENCHMARK}---\n{BENCHMARK}")).contains("found 2"));
+        assert!(error_of("- 1\n- 2\n").starts_with("set.yml:1: expected a mapping"));
+        let extra = format!("{BENCHMARK}speed: 5\n");
+        let message = error_of(&extra);
+        assert!(
+            message.contains(":33: unknown key `speed`; a parameter set has the keys parameterization"),
+            "{message}"
+        );
+        assert!(
+            error_of("parameterization: Meijaard2007\nvalues: 5\n").contains(":2: `values` is `5`: expected a mapping")
+        );
+        assert!(error_of("values: {}\n").contains("no `parameterization` key"));
+    }
+
+    #[test]
+    fn a_set_for_another_model_names_both_models() {
+        let error = parse(BENCHMARK, "set.yml", &["w", "c"]).unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "set.yml: a Meijaard2007 parameter set is for the model `whipple`, not for the model asked for"
+        );
+        assert!(parse(BENCHMARK, "set.yml", &benchmark_names()).is_ok());
+    }
+
+    #[test]
+    fn yaml_is_told_from_the_other_formats_by_its_top_level_keys() {
+        assert!(looks_like(BENCHMARK));
+        assert!(!looks_like("w = 1.02\nc = 0.08\n"));
+        assert!(!looks_like("# values: in the text\nw = 1.02\n"));
+    }
+}

@@ -1,19 +1,20 @@
 //! Property-based fuzzing of every reader of user input: the model-spec parser, the parameter
-//! readers (TOML and BicycleParameters text), the geometry reader with what it generates, and
+//! readers (TOML, BicycleParameters text and YAML parameter sets), the geometry reader with what it generates, and
 //! the speed grid. Inputs are random texts and mutations of the shipped files (bytes deleted,
 //! fragments and extreme numbers inserted, numbers replaced); no input may panic, and every
 //! error must name the file it came from (and, through it, the line or key).
 //!
-//! The short run (`cargo test`) takes [`SHORT_RUN`] cases per reader, 12 000 in all; the long
+//! The short run (`cargo test`) takes [`SHORT_RUN`] cases per reader, 18 000 in all; the long
 //! run, `cargo test -p bikedyn --test integration --release fuzz_long -- --ignored`, takes
-//! [`LONG_RUN`] per reader, 1.2 million in all.
+//! [`LONG_RUN`] per reader, 1.8 million in all.
 
 use std::path::Path;
 
 use bikedyn::analysis::SpeedGrid;
 use bikedyn::geometry::Geometry;
 use bikedyn::models;
-use bikedyn::params::{BENCHMARK_PARAMETERS, text_format, toml_format};
+use bikedyn::models::Model;
+use bikedyn::params::{BENCHMARK_PARAMETERS, text_format, toml_format, yaml_format};
 use bikedyn::{Design, ParameterSet};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
@@ -26,13 +27,17 @@ const SOURCE: &str = "fuzzed.toml";
 
 const BENCHMARK: &str = include_str!("../../data/benchmark.toml");
 const NOMINAL: &str = include_str!("../../data/nominal-bicycle.toml");
+const BENCHMARK_YAML: &str = include_str!("../../data/bicycleparameters/parameter-sets/meijaard2007-benchmark.yml");
+const PRINCIPAL_YAML: &str = include_str!("../../data/bicycleparameters/parameter-sets/moore2019-browser-jason.yml");
+const LEANING_RIDER_YAML: &str =
+    include_str!("../../data/bicycleparameters/parameter-sets/mooreriderlean2012-browser-jason-hip.yml");
 
 fn whipple_spec() -> String {
     std::fs::read_to_string(model_spec::models_dir().join("whipple.toml")).expect("the Whipple spec")
 }
 
 /// Fragments that parsers treat specially, and numbers at the edges of f64.
-const FRAGMENTS: [&str; 28] = [
+const FRAGMENTS: [&str; 35] = [
     "=",
     "[",
     "]",
@@ -61,6 +66,13 @@ const FRAGMENTS: [&str; 28] = [
     "9007199254740993",
     "é",
     "\u{0}",
+    ":",
+    ": ",
+    "  ",
+    "&a",
+    "*a",
+    ".nan",
+    "- ",
 ];
 
 /// One edit of a text: where (a fraction of its length), what (0: delete up to 8 bytes, 1:
@@ -129,8 +141,12 @@ fn names_the_source(error: impl std::fmt::Display, text: &str) {
 /// A parameter set the readers accepted goes through the validation and the analyses
 /// without a panic, NaN in a result, or an error that does not name it.
 fn designed(set: ParameterSet, text: &str) {
-    let whipple = models::find(models::DEFAULT_MODEL).unwrap();
-    match Design::new(whipple, set) {
+    designed_as(models::find(models::DEFAULT_MODEL).unwrap(), set, text);
+}
+
+/// [`designed`] for `model`.
+fn designed_as(model: &'static Model, set: ParameterSet, text: &str) {
+    match Design::new(model, set) {
         Ok(design) => {
             if let Ok(stability) = design.stability(20.0) {
                 assert!(stability.weave_speed.is_none_or(f64::is_finite), "{text}");
@@ -153,6 +169,16 @@ fn toml_parameters(text: &str) {
 fn text_parameters(text: &str) {
     match text_format::parse(text, SOURCE, &BENCHMARK_PARAMETERS) {
         Ok((set, _)) => designed(set, text),
+        Err(error) => names_the_source(error, text),
+    }
+}
+
+/// A reader of YAML parameter sets for `model`: a set for another model is an error too.
+fn yaml_parameters(model: &'static str) -> impl Fn(&str) {
+    let model = models::find(model).unwrap();
+    let names: Vec<&str> = model.parameters.iter().map(|p| p.name).collect();
+    move |text| match yaml_format::parse(text, SOURCE, &names) {
+        Ok((set, _)) => designed_as(model, set, text),
         Err(error) => names_the_source(error, text),
     }
 }
@@ -217,6 +243,9 @@ fn all_readers(cases: u32) {
     run(cases, text_around(benchmark_text()), text_parameters);
     run(cases, text_around(NOMINAL.to_string()), geometry);
     run(cases, text_around(whipple_spec()), spec);
+    run(cases, text_around(BENCHMARK_YAML.to_string()), yaml_parameters(models::DEFAULT_MODEL));
+    run(cases, text_around(PRINCIPAL_YAML.to_string()), yaml_parameters(models::DEFAULT_MODEL));
+    run(cases, text_around(LEANING_RIDER_YAML.to_string()), yaml_parameters("rider_lean"));
     run(cases, grids(), speed_grid);
     // Parameter values anywhere in f64, in both formats.
     let values = prop::collection::vec((0..BENCHMARK_PARAMETERS.len(), any::<f64>()), 1..4).prop_map(|changes| {
