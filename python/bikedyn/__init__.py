@@ -232,8 +232,10 @@ class Bicycle:
 
     @classmethod
     def from_file(cls, path: PathLike, *, model: str = DEFAULT_MODEL, strict: bool = False) -> "Bicycle":
-        """A parameter file: TOML (``name = value``) or BicycleParameters text
-        (``name = value+/-sigma``), as ``bikedyn --params``."""
+        """A parameter file: TOML (``name = value``), BicycleParameters text
+        (``name = value+/-sigma``) or a BicycleParameters YAML parameter set (``.yml``:
+        ``Meijaard2007``, ``Moore2019``, or ``MooreRiderLean2012`` with
+        ``model="rider_lean"``), as ``bikedyn --params``."""
         return cls._wrap(_ext.design_from_file(os.fspath(path), model, strict))
 
     @classmethod

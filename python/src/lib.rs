@@ -387,7 +387,8 @@ fn design_from_library(name: &str, model: &str, strict: bool) -> PyResult<PyDesi
     PyDesign::new(model, parameters, strict, Vec::new())
 }
 
-/// A design from a parameter file: TOML or BicycleParameters text.
+/// A design from a parameter file: TOML, BicycleParameters text or a BicycleParameters YAML
+/// parameter set.
 #[pyfunction]
 #[pyo3(signature = (path, model = models::DEFAULT_MODEL, strict = false))]
 fn design_from_file(path: &str, model: &str, strict: bool) -> PyResult<PyDesign> {

@@ -13,7 +13,7 @@ It writes, with each parameter set class's own `to_yaml`:
   Jason on the Browser as `Meijaard2007` and `Moore2019` sets
   (`parameter_dicts.meijaard2007_browser_jason`, `moore2019_browser_jason`), and Moore's
   leaning rider (`parameter_dicts.mooreriderlean2012_browser_jason`) as it is (no hip
-  spring or damper) and with k9 = 100 N m/rad, c9 = 10 N m s/rad;
+  spring or damper) and with k9 = 300 N m/rad, c9 = 10 N m s/rad;
 - tests/data/mooreriderlean2012-eigenvalues.json: the eigenvalues of BicycleParameters'
   `MooreRiderLean2012Model` for both leaning-rider sets at 0, 0.5, ..., 10 m/s
   (`calc_eigen(v=speeds)`), without the zero eigenvalues: the model's 12 states include
@@ -39,7 +39,7 @@ from bicycleparameters.parameter_sets import (
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SETS = REPO / "runtime" / "data" / "bicycleparameters" / "parameter-sets"
 SPEEDS = np.linspace(0.0, 10.0, 21)
-HIP = {"k9": 100.0, "c9": 10.0}
+HIP = {"k9": 300.0, "c9": 10.0}
 ZEROS = 6
 
 
