@@ -54,14 +54,6 @@ impl Parameterization {
         }
     }
 
-    /// The model whose parameters a set of this kind gives.
-    pub fn model(self) -> &'static Model {
-        match self {
-            Parameterization::Meijaard2007 | Parameterization::Moore2019 => &whipple::MODEL,
-            Parameterization::MooreRiderLean2012 => &rider_lean::MODEL,
-        }
-    }
-
     fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|kind| kind.name() == name || kind.older_name() == Some(name))
     }
@@ -163,22 +155,32 @@ const MOORE2019: [(&str, Setter<PrincipalSet>); 33] = [
 ];
 
 /// `Moore2019ParameterSet`'s `non_min_par_strings`: quantities the parameterisation fixes,
-/// and what to (a value of another key, or its negative; `None`: zero).
-const MOORE2019_FIXED: [(&str, Option<&str>, f64); 13] = [
-    ("alphaF", None, 1.0),
-    ("alphaR", None, 1.0),
-    ("kFbb", Some("kFaa"), 1.0),
-    ("kRbb", Some("kRaa"), 1.0),
-    ("yD", None, 1.0),
-    ("yF", None, 1.0),
-    ("yH", None, 1.0),
-    ("yP", None, 1.0),
-    ("yR", None, 1.0),
-    ("xR", None, 1.0),
-    ("xF", Some("w"), 1.0),
-    ("zR", Some("rR"), -1.0),
-    ("zF", Some("rF"), -1.0),
+/// and what to.
+const MOORE2019_FIXED: [(&str, Fixed); 13] = [
+    ("alphaF", Fixed::Zero),
+    ("alphaR", Fixed::Zero),
+    ("kFbb", Fixed::Equal("kFaa")),
+    ("kRbb", Fixed::Equal("kRaa")),
+    ("yD", Fixed::Zero),
+    ("yF", Fixed::Zero),
+    ("yH", Fixed::Zero),
+    ("yP", Fixed::Zero),
+    ("yR", Fixed::Zero),
+    ("xR", Fixed::Zero),
+    ("xF", Fixed::Equal("w")),
+    ("zR", Fixed::Negative("rR")),
+    ("zF", Fixed::Negative("rF")),
 ];
+
+/// The value a parameterisation fixes a quantity to.
+#[derive(Debug, Clone, Copy)]
+enum Fixed {
+    Zero,
+    /// That of another key.
+    Equal(&'static str),
+    /// The negative of another key's.
+    Negative(&'static str),
+}
 
 /// `MooreRiderLean2012ParameterSet`: C rear frame with the rider's legs, D rear wheel,
 /// E front frame, F front wheel, G the rider's upper body.
@@ -400,7 +402,7 @@ fn numbers<'a>(values: &'a MarkedYaml, kind: Parameterization, source: &str) -> 
         });
     };
     let keys = kind.keys();
-    let fixed = |key: &str| kind == Parameterization::Moore2019 && MOORE2019_FIXED.iter().any(|(k, ..)| *k == key);
+    let fixed = |key: &str| kind == Parameterization::Moore2019 && MOORE2019_FIXED.iter().any(|(k, _)| *k == key);
     let mut entries = Vec::with_capacity(map.len());
     for (key_node, value_node) in map {
         let key = key_node.data.as_str().filter(|key| keys.contains(key) || fixed(key)).ok_or_else(|| {
@@ -442,37 +444,35 @@ fn filled<T>(mut start: T, table: &[(&str, Setter<T>)], entries: &[Entry], sourc
 
 /// The fixed quantities a `Moore2019` file gives must agree with the parameterisation.
 fn check_fixed(entries: &[Entry], source: &str) -> Result<(), ParamError> {
-    for (key, reference, sign) in MOORE2019_FIXED {
-        let Some(entry) = entries.iter().find(|entry| entry.key == key) else { continue };
-        let refusal = |reason: String| ParamError::Assumption {
-            source: source.to_string(),
-            line: entry.line,
-            key: key.to_string(),
-            value: entry.value,
-            reason,
+    let value_of = |key: &str| entries.iter().find(|entry| entry.key == key);
+    for (key, fixed) in MOORE2019_FIXED {
+        let Some(entry) = value_of(key) else { continue };
+        let (expected, rule) = match fixed {
+            Fixed::Zero => (Some(0.0), "0".to_string()),
+            Fixed::Equal(other) => (value_of(other).map(|e| e.value), other.to_string()),
+            Fixed::Negative(other) => (value_of(other).map(|e| -e.value), format!("−{other}")),
         };
-        match reference {
-            None if entry.value.abs() <= ZERO_TOLERANCE => {}
-            None => return Err(refusal(format!("the Moore2019 parameterisation fixes {key} = 0"))),
-            Some(name) => {
-                let Some(other) = entries.iter().find(|entry| entry.key == name) else {
-                    return Err(refusal(format!("it must equal {}{name}, which is not given", sign_of(sign))));
-                };
-                let expected = sign * other.value;
-                if (entry.value - expected).abs() > RELATIVE_TOLERANCE * expected.abs() {
-                    return Err(refusal(format!(
-                        "the Moore2019 parameterisation fixes {key} = {}{name} = {expected}",
-                        sign_of(sign)
-                    )));
-                }
-            }
+        let agrees = expected.is_some_and(|expected| {
+            let tolerance = if expected == 0.0 { ZERO_TOLERANCE } else { RELATIVE_TOLERANCE * expected.abs() };
+            (entry.value - expected).abs() <= tolerance
+        });
+        if !agrees {
+            let fixes = format!("the Moore2019 parameterisation fixes {key} = {rule}");
+            let reason = match (fixed, expected) {
+                (Fixed::Zero, _) => fixes,
+                (_, Some(expected)) => format!("{fixes} = {expected}"),
+                (_, None) => format!("{fixes}, which is not given"),
+            };
+            return Err(ParamError::Assumption {
+                source: source.to_string(),
+                line: entry.line,
+                key: key.to_string(),
+                value: entry.value,
+                reason,
+            });
         }
     }
     Ok(())
-}
-
-fn sign_of(sign: f64) -> &'static str {
-    if sign < 0.0 { "−" } else { "" }
 }
 
 #[cfg(test)]
@@ -555,6 +555,21 @@ mod tests {
             "set.yml: a Meijaard2007 parameter set is for the model `whipple`, not for the model asked for"
         );
         assert!(parse(BENCHMARK, "set.yml", &benchmark_names()).is_ok());
+    }
+
+    #[test]
+    fn fixed_quantities_of_a_principal_set_must_agree() {
+        let principal = include_str!("../../data/bicycleparameters/parameter-sets/moore2019-browser-jason.yml");
+        let with = |extra: &str| principal.replace("values:\n", &format!("values:\n{extra}"));
+        // The wheel centres and second radii of gyration, as the parameterisation fixes them.
+        assert!(read(&with("  zF: -0.34352982332\n  xF: 1.121\n  kRbb: 0.17050278555427911\n"), "p.yml").is_ok());
+        let message = read(&with("  zF: 0.34352982332\n"), "p.yml").unwrap_err().to_string();
+        assert!(message.contains(":6: `zF` = 0.34352982332 is not accepted: the Moore2019 parameterisation fixes zF = −rF = -0.34352982332"), "{message}");
+        let message = read(&with("  alphaR: 0.1\n"), "p.yml").unwrap_err().to_string();
+        assert!(message.ends_with("fixes alphaR = 0"), "{message}");
+        let without_radius = with("  kFbb: 0.2\n").replace("  kFaa: 0.20917410328468122\n", "");
+        let message = read(&without_radius, "p.yml").unwrap_err().to_string();
+        assert!(message.ends_with("fixes kFbb = kFaa, which is not given"), "{message}");
     }
 
     #[test]
