@@ -92,7 +92,7 @@ impl PrincipalBody {
     pub fn from_planar(body: &PlanarBody, what: &str, source: &str) -> Result<Self, ParamError> {
         let invalid = |parameter: &str, value: f64, expected: &str| ParamError::Invalid {
             source: source.to_string(),
-            parameter: format!("{what} {parameter}"),
+            parameter: format!("the {parameter} of the {what}"),
             value,
             expected: expected.to_string(),
         };
@@ -308,6 +308,6 @@ mod tests {
         let benchmark = BROWSER_JASON.to_benchmark();
         let heavy = PrincipalBody { mass: 100.0, ..BROWSER_JASON.rider };
         let message = PrincipalSet::from_benchmark(&benchmark, &heavy, "set.yml").unwrap_err().to_string();
-        assert!(message.starts_with("set.yml: rear frame without the rider mass = "), "{message}");
+        assert!(message.starts_with("set.yml: the mass of the rear frame without the rider = "), "{message}");
     }
 }
