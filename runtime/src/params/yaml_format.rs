@@ -281,8 +281,10 @@ struct Entry<'a> {
 /// it is for.
 pub fn read(text: &str, source: &str) -> Result<(Parameterization, YamlSet), ParamError> {
     let syntax = |line: usize, message: String| ParamError::Syntax { source: source.to_string(), line, message };
-    let documents = MarkedYaml::load_from_str(text)
-        .map_err(|error| syntax(error.marker().line(), format!("not valid YAML: {}", error.info())))?;
+    let documents = MarkedYaml::load_from_str(text).map_err(|error| {
+        let line = error.marker().line().max(1);
+        syntax(line, format!("not valid YAML: {}{}", error.info(), quoted_line(text, line)))
+    })?;
     let [root] = documents.as_slice() else {
         return Err(syntax(1, format!("expected one YAML document, found {}", documents.len())));
     };
@@ -351,6 +353,22 @@ pub fn parse(text: &str, source: &str, parameter_names: &[&str]) -> Result<(Para
 pub fn looks_like(text: &str) -> bool {
     text.lines().any(|line| line.starts_with("parameterization:") || line.starts_with("values:"))
 }
+
+/// `: `the line`` for a message, the line trimmed, cut at [`QUOTED_LINE_CHARS`] and its
+/// control characters shown as spaces (the message stays one line); empty for a blank or
+/// absent line.
+fn quoted_line(text: &str, line: usize) -> String {
+    let written = text.lines().nth(line - 1).map(str::trim).unwrap_or_default();
+    let mut quoted: String =
+        written.chars().take(QUOTED_LINE_CHARS).map(|c| if c.is_control() { ' ' } else { c }).collect();
+    if written.chars().count() > QUOTED_LINE_CHARS {
+        quoted.push('…');
+    }
+    if quoted.is_empty() { String::new() } else { format!(": `{quoted}`") }
+}
+
+/// The longest stretch of a line an error message quotes.
+const QUOTED_LINE_CHARS: usize = 60;
 
 fn line(node: &MarkedYaml) -> usize {
     node.span.start.line().max(1)
@@ -545,6 +563,16 @@ mod tests {
             error_of("parameterization: Meijaard2007\nvalues: 5\n").contains(":2: `values` is `5`: expected a mapping")
         );
         assert!(error_of("values: {}\n").contains("no `parameterization` key"));
+    }
+
+    #[test]
+    fn a_yaml_error_quotes_its_line() {
+        let twice = BENCHMARK.replace("  mR: 2.0\n", "  mR: 2.0\n  mR: 2.1\n");
+        assert_eq!(error_of(&twice), "set.yml:25: not valid YAML: duplicated key in mapping: `mR: 2.1`");
+        let digits = "1".repeat(80);
+        let long = BENCHMARK.replace("  mR: 2.0\n", &format!("  mR: 2.0\n  mR: 2.{digits}\n"));
+        let message = error_of(&long);
+        assert!(message.ends_with(&format!(": `mR: 2.{}…`", &digits[..54])), "{message}");
     }
 
     #[test]
