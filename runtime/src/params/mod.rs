@@ -122,7 +122,8 @@ impl Hasher for NameHasher {
 /// `model_parameter_names` lists (all of which the file must give).
 ///
 /// A file is read as a BicycleParameters YAML parameter set when its name ends in `.yml` or
-/// `.yaml` or when it has a top-level `parameterization:` or `values:` line; as TOML when
+/// `.yaml` or, not ending in `.toml`, it has a top-level `parameterization:` or `values:`
+/// line; as TOML when
 /// its name ends in `.toml` or when it has a TOML table header (`[…]`) or comment (`#`)
 /// line, which the BicycleParameters text format has not; otherwise as BicycleParameters
 /// text. Returns the set (its `source` is the path) and warnings about what was ignored, for
@@ -141,13 +142,16 @@ pub fn load_file(path: &Path, model_parameter_names: &[&str]) -> Result<(Paramet
 }
 
 fn is_yaml(path: &Path, text: &str) -> bool {
-    path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("yml") || ext.eq_ignore_ascii_case("yaml"))
-        || yaml_format::looks_like(text)
+    has_extension(path, &["yml", "yaml"]) || (!has_extension(path, &["toml"]) && yaml_format::looks_like(text))
 }
 
 fn is_toml(path: &Path, text: &str) -> bool {
-    path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"))
+    has_extension(path, &["toml"])
         || text.lines().map(str::trim_start).any(|line| line.starts_with('[') || line.starts_with('#'))
+}
+
+fn has_extension(path: &Path, extensions: &[&str]) -> bool {
+    path.extension().is_some_and(|ext| extensions.iter().any(|wanted| ext.eq_ignore_ascii_case(wanted)))
 }
 
 /// The 1-based line of byte `offset` in `text`.
@@ -192,6 +196,18 @@ mod tests {
         let not_toml = temporary_file("wrong.toml", TEXT);
         let error = load_file(&not_toml, &NAMES).unwrap_err().to_string();
         assert!(error.starts_with(&not_toml.display().to_string()), "{error}");
+    }
+
+    #[test]
+    fn load_file_detects_yaml_by_extension_and_by_content() {
+        let yaml = "parameterization: Meijaard2007\nvalues:\n  w: 1.02\n";
+        for name in ["set.yml", "set.YAML", "set.params"] {
+            // Read as YAML: the set lacks most benchmark parameters, which the error lists.
+            let error = load_file(&temporary_file(name, yaml), &BENCHMARK_PARAMETERS).unwrap_err().to_string();
+            assert!(error.contains("missing parameters: IBxx"), "{name}: {error}");
+        }
+        let as_toml = load_file(&temporary_file("set.toml", yaml), &NAMES).unwrap_err().to_string();
+        assert!(as_toml.contains("not valid TOML"), "{as_toml}");
     }
 
     #[test]
