@@ -1,19 +1,25 @@
 //! Parameter sets: named values (SI units) with optional measurement uncertainties.
 //!
-//! Two file formats are read: a flat TOML table ([`toml_format`]) and the
-//! `name = value+/-uncertainty` text files of BicycleParameters ([`text_format`]).
+//! Three file formats are read: a flat TOML table ([`toml_format`]), the
+//! `name = value+/-uncertainty` text files of BicycleParameters ([`text_format`]) and
+//! BicycleParameters' YAML parameter sets ([`yaml_format`]: benchmark, principal
+//! ([`principal`]) and leaning-rider ([`leaning_rider`]) sets, converted onto the parameters
+//! of the model they are for).
 //! [`library`] embeds the benchmark bicycle and the measured bicycles (and riders) of
 //! BicycleParameters; [`validate`] checks a parameter set for physical sense against a
 //! model's description.
 
 mod benchmark_bodies;
 mod error;
+pub mod leaning_rider;
 pub mod library;
 mod placement;
+pub mod principal;
 pub mod rider;
 pub mod text_format;
 pub mod toml_format;
 mod validate;
+pub mod yaml_format;
 
 pub(crate) use benchmark_bodies::Body;
 pub use library::BENCHMARK_PARAMETERS;
@@ -112,27 +118,40 @@ impl Hasher for NameHasher {
     }
 }
 
-/// Reads a parameter file in either format, keeping the parameters `model_parameter_names`
-/// lists (all of which the file must give).
+/// Reads a parameter file in any of the formats, keeping the parameters
+/// `model_parameter_names` lists (all of which the file must give).
 ///
-/// A file is read as TOML when its name ends in `.toml` or when it has a TOML table header
-/// (`[…]`) or comment (`#`) line, which the BicycleParameters text format has not; otherwise
-/// as BicycleParameters text. Returns the set (its `source` is the path) and warnings about
-/// what was ignored, for the caller to show.
+/// A file is read as a BicycleParameters YAML parameter set when its name ends in `.yml` or
+/// `.yaml` or, not ending in `.toml`, it has a top-level `parameterization:` or `values:`
+/// line; as TOML when
+/// its name ends in `.toml` or when it has a TOML table header (`[…]`) or comment (`#`)
+/// line, which the BicycleParameters text format has not; otherwise as BicycleParameters
+/// text. Returns the set (its `source` is the path) and warnings about what was ignored, for
+/// the caller to show.
 pub fn load_file(path: &Path, model_parameter_names: &[&str]) -> Result<(ParameterSet, Vec<String>), ParamError> {
     let text =
         crate::input_file::read_to_string(path).map_err(|error| ParamError::Io { path: path.to_path_buf(), error })?;
     let source = path.display().to_string();
-    if is_toml(path, &text) {
+    if is_yaml(path, &text) {
+        yaml_format::parse(&text, &source, model_parameter_names)
+    } else if is_toml(path, &text) {
         toml_format::parse(&text, &source, model_parameter_names).map(|set| (set, Vec::new()))
     } else {
         text_format::parse(&text, &source, model_parameter_names)
     }
 }
 
+fn is_yaml(path: &Path, text: &str) -> bool {
+    has_extension(path, &["yml", "yaml"]) || (!has_extension(path, &["toml"]) && yaml_format::looks_like(text))
+}
+
 fn is_toml(path: &Path, text: &str) -> bool {
-    path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"))
+    has_extension(path, &["toml"])
         || text.lines().map(str::trim_start).any(|line| line.starts_with('[') || line.starts_with('#'))
+}
+
+fn has_extension(path: &Path, extensions: &[&str]) -> bool {
+    path.extension().is_some_and(|ext| extensions.iter().any(|wanted| ext.eq_ignore_ascii_case(wanted)))
 }
 
 /// The 1-based line of byte `offset` in `text`.
@@ -194,6 +213,18 @@ mod tests {
         let not_toml = files.write("wrong.toml", TEXT);
         let error = load_file(&not_toml, &NAMES).unwrap_err().to_string();
         assert!(error.starts_with(&not_toml.display().to_string()), "{error}");
+    }
+
+    #[test]
+    fn load_file_detects_yaml_by_extension_and_by_content() {
+        let yaml = "parameterization: Meijaard2007\nvalues:\n  w: 1.02\n";
+        for name in ["set.yml", "set.YAML", "set.params"] {
+            // Read as YAML: the set lacks most benchmark parameters, which the error lists.
+            let error = load_file(&temporary_file(name, yaml), &BENCHMARK_PARAMETERS).unwrap_err().to_string();
+            assert!(error.contains("missing parameters: IBxx"), "{name}: {error}");
+        }
+        let as_toml = load_file(&temporary_file("set.toml", yaml), &NAMES).unwrap_err().to_string();
+        assert!(as_toml.contains("not valid TOML"), "{as_toml}");
     }
 
     #[test]
