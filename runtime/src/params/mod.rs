@@ -217,13 +217,14 @@ mod tests {
 
     #[test]
     fn load_file_detects_yaml_by_extension_and_by_content() {
+        let files = TestFiles::new("yaml");
         let yaml = "parameterization: Meijaard2007\nvalues:\n  w: 1.02\n";
         for name in ["set.yml", "set.YAML", "set.params"] {
             // Read as YAML: the set lacks most benchmark parameters, which the error lists.
-            let error = load_file(&temporary_file(name, yaml), &BENCHMARK_PARAMETERS).unwrap_err().to_string();
+            let error = load_file(&files.write(name, yaml), &BENCHMARK_PARAMETERS).unwrap_err().to_string();
             assert!(error.contains("missing parameters: IBxx"), "{name}: {error}");
         }
-        let as_toml = load_file(&temporary_file("set.toml", yaml), &NAMES).unwrap_err().to_string();
+        let as_toml = load_file(&files.write("set.toml", yaml), &NAMES).unwrap_err().to_string();
         assert!(as_toml.contains("not valid TOML"), "{as_toml}");
     }
 
