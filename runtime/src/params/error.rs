@@ -89,6 +89,16 @@ pub enum ParamError {
         /// The condition the value violates.
         expected: String,
     },
+    /// Raw measurements that do not determine the parameters (a missing or inconsistent
+    /// measurement); `line` where one line is at fault.
+    Measurements {
+        /// The file path or library name.
+        source: String,
+        /// The line at fault, if one is.
+        line: Option<usize>,
+        /// What is missing or wrong, naming the key.
+        message: String,
+    },
     /// A name that is not in the library.
     UnknownBicycle {
         /// The name asked for.
@@ -128,6 +138,8 @@ impl fmt::Display for ParamError {
             ParamError::Invalid { source, parameter, value, expected } => {
                 write!(f, "{source}: {parameter} = {value:?}: {expected}")
             }
+            ParamError::Measurements { source, line: Some(line), message } => write!(f, "{source}:{line}: {message}"),
+            ParamError::Measurements { source, line: None, message } => write!(f, "{source}: {message}"),
             ParamError::UnknownBicycle { name, known } => {
                 write!(f, "no bicycle `{name}` in the library; the bicycles are: {}", known.join(", "))
             }

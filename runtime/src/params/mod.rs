@@ -9,6 +9,7 @@
 mod benchmark_bodies;
 mod error;
 pub mod library;
+pub mod measured;
 mod placement;
 pub mod rider;
 pub mod text_format;
