@@ -84,8 +84,13 @@ impl Measurements {
     /// The benchmark parameters at the measured values, with their first-order uncertainties.
     pub fn estimate(&self) -> Result<Estimate, ParamError> {
         let count = self.readings.inputs.len();
-        let seeds: Vec<FirstOrder> =
-            self.readings.inputs.iter().enumerate().map(|(i, input)| FirstOrder::input(input.value, i, count)).collect();
+        let seeds: Vec<FirstOrder> = self
+            .readings
+            .inputs
+            .iter()
+            .enumerate()
+            .map(|(i, input)| FirstOrder::input(input.value, i, count))
+            .collect();
         let derived = moore::derive(&self.plan, &Quantities { readings: &self.readings, inputs: &seeds })?;
         let stds: Vec<f64> = self.readings.inputs.iter().map(|input| input.std).collect();
         let mut parameters = ParameterSet::new(&self.readings.source);

@@ -154,12 +154,17 @@ impl Plan {
                 } else {
                     "the parts are B (rear frame) and H (fork and handlebar), or B, S and G for a split fork"
                 };
-                return Err(measurement_error(readings, Some(*line), format!("`{key}`: no part `{letter}`; {expected}")));
+                return Err(measurement_error(
+                    readings,
+                    Some(*line),
+                    format!("`{key}`: no part `{letter}`; {expected}"),
+                ));
             }
         }
         let mut required: Vec<(&str, &str)> = ALWAYS.to_vec();
         required.push(ROD_PERIOD);
-        let geometry = if readings.keys.contains_key("w") { GeometryStyle::HeadTube } else { GeometryStyle::TableHeights };
+        let geometry =
+            if readings.keys.contains_key("w") { GeometryStyle::HeadTube } else { GeometryStyle::TableHeights };
         required.extend(if geometry == GeometryStyle::HeadTube { &HEAD_TUBE[..] } else { &TABLE_HEIGHTS[..] });
         required.extend(if split_fork { &SPLIT_FORK[..] } else { &WHOLE_FORK[..] });
         let flywheel = readings.keys.contains_key("mD");
@@ -197,7 +202,10 @@ impl Plan {
                 let orientation =
                     Orientation { alpha: alpha.clone(), distance: format!("a{suffix}"), period: format!("Tt{suffix}") };
                 for (key, what) in [
-                    (&orientation.distance, "the distance from the pendulum axis to the wheel centre in that orientation (m)"),
+                    (
+                        &orientation.distance,
+                        "the distance from the pendulum axis to the wheel centre in that orientation (m)",
+                    ),
                     (&orientation.period, "the torsional pendulum period in that orientation (s)"),
                 ] {
                     if !readings.keys.contains_key(key.as_str()) {
@@ -314,7 +322,9 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
         let l0 = q.get("l")? - r5 - r6;
         let ratio = l1.clone() / l0.clone();
         if ratio.value().abs() > 1.0 {
-            return Err(q.line_error("l", "the handlebar reference circle is farther above the axle than `l` reaches".into()));
+            return Err(
+                q.line_error("l", "the handlebar reference circle is farther above the axle than `l` reaches".into())
+            );
         }
         let l2 = l0 * ratio.asin().cos();
         let u1 = l2 * frame.lam.sin() - l1.clone() * frame.lam.cos();
@@ -431,7 +441,9 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let names = BENCHMARK_PARAMETERS.iter().copied().zip(&benchmark).chain(extra.iter().map(|(name, x)| (*name, x)));
     for (name, value) in names {
         if !value.value().is_finite() {
-            return Err(q.error(format!("the measurements give {name} = {}: they do not describe a bicycle", value.value())));
+            return Err(
+                q.error(format!("the measurements give {name} = {}: they do not describe a bicycle", value.value()))
+            );
         }
     }
     Ok(Derived { benchmark, extra })
@@ -452,7 +464,10 @@ fn table_geometry<R: Real>(q: &Quantities<R>, r_f: &R, r_r: &R) -> Result<(R, R,
     let b = h4? - h5? + (d4? - d3.clone()) * 0.5;
     let span = (d? + (d2 + d3) * 0.5).squared() - (a.clone() - b.clone()).squared();
     if span.value() <= 0.0 {
-        return Err(q.line_error("d", "the axles are closer than the offsets from the steer axis allow (d too small for a − b)".into()));
+        return Err(q.line_error(
+            "d",
+            "the axles are closer than the offsets from the steer axis allow (d too small for a − b)".into(),
+        ));
     }
     let c = span.sqrt();
     let sum = a.clone() + b.clone();
@@ -515,7 +530,10 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
                 let (first, second) = (&part.orientations[i].alpha, &part.orientations[j].alpha);
                 return Err(q.line_error(
                     second,
-                    format!("`{first}` and `{second}` hang {} along parallel lines, which do not locate its mass centre", part_name(part.letter)),
+                    format!(
+                        "`{first}` and `{second}` hang {} along parallel lines, which do not locate its mass centre",
+                        part_name(part.letter)
+                    ),
                 ));
             }
             let x = (lines.intercepts[i].clone() - lines.intercepts[j].clone()) / spread;
@@ -538,9 +556,8 @@ fn in_plane_inertia<R: Real>(q: &Quantities<R>, part: &Part, moments: &[R], beta
             [c.squared(), s.clone() * c * -2.0, s.squared()]
         })
         .collect();
-    let normal = |i: usize, j: usize| {
-        rows.iter().fold(R::constant(0.0), |sum, row| sum + row[i].clone() * row[j].clone())
-    };
+    let normal =
+        |i: usize, j: usize| rows.iter().fold(R::constant(0.0), |sum, row| sum + row[i].clone() * row[j].clone());
     let matrix: [[R; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| normal(i, j)));
     let rhs: [R; 3] = std::array::from_fn(|i| {
         rows.iter().zip(moments).fold(R::constant(0.0), |sum, (row, j)| sum + row[i].clone() * j.clone())
@@ -551,18 +568,24 @@ fn in_plane_inertia<R: Real>(q: &Quantities<R>, part: &Part, moments: &[R], beta
         let keys: Vec<&str> = part.orientations.iter().map(|o| o.alpha.as_str()).collect();
         return Err(q.line_error(
             keys[0],
-            format!("the orientations of {} ({}) do not determine its in-plane inertia: hang it at more distinct angles", part_name(part.letter), keys.join(", ")),
+            format!(
+                "the orientations of {} ({}) do not determine its in-plane inertia: hang it at more distinct angles",
+                part_name(part.letter),
+                keys.join(", ")
+            ),
         ));
     }
     // Cramer's rule: each unknown is the determinant with its column replaced by the rhs.
     Ok(std::array::from_fn(|column| {
-        let replaced: [[R; 3]; 3] =
-            std::array::from_fn(|i| std::array::from_fn(|j| if j == column { rhs[i].clone() } else { matrix[i][j].clone() }));
+        let replaced: [[R; 3]; 3] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| if j == column { rhs[i].clone() } else { matrix[i][j].clone() })
+        });
         determinant(&replaced) / det.clone()
     }))
 }
 
 fn determinant<R: Real>(m: &[[R; 3]; 3]) -> R {
-    let minor = |a: usize, b: usize, c: usize, d: usize| m[1][a].clone() * m[2][b].clone() - m[1][c].clone() * m[2][d].clone();
+    let minor =
+        |a: usize, b: usize, c: usize, d: usize| m[1][a].clone() * m[2][b].clone() - m[1][c].clone() * m[2][d].clone();
     m[0][0].clone() * minor(1, 2, 2, 1) - m[0][1].clone() * minor(0, 2, 2, 0) + m[0][2].clone() * minor(0, 1, 1, 0)
 }

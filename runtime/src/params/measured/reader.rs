@@ -69,7 +69,9 @@ impl Readings {
         };
         let (key, list) = content.split_once('=').ok_or_else(malformed)?;
         let key = key.trim();
-        if !key.starts_with(|c: char| c.is_ascii_alphabetic()) || !key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        if !key.starts_with(|c: char| c.is_ascii_alphabetic())
+            || !key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
             return Err(malformed());
         }
         if let Some(first) = self.keys.get(key) {
@@ -104,9 +106,12 @@ impl Readings {
             Some((value, std)) => (value, Some(std)),
             None => (item, None),
         };
-        let value = finite(value).ok_or_else(|| bad_value(item, "a finite number, optionally +/- its standard uncertainty"))?;
+        let value =
+            finite(value).ok_or_else(|| bad_value(item, "a finite number, optionally +/- its standard uncertainty"))?;
         let std = match std {
-            Some(std) => finite(std).filter(|s| *s >= 0.0).ok_or_else(|| bad_value(std, "a finite standard uncertainty ≥ 0"))?,
+            Some(std) => {
+                finite(std).filter(|s| *s >= 0.0).ok_or_else(|| bad_value(std, "a finite standard uncertainty ≥ 0"))?
+            }
             None => 0.0,
         };
         match positive_quantity(key) {
