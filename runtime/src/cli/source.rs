@@ -1,12 +1,14 @@
 //! Where a command's model and parameter set come from: `--model`, and one of `--params`,
 //! `--bicycle` (the embedded library), `--geometry` (parameters generated from frame and
-//! rider dimensions) or the embedded benchmark bicycle.
+//! rider dimensions), `--measured` (parameters from raw pendulum measurements) or the
+//! embedded benchmark bicycle.
 
 use std::path::{Path, PathBuf};
 
 use bikedyn::control::{Feedback, Gain};
 use bikedyn::geometry::Geometry;
 use bikedyn::models::{self, Model};
+use bikedyn::params::measured::{Estimate, Measurements};
 use bikedyn::params::{self, Strictness, library};
 use bikedyn::{Design, ParameterSet};
 use clap::Args;
@@ -28,6 +30,11 @@ pub struct Source {
     /// benchmark parameters are generated; see `bikedyn estimate`
     #[arg(long, value_name = "FILE", conflicts_with_all = ["params", "bicycle"])]
     pub geometry: Option<PathBuf>,
+    /// Raw measurements (BicycleParameters' `NAMEMeasured.txt`: masses, lengths, angles and
+    /// pendulum periods), from which the benchmark parameters and their standard
+    /// uncertainties are computed by Moore's method; see `bikedyn estimate --measured`
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["params", "bicycle", "geometry"])]
+    pub measured: Option<PathBuf>,
     /// Refuse, instead of warning about, values outside the plausible range the model's spec
     /// declares and inertias whose principal moments miss the triangle inequality (which
     /// measured data can, within its uncertainty)
@@ -78,17 +85,23 @@ impl Source {
 
     fn parameters(&self, model: &Model) -> Result<ParameterSet, String> {
         let names: Vec<&str> = model.parameters.iter().map(|p| p.name).collect();
-        Ok(match (&self.params, &self.bicycle, &self.geometry) {
-            (Some(path), _, _) => {
+        Ok(match (&self.params, &self.bicycle, &self.geometry, &self.measured) {
+            (Some(path), ..) => {
                 let (set, ignored) = params::load_file(path, &names).map_err(|e| e.to_string())?;
                 ignored.iter().for_each(|w| warnings::warn(format!("{}: {w}", path.display())));
                 set
             }
-            (None, Some(name), _) => library::bicycle(name).map_err(|e| e.to_string())?,
-            (None, None, Some(path)) => load_geometry(path)?.benchmark_parameters().map_err(|e| e.to_string())?,
-            (None, None, None) => library::benchmark(),
+            (None, Some(name), ..) => library::bicycle(name).map_err(|e| e.to_string())?,
+            (None, None, Some(path), _) => load_geometry(path)?.benchmark_parameters().map_err(|e| e.to_string())?,
+            (None, None, None, Some(path)) => estimate_from_measured(path)?.parameters,
+            (None, None, None, None) => library::benchmark(),
         })
     }
+}
+
+/// The benchmark parameters, with their uncertainties, from a raw measurement file.
+pub fn estimate_from_measured(path: &Path) -> Result<Estimate, String> {
+    Measurements::from_file(path).and_then(|measurements| measurements.estimate()).map_err(|e| e.to_string())
 }
 
 /// Reads a geometry file; its warnings go to [`warnings`].

@@ -196,6 +196,7 @@ pub fn summary() -> Result<(), String> {
         params: None,
         bicycle: None,
         geometry: None,
+        measured: None,
         strict: false,
         gain: Vec::new(),
     };

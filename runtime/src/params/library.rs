@@ -1,7 +1,10 @@
 //! The embedded library: the Meijaard et al. (2007) benchmark bicycle and the measured
 //! bicycles and riders of BicycleParameters (see `runtime/data/README.md`), compiled into
-//! the program so that no data files are needed at run time.
+//! the program so that no data files are needed at run time. Bicycles with stored benchmark
+//! parameters use them; those with only raw measurements are computed from them
+//! ([`measured`](super::measured)).
 
+use super::measured::Measurements;
 use super::{ParamError, ParameterSet, Strictness, Warning, rider, text_format, toml_format, validate};
 use crate::models;
 
@@ -97,6 +100,14 @@ struct Bicycle {
     text: &'static str,
 }
 
+/// A bicycle of BicycleParameters with only raw measurements, `RawData/NAMEMeasured.txt`.
+struct RawBicycle {
+    name: &'static str,
+    description: &'static str,
+    file: &'static str,
+    text: &'static str,
+}
+
 /// A BicycleParameters rider file: a rider on one of the bicycles.
 struct RiderOn {
     entry: &'static str,
@@ -119,6 +130,23 @@ macro_rules! bicycle {
             description: $description,
             file: bicycle_file!($name),
             text: include_str!(concat!("../../data/bicycleparameters/", bicycle_file!($name))),
+        }
+    };
+}
+
+macro_rules! raw_file {
+    ($name:literal) => {
+        concat!("bicycles/", $name, "/RawData/", $name, "Measured.txt")
+    };
+}
+
+macro_rules! raw_bicycle {
+    ($name:literal, $description:literal) => {
+        RawBicycle {
+            name: $name,
+            description: $description,
+            file: raw_file!($name),
+            text: include_str!(concat!("../../data/bicycleparameters/", raw_file!($name))),
         }
     };
 }
@@ -159,6 +187,18 @@ const BICYCLES: [Bicycle; 12] = [
     bicycle!("Yellowrev", "The Yellow road bicycle with its fork reversed"),
 ];
 
+const RAW_BICYCLES: [RawBicycle; 3] = [
+    raw_bicycle!(
+        "Gyro",
+        "Small bicycle with a flywheel in its front wheel (the flywheel is ignored), from raw measurements"
+    ),
+    raw_bicycle!(
+        "Rigidcl",
+        "The instrumented Surly 1x1 (Rigid) as set up for its rider experiments, with a split fork, from raw measurements"
+    ),
+    raw_bicycle!("Stratos", "Batavus Stratos Deluxe, from raw measurements"),
+];
+
 const RIDERS: [RiderOn; 3] = [
     jason_on!("Balanceassistv1", "Balance-assist bicycle with rider Jason as one rigid body"),
     jason_on!("Browser", "Batavus Browser with rider Jason as one rigid body"),
@@ -167,11 +207,16 @@ const RIDERS: [RiderOn; 3] = [
 
 enum Entry {
     Bicycle(&'static Bicycle),
+    Raw(&'static RawBicycle),
     WithRider(&'static RiderOn),
 }
 
 fn all() -> impl Iterator<Item = Entry> {
-    BICYCLES.iter().map(Entry::Bicycle).chain(RIDERS.iter().map(Entry::WithRider))
+    BICYCLES
+        .iter()
+        .map(Entry::Bicycle)
+        .chain(RAW_BICYCLES.iter().map(Entry::Raw))
+        .chain(RIDERS.iter().map(Entry::WithRider))
 }
 
 /// How messages name an embedded file.
@@ -183,6 +228,7 @@ impl Entry {
     fn name(&self) -> &'static str {
         match self {
             Entry::Bicycle(bicycle) => bicycle.name,
+            Entry::Raw(bicycle) => bicycle.name,
             Entry::WithRider(rider) => rider.entry,
         }
     }
@@ -190,6 +236,7 @@ impl Entry {
     fn description(&self) -> &'static str {
         match self {
             Entry::Bicycle(bicycle) => bicycle.description,
+            Entry::Raw(bicycle) => bicycle.description,
             Entry::WithRider(rider) => rider.description,
         }
     }
@@ -199,6 +246,18 @@ impl Entry {
         let (mut set, warnings) = match self {
             Entry::Bicycle(bicycle) => {
                 text_format::parse(bicycle.text, &embedded(bicycle.file), &BENCHMARK_PARAMETERS)?
+            }
+            Entry::Raw(bicycle) => {
+                let estimate = Measurements::parse(bicycle.text, &embedded(bicycle.file))?.estimate()?;
+                let ignored = estimate.extra.iter().map(|(name, _, _)| name.as_str()).collect::<Vec<_>>();
+                let warnings = (!ignored.is_empty()).then(|| {
+                    format!(
+                        "{}: ignored: {} (parts that are not bodies of the model)",
+                        embedded(bicycle.file),
+                        ignored.join(", ")
+                    )
+                });
+                (estimate.parameters, warnings.into_iter().collect())
             }
             Entry::WithRider(on) => {
                 let bicycle = BICYCLES.iter().find(|bicycle| bicycle.name == on.bicycle).ok_or_else(|| {
@@ -251,6 +310,9 @@ mod tests {
                 "Tms",
                 "Yellow",
                 "Yellowrev",
+                "Gyro",
+                "Rigidcl",
+                "Stratos",
                 "Balanceassistv1+Jason",
                 "Browser+Jason",
                 "Rigid+Jason",
@@ -303,19 +365,34 @@ mod tests {
     }
 
     #[test]
+    fn raw_only_bicycles_are_computed_from_their_measurements() {
+        for name in ["Gyro", "Rigidcl", "Stratos"] {
+            let set = bicycle(name).unwrap();
+            let file = format!("data/bicycleparameters/bicycles/{name}/RawData/{name}Measured.txt");
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+            let estimate = Measurements::from_file(&path).unwrap().estimate().unwrap();
+            assert_eq!(set.iter().collect::<Vec<_>>(), estimate.parameters.iter().collect::<Vec<_>>(), "{name}");
+            assert_eq!(set.uncertainty("lam"), estimate.parameters.uncertainty("lam"), "{name}");
+            assert_eq!(set.source, name);
+        }
+        let [warning] = entry("Gyro").warnings.try_into().unwrap();
+        assert!(warning.ends_with("ignored: mD, IDxx, IDyy (parts that are not bodies of the model)"), "{warning}");
+    }
+
+    #[test]
     fn names_match_in_any_case() {
         assert_eq!(bicycle("browser+JASON").unwrap().source, "Browser+Jason");
     }
 
     #[test]
     fn unknown_name_lists_the_usable_bicycles() {
-        let error = bicycle("Stratos").unwrap_err();
+        let error = bicycle("Bianchi").unwrap_err();
         let ParamError::UnknownBicycle { ref known, .. } = error else { panic!("{error}") };
         let usable: Vec<&str> =
             entries().into_iter().filter(|entry| entry.valid.is_ok()).map(|entry| entry.name).collect();
         assert_eq!(*known, usable);
         assert!(known.iter().any(|name| name == "Browser") && !known.iter().any(|name| name == "Tms"));
-        assert!(error.to_string().contains("Stratos"), "{error}");
+        assert!(error.to_string().contains("Bianchi"), "{error}");
     }
 
     #[test]
