@@ -1,18 +1,20 @@
 //! Property-based fuzzing of every reader of user input: the model-spec parser, the parameter
-//! readers (TOML and BicycleParameters text), the geometry reader with what it generates, and
+//! readers (TOML and BicycleParameters text), the geometry reader with what it generates, the
+//! raw-measurement reader (BicycleParameters' `Measured.txt`) with the parameters it derives, and
 //! the speed grid. Inputs are random texts and mutations of the shipped files (bytes deleted,
 //! fragments and extreme numbers inserted, numbers replaced); no input may panic, and every
 //! error must name the file it came from (and, through it, the line or key).
 //!
-//! The short run (`cargo test`) takes [`SHORT_RUN`] cases per reader, 12 000 in all; the long
+//! The short run (`cargo test`) takes [`SHORT_RUN`] cases per reader, 16 000 in all; the long
 //! run, `cargo test -p bikedyn --test integration --release fuzz_long -- --ignored`, takes
-//! [`LONG_RUN`] per reader, 1.2 million in all.
+//! [`LONG_RUN`] per reader, 1.6 million in all.
 
 use std::path::Path;
 
 use bikedyn::analysis::SpeedGrid;
 use bikedyn::geometry::Geometry;
 use bikedyn::models;
+use bikedyn::params::measured::Measurements;
 use bikedyn::params::{BENCHMARK_PARAMETERS, text_format, toml_format};
 use bikedyn::{Design, ParameterSet};
 use proptest::prelude::*;
@@ -26,6 +28,12 @@ const SOURCE: &str = "fuzzed.toml";
 
 const BENCHMARK: &str = include_str!("../../data/benchmark.toml");
 const NOMINAL: &str = include_str!("../../data/nominal-bicycle.toml");
+/// Raw measurements of both geometry styles: head tube (Browser), table heights with a split
+/// fork and repeated measurements (Rigidcl).
+const BROWSER_MEASURED: &str =
+    include_str!("../../data/bicycleparameters/bicycles/Browser/RawData/BrowserMeasured.txt");
+const RIGIDCL_MEASURED: &str =
+    include_str!("../../data/bicycleparameters/bicycles/Rigidcl/RawData/RigidclMeasured.txt");
 
 fn whipple_spec() -> String {
     std::fs::read_to_string(model_spec::models_dir().join("whipple.toml")).expect("the Whipple spec")
@@ -182,6 +190,19 @@ fn geometry(text: &str) {
     }
 }
 
+fn measured(text: &str) {
+    match Measurements::parse(text, SOURCE).and_then(|measurements| measurements.estimate()) {
+        Ok(estimate) => {
+            for (name, value) in estimate.parameters.iter() {
+                let std = estimate.parameters.uncertainty(name);
+                assert!(value.is_finite() && std.is_some_and(f64::is_finite), "{name} = {value} ± {std:?}\n{text}");
+            }
+            designed(estimate.parameters, text)
+        }
+        Err(error) => names_the_source(error, text),
+    }
+}
+
 fn spec(text: &str) {
     if let Err(error) = model_spec::parse(text, Path::new(SOURCE)) {
         names_the_source(error, text);
@@ -216,6 +237,8 @@ fn all_readers(cases: u32) {
     run(cases, text_around(BENCHMARK.to_string()), toml_parameters);
     run(cases, text_around(benchmark_text()), text_parameters);
     run(cases, text_around(NOMINAL.to_string()), geometry);
+    run(cases, text_around(BROWSER_MEASURED.to_string()), measured);
+    run(cases, text_around(RIGIDCL_MEASURED.to_string()), measured);
     run(cases, text_around(whipple_spec()), spec);
     run(cases, grids(), speed_grid);
     // Parameter values anywhere in f64, in both formats.

@@ -8,6 +8,7 @@ mod cli_contract;
 mod cli_control;
 mod cli_design;
 mod cli_geometry;
+mod cli_measured;
 mod cli_models;
 mod cli_output;
 mod cli_simulate;

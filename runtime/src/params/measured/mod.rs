@@ -95,16 +95,31 @@ impl Measurements {
         let stds: Vec<f64> = self.readings.inputs.iter().map(|input| input.std).collect();
         let mut parameters = ParameterSet::new(&self.readings.source);
         let mut sensitivities = Vec::with_capacity(BENCHMARK_PARAMETERS.len());
+        let std = |name: &str, quantity: &FirstOrder| {
+            let std = quantity.std(&stds);
+            if std.is_finite() {
+                Ok(std)
+            } else {
+                Err(ParamError::Measurements {
+                    source: self.readings.source.clone(),
+                    line: None,
+                    message: format!(
+                        "{name} = {} has no finite first-order uncertainty: the measurements are at a singular configuration",
+                        quantity.value
+                    ),
+                })
+            }
+        };
         for (name, quantity) in BENCHMARK_PARAMETERS.iter().zip(&derived.benchmark) {
             parameters.set_static(name, quantity.value);
-            parameters.set_uncertainty(*name, quantity.std(&stds));
+            parameters.set_uncertainty(*name, std(name, quantity)?);
             sensitivities.push((name.to_string(), (0..count).map(|i| quantity.derivative(i)).collect()));
         }
         let extra = derived
             .extra
             .iter()
-            .map(|(name, quantity)| (name.to_string(), quantity.value, quantity.std(&stds)))
-            .collect();
+            .map(|(name, quantity)| Ok((name.to_string(), quantity.value, std(name, quantity)?)))
+            .collect::<Result<_, ParamError>>()?;
         Ok(Estimate { parameters, sensitivities, extra })
     }
 
