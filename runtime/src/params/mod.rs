@@ -89,11 +89,11 @@ impl ParameterSet {
     }
 }
 
-/// FNV-1a: parameter names are a few bytes, for which it is several times quicker than the
+/// FNV-1a: parameter names (and the keys of raw measurement files) are a few bytes, for which it is several times quicker than the
 /// standard library's keyed hash (whose protection against chosen collisions a parameter
 /// set, a few dozen names, does not need).
 #[derive(Debug, Clone, Copy)]
-struct NameHasher(u64);
+pub(crate) struct NameHasher(u64);
 
 impl Default for NameHasher {
     fn default() -> Self {

@@ -3,6 +3,7 @@
 //! measurements stay correlated. [`Real`] lets Moore's method run on it and on plain `f64`
 //! (for Monte Carlo samples) from one source.
 
+use std::cell::RefCell;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// The arithmetic Moore's method needs, on `f64` and on [`FirstOrder`].
@@ -12,6 +13,10 @@ pub(crate) trait Real:
     + Sub<Output = Self>
     + Mul<Output = Self>
     + Div<Output = Self>
+    + for<'a> Add<&'a Self, Output = Self>
+    + for<'a> Sub<&'a Self, Output = Self>
+    + for<'a> Mul<&'a Self, Output = Self>
+    + for<'a> Div<&'a Self, Output = Self>
     + Neg<Output = Self>
     + Add<f64, Output = Self>
     + Sub<f64, Output = Self>
@@ -64,16 +69,54 @@ impl Real for f64 {
 
 /// A value and its derivatives with respect to every independent input. An empty gradient
 /// stands for zeros, so constants allocate nothing.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub(crate) struct FirstOrder {
     pub value: f64,
     pub gradient: Vec<f64>,
 }
 
+/// Most spare gradient buffers kept per thread.
+const MOST_SPARE_BUFFERS: usize = 64;
+
+thread_local! {
+    /// Gradient buffers of dropped quantities, for the next ones: an estimate makes about a
+    /// thousand short-lived gradients of one length, and taking them from the allocator was
+    /// most of its time.
+    static SPARE_BUFFERS: RefCell<Vec<Vec<f64>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// An empty buffer, a spare one when there is one.
+fn buffer() -> Vec<f64> {
+    SPARE_BUFFERS.with_borrow_mut(Vec::pop).unwrap_or_default()
+}
+
+impl Drop for FirstOrder {
+    fn drop(&mut self) {
+        if self.gradient.capacity() > 0 {
+            let mut gradient = std::mem::take(&mut self.gradient);
+            gradient.clear();
+            SPARE_BUFFERS.with_borrow_mut(|spare| {
+                if spare.len() < MOST_SPARE_BUFFERS {
+                    spare.push(gradient);
+                }
+            });
+        }
+    }
+}
+
+impl Clone for FirstOrder {
+    fn clone(&self) -> Self {
+        let mut gradient = buffer();
+        gradient.extend_from_slice(&self.gradient);
+        Self { value: self.value, gradient }
+    }
+}
+
 impl FirstOrder {
     /// Input `index` of `count`, at `value`: its derivative is 1 with respect to itself.
     pub fn input(value: f64, index: usize, count: usize) -> Self {
-        let mut gradient = vec![0.0; count];
+        let mut gradient = buffer();
+        gradient.resize(count, 0.0);
         gradient[index] = 1.0;
         Self { value, gradient }
     }
@@ -91,22 +134,33 @@ impl FirstOrder {
 
     /// f(self) where f′(self) = `slope`.
     fn chain(&self, value: f64, slope: f64) -> Self {
-        Self { value, gradient: self.gradient.iter().map(|d| d * slope).collect() }
+        let mut gradient = buffer();
+        gradient.extend(self.gradient.iter().map(|d| d * slope));
+        Self { value, gradient }
     }
 
     /// The quantity of `value` whose gradient is `da`·∇a + `db`·∇b, on the buffer of an
     /// operand (the dense gradients have one length, the inputs' count).
-    fn combine(a: Self, b: Self, value: f64, da: f64, db: f64) -> Self {
+    fn combine(mut a: Self, b: &Self, value: f64, da: f64, db: f64) -> Self {
         let gradient = match (a.gradient.is_empty(), b.gradient.is_empty()) {
-            (_, true) => scaled(a.gradient, da),
-            (true, false) => scaled(b.gradient, db),
+            (_, true) => scaled(std::mem::take(&mut a.gradient), da),
+            (true, false) => {
+                let mut gradient = buffer();
+                gradient.extend(b.gradient.iter().map(|y| db * y));
+                gradient
+            }
             (false, false) => {
-                let mut gradient = a.gradient;
+                let mut gradient = std::mem::take(&mut a.gradient);
                 gradient.iter_mut().zip(&b.gradient).for_each(|(x, y)| *x = da * *x + db * y);
                 gradient
             }
         };
         Self { value, gradient }
+    }
+
+    /// The gradient, moved out (`self` is left a constant).
+    fn take_gradient(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.gradient)
     }
 }
 
@@ -117,70 +171,64 @@ fn scaled(mut gradient: Vec<f64>, factor: f64) -> Vec<f64> {
     gradient
 }
 
-impl Add for FirstOrder {
-    type Output = Self;
-    fn add(self, rhs: Self) -> Self {
-        let value = self.value + rhs.value;
-        Self::combine(self, rhs, value, 1.0, 1.0)
-    }
+/// `impl $trait for FirstOrder` with a borrowed and an owned right-hand side: the value and
+/// the two partial derivatives of the operation.
+macro_rules! binary_operation {
+    ($trait:ident, $method:ident, |$a:ident, $b:ident| $value:expr, $da:expr, $db:expr) => {
+        impl<'r> $trait<&'r FirstOrder> for FirstOrder {
+            type Output = FirstOrder;
+            fn $method(self, rhs: &'r FirstOrder) -> FirstOrder {
+                let ($a, $b) = (self.value, rhs.value);
+                FirstOrder::combine(self, rhs, $value, $da, $db)
+            }
+        }
+
+        impl $trait for FirstOrder {
+            type Output = FirstOrder;
+            fn $method(self, rhs: FirstOrder) -> FirstOrder {
+                self.$method(&rhs)
+            }
+        }
+    };
 }
 
-impl Sub for FirstOrder {
-    type Output = Self;
-    fn sub(self, rhs: Self) -> Self {
-        let value = self.value - rhs.value;
-        Self::combine(self, rhs, value, 1.0, -1.0)
-    }
-}
-
-impl Mul for FirstOrder {
-    type Output = Self;
-    fn mul(self, rhs: Self) -> Self {
-        let (a, b) = (self.value, rhs.value);
-        Self::combine(self, rhs, a * b, b, a)
-    }
-}
-
-impl Div for FirstOrder {
-    type Output = Self;
-    fn div(self, rhs: Self) -> Self {
-        let (a, b) = (self.value, rhs.value);
-        Self::combine(self, rhs, a / b, 1.0 / b, -a / (b * b))
-    }
-}
+binary_operation!(Add, add, |a, b| a + b, 1.0, 1.0);
+binary_operation!(Sub, sub, |a, b| a - b, 1.0, -1.0);
+binary_operation!(Mul, mul, |a, b| a * b, b, a);
+binary_operation!(Div, div, |a, b| a / b, 1.0 / b, -a / (b * b));
 
 impl Neg for FirstOrder {
     type Output = Self;
-    fn neg(self) -> Self {
-        Self { value: -self.value, gradient: scaled(self.gradient, -1.0) }
+    fn neg(mut self) -> Self {
+        Self { value: -self.value, gradient: scaled(self.take_gradient(), -1.0) }
     }
 }
 
 impl Add<f64> for FirstOrder {
     type Output = Self;
-    fn add(self, rhs: f64) -> Self {
-        Self { value: self.value + rhs, gradient: self.gradient }
+    fn add(mut self, rhs: f64) -> Self {
+        Self { value: self.value + rhs, gradient: self.take_gradient() }
     }
 }
 
 impl Sub<f64> for FirstOrder {
     type Output = Self;
-    fn sub(self, rhs: f64) -> Self {
-        Self { value: self.value - rhs, gradient: self.gradient }
+    fn sub(mut self, rhs: f64) -> Self {
+        Self { value: self.value - rhs, gradient: self.take_gradient() }
     }
 }
 
 impl Mul<f64> for FirstOrder {
     type Output = Self;
-    fn mul(self, rhs: f64) -> Self {
-        Self { value: self.value * rhs, gradient: scaled(self.gradient, rhs) }
+    fn mul(mut self, rhs: f64) -> Self {
+        Self { value: self.value * rhs, gradient: scaled(self.take_gradient(), rhs) }
     }
 }
 
 impl Div<f64> for FirstOrder {
     type Output = Self;
-    fn div(self, rhs: f64) -> Self {
-        Self { value: self.value / rhs, gradient: scaled(self.gradient, 1.0 / rhs) }
+    fn div(mut self, rhs: f64) -> Self {
+        Self { value: self.value / rhs, gradient: scaled(self.take_gradient(), 1.0 / rhs) }
     }
 }
 

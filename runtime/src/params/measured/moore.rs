@@ -39,6 +39,9 @@ struct Orientation {
 #[derive(Debug, Clone)]
 struct Part {
     letter: char,
+    /// The keys of its mass and compound pendulum period.
+    mass: String,
+    compound_period: String,
     orientations: Vec<Orientation>,
 }
 
@@ -196,7 +199,12 @@ impl Plan {
                     ),
                 ));
             }
-            let mut part = Part { letter, orientations: Vec::new() };
+            let mut part = Part {
+                letter,
+                mass: format!("m{letter}"),
+                compound_period: format!("Tc{letter}1"),
+                orientations: Vec::new(),
+            };
             for (line, alpha) in hung {
                 let suffix = &alpha["alpha".len()..];
                 let orientation =
@@ -265,7 +273,7 @@ impl<R: Real> Quantities<'_, R> {
             .get(key)
             .ok_or_else(|| measurement_error(self.readings, None, format!("missing `{key}`")))?;
         let readings = &self.inputs[entry.first..entry.first + entry.count];
-        let sum = readings[1..].iter().fold(readings[0].clone(), |sum, x| sum + x.clone());
+        let sum = readings[1..].iter().fold(readings[0].clone(), |sum, x| sum + x);
         Ok(if entry.count == 1 { sum } else { sum / entry.count as f64 })
     }
 
@@ -281,12 +289,12 @@ impl<R: Real> Quantities<'_, R> {
 /// The moment of inertia about the pivot's parallel axis through the mass centre of a
 /// body of mass `m` hung `l` below a pivot, oscillating with period `t`.
 fn compound_pendulum_inertia<R: Real>(m: &R, g: &R, l: &R, t: &R) -> R {
-    (t.clone() / (2.0 * PI)).squared() * m.clone() * g.clone() * l.clone() - m.clone() * l.squared()
+    t.squared() * m * g * l / (4.0 * PI * PI) - l.squared() * m
 }
 
 /// The moment of inertia of a body on a torsional pendulum of stiffness `k`, period `t`.
 fn torsional_pendulum_inertia<R: Real>(k: &R, t: &R) -> R {
-    k.clone() * t.squared() / (4.0 * PI * PI)
+    t.squared() * k / (4.0 * PI * PI)
 }
 
 /// A part's in-plane geometry and pendulum lines.
@@ -318,16 +326,16 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     // (l1) and along (l2) the steer axis, and in benchmark axes (u1, u2).
     let handlebar_reference = if plan.split_fork {
         let (r5, r6) = (q.get("d5")? / 2.0, q.get("d6")? / 2.0);
-        let l1 = q.get("h7")? - q.get("h6")? + r5.clone() - r6.clone();
+        let l1 = q.get("h7")? - q.get("h6")? + &r5 - &r6;
         let l0 = q.get("l")? - r5 - r6;
-        let ratio = l1.clone() / l0.clone();
+        let ratio = l1.clone() / &l0;
         if ratio.value().abs() > 1.0 {
             return Err(
                 q.line_error("l", "the handlebar reference circle is farther above the axle than `l` reaches".into())
             );
         }
         let l2 = l0 * ratio.asin().cos();
-        let u1 = l2 * frame.lam.sin() - l1.clone() * frame.lam.cos();
+        let u1 = l2 * frame.lam.sin() - frame.lam.cos() * &l1;
         let u2 = u1.clone() / frame.lam.tan() + l1 / frame.lam.sin();
         Some((u1, u2))
     } else {
@@ -358,21 +366,15 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let mut inertias: BTreeMap<char, [R; 4]> = BTreeMap::new(); // xx, yy, zz, xz
     for part in &plan.parts {
         let (x, z) = centre(part.letter);
-        let (mass, pivot_distance) = match part.letter {
-            'B' => (m_b.clone(), (x.squared() + (z + frame.r_r.clone()).squared()).sqrt()),
-            'G' => {
-                let (u1, u2) = handlebar_reference.clone().expect("a handlebar part is planned only for a split fork");
-                let dx = x - frame.w.clone() + u1;
-                let dz = z + frame.r_f.clone() + u2;
-                (q.get("mG")?, (dx.squared() + dz.squared()).sqrt())
-            }
-            letter => {
-                let dx = x - frame.w.clone();
-                let dz = z + frame.r_f.clone();
-                (q.get(&format!("m{letter}"))?, (dx.squared() + dz.squared()).sqrt())
-            }
+        // The pivot, on the wheel axle (or, for the handlebar, its reference point), to the
+        // mass centre.
+        let (dx, dz) = match (part.letter, &handlebar_reference) {
+            ('B', _) => (x, z + &frame.r_r),
+            ('G', Some((u1, u2))) => (x - &frame.w + u1, z + &frame.r_f + u2),
+            _ => (x - &frame.w, z + &frame.r_f),
         };
-        let i_yy = compound_pendulum_inertia(&mass, &g, &pivot_distance, &q.get(&format!("Tc{}1", part.letter))?);
+        let pivot_distance = (dx.squared() + dz.squared()).sqrt();
+        let i_yy = compound_pendulum_inertia(&q.get(&part.mass)?, &g, &pivot_distance, &q.get(&part.compound_period)?);
         let moments: Vec<R> = part
             .orientations
             .iter()
@@ -386,18 +388,13 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let (m_h, (x_h, z_h), i_h) = if plan.split_fork {
         let (m_s, m_g) = (q.get("mS")?, q.get("mG")?);
         let ((x_s, z_s), (x_g, z_g)) = (centre('S'), centre('G'));
-        let m_h = m_s.clone() + m_g.clone();
-        let x_h = (m_s.clone() * x_s.clone() + m_g.clone() * x_g.clone()) / m_h.clone();
-        let z_h = (m_s.clone() * z_s.clone() + m_g.clone() * z_g.clone()) / m_h.clone();
+        let m_h = m_s.clone() + &m_g;
+        let x_h = (m_s.clone() * &x_s + m_g.clone() * &x_g) / &m_h;
+        let z_h = (m_s.clone() * &z_s + m_g.clone() * &z_g) / &m_h;
         let shifted = |letter: char, m: &R, x: &R, z: &R| {
             let [xx, yy, zz, xz] = inertias[&letter].clone();
-            let (dx, dz) = (x.clone() - x_h.clone(), z.clone() - z_h.clone());
-            [
-                xx + m.clone() * dz.squared(),
-                yy + m.clone() * (dx.squared() + dz.squared()),
-                zz + m.clone() * dx.squared(),
-                xz - m.clone() * dx * dz,
-            ]
+            let (dx, dz) = (x.clone() - &x_h, z.clone() - &z_h);
+            [xx + dz.squared() * m, yy + (dx.squared() + dz.squared()) * m, zz + dx.squared() * m, xz - dx * &dz * m]
         };
         let [sxx, syy, szz, sxz] = shifted('S', &m_s, &x_s, &z_s);
         let [gxx, gyy, gzz, gxz] = shifted('G', &m_g, &x_g, &z_g);
@@ -420,9 +417,9 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
         let m_d = q.get("mD")?;
         let with_wheel_yy = compound_pendulum_inertia(&m_d, &g, &q.get("lF")?, &q.get("TcD1")?);
         let with_wheel_xx = torsional_pendulum_inertia(&stiffness, &q.get("TtD1")?);
-        extra.push(("mD", m_d - m_f.clone()));
-        extra.push(("IDxx", with_wheel_xx - i_fxx.clone()));
-        extra.push(("IDyy", with_wheel_yy - i_fyy.clone()));
+        extra.push(("mD", m_d - &m_f));
+        extra.push(("IDxx", with_wheel_xx - &i_fxx));
+        extra.push(("IDyy", with_wheel_yy - &i_fyy));
     }
     if plan.clamp {
         extra.push(("xcl", q.get("xcl")?));
@@ -460,9 +457,9 @@ fn table_geometry<R: Real>(q: &Quantities<R>, r_f: &R, r_r: &R) -> Result<(R, R,
     let [h1, h2, h3, h4, h5] = ["h1", "h2", "h3", "h4", "h5"].map(|key| q.get(key));
     let [d1, d2, d3, d4, d] = ["d1", "d2", "d3", "d4", "d"].map(|key| q.get(key));
     let (d2, d3) = (d2?, d3?);
-    let a = h1? + h2? - h3? + (d1? - d2.clone()) * 0.5;
-    let b = h4? - h5? + (d4? - d3.clone()) * 0.5;
-    let span = (d? + (d2 + d3) * 0.5).squared() - (a.clone() - b.clone()).squared();
+    let a = h1? + h2? - h3? + (d1? - &d2) * 0.5;
+    let b = h4? - h5? + (d4? - &d3) * 0.5;
+    let span = (d? + (d2 + d3) * 0.5).squared() - (a.clone() - &b).squared();
     if span.value() <= 0.0 {
         return Err(q.line_error(
             "d",
@@ -470,7 +467,7 @@ fn table_geometry<R: Real>(q: &Quantities<R>, r_f: &R, r_r: &R) -> Result<(R, R,
         ));
     }
     let c = span.sqrt();
-    let sum = a.clone() + b.clone();
+    let sum = a.clone() + &b;
     let residual = |lam: f64| sum.value() * lam.sin() - (r_f.value() - r_r.value() + c.value() * lam.cos());
     let slope = |lam: f64| sum.value() * lam.cos() + c.value() * lam.sin();
     let mut lam = (c.value() / sum.value()).atan();
@@ -486,7 +483,7 @@ fn table_geometry<R: Real>(q: &Quantities<R>, r_f: &R, r_r: &R) -> Result<(R, R,
     if !converged || !lam.is_finite() || residual(lam).abs() > 1e-12 * (sum.value().abs() + c.value().abs()) {
         return Err(q.line_error("h1", "the table-height measurements give no steer axis tilt".into()));
     }
-    let at_lam = sum.clone() * lam.sin() - (r_f.clone() - r_r.clone() + c.clone() * lam.cos());
+    let at_lam = sum.clone() * lam.sin() - (r_f.clone() - r_r + c.clone() * lam.cos());
     let lam = (at_lam.clone() - at_lam.value()) * (-1.0 / slope(lam)) + lam;
     let w = sum * lam.cos() + c * lam.sin();
     Ok((lam, w, b))
@@ -505,11 +502,9 @@ fn pendulum_lines<R: Real>(
         let beta = frame.lam.clone() - q.get(&orientation.alpha)? * (PI / 180.0);
         let offset = -(q.get(&orientation.distance)? / beta.cos());
         let intercept = match (part.letter, handlebar_reference) {
-            ('B', _) => offset - frame.r_r.clone(),
-            ('G', Some((u1, u2))) => {
-                offset - (frame.r_f.clone() + u2.clone()) + (frame.w.clone() - u1.clone()) * beta.tan()
-            }
-            _ => offset - frame.r_f.clone() + frame.w.clone() * beta.tan(),
+            ('B', _) => offset - &frame.r_r,
+            ('G', Some((u1, u2))) => offset - (frame.r_f.clone() + u2) + (frame.w.clone() - u1) * beta.tan(),
+            _ => offset - &frame.r_f + frame.w.clone() * beta.tan(),
         };
         lines.slopes.push(-beta.tan());
         lines.intercepts.push(intercept);
@@ -525,7 +520,7 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
     for i in 0..n {
         for j in i + 1..n {
             let (m_i, m_j) = (&lines.slopes[i], &lines.slopes[j]);
-            let spread = m_j.clone() - m_i.clone();
+            let spread = m_j.clone() - m_i;
             if spread.value().abs() <= 1e-9 * (1.0 + m_i.value().abs().max(m_j.value().abs())) {
                 let (first, second) = (&part.orientations[i].alpha, &part.orientations[j].alpha);
                 return Err(q.line_error(
@@ -536,8 +531,8 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
                     ),
                 ));
             }
-            let x = (lines.intercepts[i].clone() - lines.intercepts[j].clone()) / spread;
-            z_sum = z_sum + lines.intercepts[i].clone() + m_i.clone() * x.clone();
+            let x = (lines.intercepts[i].clone() - &lines.intercepts[j]) / spread;
+            z_sum = z_sum + &lines.intercepts[i] + m_i.clone() * &x;
             x_sum = x_sum + x;
         }
     }
@@ -546,25 +541,30 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
 }
 
 /// Ixx, Ixz, Izz of a part from its moments J about the pendulum axes at angles β, by least
-/// squares on J = Ixx cos²β − 2 Ixz sin β cos β + Izz sin²β (the normal equations; exact
-/// for three orientations).
+/// squares on J = Ixx cos²β − 2 Ixz sin β cos β + Izz sin²β (exact for three orientations).
+///
+/// The normal equations AᵀA x = AᵀJ are solved on the values; the derivatives follow from
+/// the implicit-function theorem on F(x) = Aᵀ(A x − J) = 0, dx = −(AᵀA)⁻¹ dF, with dF the
+/// gradient of F evaluated at the solution (a third of the operations of solving in `R`).
 fn in_plane_inertia<R: Real>(q: &Quantities<R>, part: &Part, moments: &[R], betas: &[R]) -> Result<[R; 3], ParamError> {
     let rows: Vec<[R; 3]> = betas
         .iter()
         .map(|beta| {
             let (s, c) = (beta.sin(), beta.cos());
-            [c.squared(), s.clone() * c * -2.0, s.squared()]
+            [c.squared(), s.clone() * &c * -2.0, s.squared()]
         })
         .collect();
-    let normal =
-        |i: usize, j: usize| rows.iter().fold(R::constant(0.0), |sum, row| sum + row[i].clone() * row[j].clone());
-    let matrix: [[R; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| normal(i, j)));
-    let rhs: [R; 3] = std::array::from_fn(|i| {
-        rows.iter().zip(moments).fold(R::constant(0.0), |sum, (row, j)| sum + row[i].clone() * j.clone())
-    });
-    let det = determinant(&matrix);
-    let scale: f64 = matrix.iter().flatten().map(|x| x.value().abs()).fold(0.0, f64::max);
-    if det.value().abs() <= 1e-12 * scale.powi(3) {
+    let mut normal = [[0.0; 3]; 3];
+    let mut projected = [0.0; 3];
+    for (row, moment) in rows.iter().zip(moments) {
+        for i in 0..3 {
+            projected[i] += row[i].value() * moment.value();
+            for j in 0..3 {
+                normal[i][j] += row[i].value() * row[j].value();
+            }
+        }
+    }
+    let Some(inverse) = inverse(&normal) else {
         let keys: Vec<&str> = part.orientations.iter().map(|o| o.alpha.as_str()).collect();
         return Err(q.line_error(
             keys[0],
@@ -574,18 +574,39 @@ fn in_plane_inertia<R: Real>(q: &Quantities<R>, part: &Part, moments: &[R], beta
                 keys.join(", ")
             ),
         ));
+    };
+    let solution: [f64; 3] = std::array::from_fn(|i| (0..3).map(|j| inverse[i][j] * projected[j]).sum());
+    let mut residual: [R; 3] = std::array::from_fn(|_| R::constant(0.0));
+    for (row, moment) in rows.iter().zip(moments) {
+        let misfit =
+            row[0].clone() * solution[0] + row[1].clone() * solution[1] + row[2].clone() * solution[2] - moment;
+        for (sum, entry) in residual.iter_mut().zip(row) {
+            *sum = std::mem::replace(sum, R::constant(0.0)) + entry.clone() * &misfit;
+        }
     }
-    // Cramer's rule: each unknown is the determinant with its column replaced by the rhs.
-    Ok(std::array::from_fn(|column| {
-        let replaced: [[R; 3]; 3] = std::array::from_fn(|i| {
-            std::array::from_fn(|j| if j == column { rhs[i].clone() } else { matrix[i][j].clone() })
-        });
-        determinant(&replaced) / det.clone()
-    }))
+    let change: Vec<R> = residual
+        .into_iter()
+        .map(|sum| {
+            let value = sum.value();
+            sum - value
+        })
+        .collect();
+    Ok(std::array::from_fn(|i| (0..3).fold(R::constant(solution[i]), |x, j| x - change[j].clone() * inverse[i][j])))
 }
 
-fn determinant<R: Real>(m: &[[R; 3]; 3]) -> R {
-    let minor =
-        |a: usize, b: usize, c: usize, d: usize| m[1][a].clone() * m[2][b].clone() - m[1][c].clone() * m[2][d].clone();
-    m[0][0].clone() * minor(1, 2, 2, 1) - m[0][1].clone() * minor(0, 2, 2, 0) + m[0][2].clone() * minor(0, 1, 1, 0)
+/// The inverse of a symmetric positive semi-definite 3×3 matrix, unless it is singular to
+/// working precision.
+fn inverse(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    let cofactor = |i: usize, j: usize| {
+        let (r0, r1) = ((i + 1) % 3, (i + 2) % 3);
+        let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
+        m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]
+    };
+    let det = m[0][0] * cofactor(0, 0) + m[0][1] * cofactor(0, 1) + m[0][2] * cofactor(0, 2);
+    let scale = m.iter().flatten().fold(0.0_f64, |largest, x| largest.max(x.abs()));
+    if !(det.abs() > 1e-12 * scale.powi(3)) {
+        return None;
+    }
+    // The adjugate's (i, j) entry is the cofactor of (j, i).
+    Some(std::array::from_fn(|i| std::array::from_fn(|j| cofactor(j, i) / det)))
 }

@@ -3,9 +3,10 @@
 //! (`dF = a+/-s, b+/-s`), each reading an independent input.
 
 use std::collections::HashMap;
+use std::hash::BuildHasherDefault;
 
 use super::MeasuredInput;
-use crate::params::ParamError;
+use crate::params::{NameHasher, ParamError};
 
 /// Separates a reading from its standard uncertainty.
 const UNCERTAINTY_SEPARATOR: &str = "+/-";
@@ -23,7 +24,7 @@ pub(super) struct Key {
 pub(super) struct Readings {
     pub source: String,
     pub inputs: Vec<MeasuredInput>,
-    pub keys: HashMap<String, Key>,
+    pub keys: HashMap<String, Key, BuildHasherDefault<NameHasher>>,
 }
 
 /// Readings that cannot be physical, by key: what they must be.
@@ -48,7 +49,7 @@ fn positive_quantity(key: &str) -> Option<&'static str> {
 
 impl Readings {
     pub fn parse(text: &str, source: &str) -> Result<Self, ParamError> {
-        let mut readings = Self { source: source.to_string(), inputs: Vec::new(), keys: HashMap::new() };
+        let mut readings = Self { source: source.to_string(), inputs: Vec::new(), keys: HashMap::default() };
         for (index, raw) in text.lines().enumerate() {
             let content = raw.split('#').next().unwrap_or_default();
             if !content.trim().is_empty() {
