@@ -217,8 +217,8 @@ def test_nan_and_negative_mass_are_named():
 
 
 def test_unknown_bicycle_lists_the_library():
-    with pytest.raises(bikedyn.UnknownBicycleError, match="no bicycle `Stratos` in the library") as info:
-        Bicycle.from_library("Stratos")
+    with pytest.raises(bikedyn.UnknownBicycleError, match="no bicycle `Tandem` in the library") as info:
+        Bicycle.from_library("Tandem")
     assert isinstance(info.value, ValueError) and isinstance(info.value, bikedyn.ParameterError)
     assert "Browser" in str(info.value)
 

@@ -386,13 +386,13 @@ mod tests {
 
     #[test]
     fn unknown_name_lists_the_usable_bicycles() {
-        let error = bicycle("Bianchi").unwrap_err();
+        let error = bicycle("Tandem").unwrap_err();
         let ParamError::UnknownBicycle { ref known, .. } = error else { panic!("{error}") };
         let usable: Vec<&str> =
             entries().into_iter().filter(|entry| entry.valid.is_ok()).map(|entry| entry.name).collect();
         assert_eq!(*known, usable);
         assert!(known.iter().any(|name| name == "Browser") && !known.iter().any(|name| name == "Tms"));
-        assert!(error.to_string().contains("Bianchi"), "{error}");
+        assert!(error.to_string().contains("Tandem"), "{error}");
     }
 
     #[test]

@@ -141,7 +141,7 @@ fn bad_requests_get_json_errors_and_the_server_keeps_serving() {
         "geometry.fork_rake is not an adjustable input",
     );
     contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "the arms cannot reach the handlebar");
-    contains(analyse_error("{\"bicycle\": \"Stratos\"}", 422), "no bicycle `Stratos` in the library");
+    contains(analyse_error("{\"bicycle\": \"Tandem\"}", 422), "no bicycle `Tandem` in the library");
     contains(analyse_error("{\"bicycle\": \"Tms\"}", 422), "wheel radius");
     contains(analyse_error("{\"bicycle\": \"Benchmark\", \"geometry\": {}}", 422), "not both");
     contains(analyse_error("{\"max_speed\": 0}", 422), "max_speed = 0 m/s is out of range");
@@ -207,6 +207,6 @@ fn a_push_is_simulated_like_the_command_line() {
     contains(error("{\"speed\": 25}"), "speed = 25 m/s is out of range: expected 0 to 20 m/s");
     contains(error("{\"speed\": 5, \"lean_rate\": 3}"), "lean_rate = 3 rad/s is out of range");
     contains(error("{\"speed\": 5, \"duration\": 100}"), "duration = 100 s is out of range");
-    contains(error("{\"speed\": 5, \"bicycle\": \"Stratos\"}"), "no bicycle `Stratos` in the library");
+    contains(error("{\"speed\": 5, \"bicycle\": \"Tandem\"}"), "no bicycle `Tandem` in the library");
     contains(error("{}"), "missing field `speed`");
 }

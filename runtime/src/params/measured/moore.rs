@@ -286,8 +286,9 @@ impl<R: Real> Quantities<'_, R> {
     }
 }
 
-/// The moment of inertia about the pivot's parallel axis through the mass centre of a
-/// body of mass `m` hung `l` below a pivot, oscillating with period `t`.
+/// The moment of inertia about its mass centre (the axis parallel to the pivot's) of a
+/// body of mass `m` whose mass centre hangs `l` below the pivot, oscillating with period `t`
+/// as a compound pendulum.
 fn compound_pendulum_inertia<R: Real>(m: &R, g: &R, l: &R, t: &R) -> R {
     t.squared() * m * g * l / (4.0 * PI * PI) - l.squared() * m
 }
@@ -304,7 +305,7 @@ struct Lines<R> {
     betas: Vec<R>,
 }
 
-/// The steer axis tilt, wheelbase, fork offset and wheel radii.
+/// The wheel radii, the steer axis tilt and the wheelbase.
 struct Frame<R> {
     r_f: R,
     r_r: R,
