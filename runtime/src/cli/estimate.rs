@@ -38,7 +38,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     match (&args.geometry, &args.measured) {
         (Some(geometry), _) => from_geometry(geometry, args.json),
         (None, Some(measured)) => from_measured(measured, args.json),
-        (None, None) => unreachable!("clap requires one of --geometry and --measured"),
+        // clap requires one of them; said again rather than assumed.
+        (None, None) => Err("give --geometry FILE or --measured FILE".to_string()),
     }
 }
 

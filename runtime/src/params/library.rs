@@ -92,16 +92,10 @@ pub fn bicycle(name: &str) -> Result<ParameterSet, ParamError> {
         .map_err(|error| ParamError::UnusableBicycle { name: entry.name().to_string(), reason: error.to_string() })
 }
 
-/// A bicycle file of BicycleParameters.
+/// A bicycle file of BicycleParameters: its stored benchmark parameters
+/// (`Parameters/NAMEBenchmark.txt`) or, for [`RAW_BICYCLES`], its raw measurements
+/// (`RawData/NAMEMeasured.txt`).
 struct Bicycle {
-    name: &'static str,
-    description: &'static str,
-    file: &'static str,
-    text: &'static str,
-}
-
-/// A bicycle of BicycleParameters with only raw measurements, `RawData/NAMEMeasured.txt`.
-struct RawBicycle {
     name: &'static str,
     description: &'static str,
     file: &'static str,
@@ -142,7 +136,7 @@ macro_rules! raw_file {
 
 macro_rules! raw_bicycle {
     ($name:literal, $description:literal) => {
-        RawBicycle {
+        Bicycle {
             name: $name,
             description: $description,
             file: raw_file!($name),
@@ -187,7 +181,8 @@ const BICYCLES: [Bicycle; 12] = [
     bicycle!("Yellowrev", "The Yellow road bicycle with its fork reversed"),
 ];
 
-const RAW_BICYCLES: [RawBicycle; 3] = [
+/// The bicycles with only raw measurements, computed from them.
+const RAW_BICYCLES: [Bicycle; 3] = [
     raw_bicycle!(
         "Gyro",
         "Small bicycle with a flywheel in its front wheel (the flywheel is ignored), from raw measurements"
@@ -196,7 +191,7 @@ const RAW_BICYCLES: [RawBicycle; 3] = [
         "Rigidcl",
         "The instrumented Surly 1x1 (Rigid) as set up for its rider experiments, with a split fork, from raw measurements"
     ),
-    raw_bicycle!("Stratos", "Batavus Stratos Deluxe, from raw measurements"),
+    raw_bicycle!("Stratos", "Batavus Stratos, from raw measurements"),
 ];
 
 const RIDERS: [RiderOn; 3] = [
@@ -207,7 +202,7 @@ const RIDERS: [RiderOn; 3] = [
 
 enum Entry {
     Bicycle(&'static Bicycle),
-    Raw(&'static RawBicycle),
+    Raw(&'static Bicycle),
     WithRider(&'static RiderOn),
 }
 
@@ -227,16 +222,14 @@ fn embedded(file: &str) -> String {
 impl Entry {
     fn name(&self) -> &'static str {
         match self {
-            Entry::Bicycle(bicycle) => bicycle.name,
-            Entry::Raw(bicycle) => bicycle.name,
+            Entry::Bicycle(bicycle) | Entry::Raw(bicycle) => bicycle.name,
             Entry::WithRider(rider) => rider.entry,
         }
     }
 
     fn description(&self) -> &'static str {
         match self {
-            Entry::Bicycle(bicycle) => bicycle.description,
-            Entry::Raw(bicycle) => bicycle.description,
+            Entry::Bicycle(bicycle) | Entry::Raw(bicycle) => bicycle.description,
             Entry::WithRider(rider) => rider.description,
         }
     }

@@ -605,7 +605,7 @@ fn inverse(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
     };
     let det = m[0][0] * cofactor(0, 0) + m[0][1] * cofactor(0, 1) + m[0][2] * cofactor(0, 2);
     let scale = m.iter().flatten().fold(0.0_f64, |largest, x| largest.max(x.abs()));
-    if !(det.abs() > 1e-12 * scale.powi(3)) {
+    if !det.is_finite() || det.abs() <= 1e-12 * scale.powi(3) {
         return None;
     }
     // The adjugate's (i, j) entry is the cofactor of (j, i).
