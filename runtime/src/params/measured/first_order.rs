@@ -76,7 +76,7 @@ pub(crate) struct FirstOrder {
 }
 
 /// Most spare gradient buffers kept per thread.
-const MOST_SPARE_BUFFERS: usize = 64;
+const MOST_SPARE_BUFFERS: usize = 256;
 
 thread_local! {
     /// Gradient buffers of dropped quantities, for the next ones: an estimate makes about a

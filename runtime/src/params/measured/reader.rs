@@ -49,7 +49,13 @@ fn positive_quantity(key: &str) -> Option<&'static str> {
 
 impl Readings {
     pub fn parse(text: &str, source: &str) -> Result<Self, ParamError> {
-        let mut readings = Self { source: source.to_string(), inputs: Vec::new(), keys: HashMap::default() };
+        // A key a line, give or take comments.
+        let lines = text.lines().count();
+        let mut readings = Self {
+            source: source.to_string(),
+            inputs: Vec::with_capacity(lines),
+            keys: HashMap::with_capacity_and_hasher(lines, BuildHasherDefault::default()),
+        };
         for (index, raw) in text.lines().enumerate() {
             let content = raw.split('#').next().unwrap_or_default();
             if !content.trim().is_empty() {
