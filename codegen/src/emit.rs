@@ -208,7 +208,7 @@ pub fn model_module(
 
     let blocks = [&canonical.m, &canonical.c0, &canonical.c1, &canonical.k0, &canonical.k2, &canonical.ks];
     let n = canonical.m.len();
-    let linear = evaluator(blocks.iter().flat_map(|b| b.iter().flatten().cloned()).collect(), &[Parameters], false)?;
+    let linear = evaluator(blocks.iter().flat_map(|b| b.iter().flatten().cloned()).collect(), &[Parameters], true)?;
     let (m, c0, c1, k0, k2, ks) = {
         let e = &linear.results;
         let block = |k: usize| matrix(&e[k * n * n..(k + 1) * n * n], n);
@@ -350,9 +350,10 @@ pub fn model_module(
         #declared
         #typed
 
-        /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
+        /// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set, on f64 or dual
+        /// numbers.
         #[allow(non_snake_case, clippy::all)]
-        pub fn canonical(p: &[f64; #p]) -> Canonical<#n> {
+        pub fn canonical<S: Scalar>(p: &[S; #p]) -> Canonical<#n, S> {
             #linear_lets
             Canonical { m: #m, c0: #c0, c1: #c1, k0: #k0, k2: #k2, ks: #ks }
         }
@@ -411,8 +412,8 @@ pub fn model_module(
             #position_rows
         }
 
-        fn canonical_into(p: &[f64], out: &mut [f64]) {
-            canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+        fn canonical_into<S: Scalar>(p: &[S], out: &mut [S]) {
+            canonical::<S>(p.try_into().expect("one value per parameter")).write_row_major(out);
         }
 
         fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
@@ -464,7 +465,8 @@ pub fn model_module(
             joint_springs: &JOINT_SPRINGS,
             roles: ROLES,
             coordinates: &CANONICAL_COORDINATES,
-            canonical_into,
+            canonical_into: canonical_into::<f64>,
+            canonical_dual_into: canonical_into::<Dual>,
             nonlinear: Nonlinear {
                 coordinates: &COORDINATES,
                 speeds: &SPEEDS,

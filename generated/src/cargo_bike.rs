@@ -744,9 +744,10 @@ impl Parameters {
         canonical(&self.to_array())
     }
 }
-/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
+/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set, on f64 or dual
+/// numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
+pub fn canonical<S: Scalar>(p: &[S; 40usize]) -> Canonical<2usize, S> {
     let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, _, IBzz, IBxz, xH, zH, mH,
     IHxx, _, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, _, ILzz, ILxz, mC, xC, zC,
     ICxx, _, ICzz, ICxz] = *p;
@@ -759,9 +760,9 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
     let t5 = t4 * mF;
     let t6 = zH * mH;
     let t7 = mL * zL;
-    let t8 = 1.0 / w;
-    let t9 = 1.0 - t8 * xH;
-    let t10 = 1.0 - t8 * xL;
+    let t8 = S::constant(1.0) / w;
+    let t9 = S::constant(1.0) - t8 * xH;
+    let t10 = S::constant(1.0) - t8 * xL;
     let t11 = -t8 * xB * zB * mB;
     let t12 = t8 * IBxz;
     let t13 = t8 * IHxz;
@@ -774,8 +775,8 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
                 + c * (zH * mH * t9 + mL * zL * t10 + t11 + t12 + t13 + t14 + t15 + t16)
                 - xH * zH * mH + IHxz - mL * xL * zL + ILxz);
     let t18 = w * (mH + mL);
-    let t19 = -2.0 * t8;
-    let t20 = 1.0 / (w * w);
+    let t19 = -S::constant(2.0) * t8;
+    let t20 = S::constant(1.0) / (w * w);
     let t21 = t20 * xH;
     let t22 = t20 * xL;
     let t23 = t20 * IRxx;
@@ -791,8 +792,8 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
     let t33 = -t8 * zH * mH;
     let t34 = t8 * rF * mF;
     let t35 = -t8 * mL * zL;
-    let t36 = 1.0 / rR;
-    let t37 = 1.0 / rF;
+    let t36 = S::constant(1.0) / rR;
+    let t37 = S::constant(1.0) / rF;
     let t38 = t8 * t37 * IFyy;
     let t39 = t8 * rR * mR - t8 * zB * mB + t33 + t34 + t35 - t8 * mC * zC
         + t8 * t36 * IRyy + t38;
@@ -801,8 +802,8 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
     let t42 = -t8 * mL * xL * zL;
     let t43 = -t8;
     let t44 = c * (mH * (t43 + t21) + mL * (t43 + t22) + t20 * xB * mB + t20 * mC * xC);
-    let t45 = -1.0 + t8 * xH;
-    let t46 = -1.0 + t8 * xL;
+    let t45 = -S::constant(1.0) + t8 * xH;
+    let t46 = -S::constant(1.0) + t8 * xL;
     let t47 = -rF * mF;
     let t48 = t18 + c * (mH * t9 + mL * t10 - t8 * xB * mB - t8 * mC * xC) - xH * mH
         - mL * xL;
@@ -817,32 +818,42 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
             [
                 t17,
                 cos_lam
-                    * (-2.0 * sin_lam * xH * zH * mH - 2.0 * sin_lam * mL * xL * zL
-                        + sin_lam * (2.0 * IHxz + 2.0 * ILxz)
+                    * (-S::constant(2.0) * sin_lam * xH * zH * mH
+                        - S::constant(2.0) * sin_lam * mL * xL * zL
+                        + sin_lam * (S::constant(2.0) * IHxz + S::constant(2.0) * ILxz)
                         + cos_lam
                             * (w
-                                * (t18 + c * (2.0 * mH + 2.0 * mL) - 2.0 * xH * mH
-                                    - 2.0 * mL * xL)
+                                * (t18 + c * (S::constant(2.0) * mH + S::constant(2.0) * mL)
+                                    - S::constant(2.0) * xH * mH - S::constant(2.0) * mL * xL)
                                 + c
                                     * (c
-                                        * (mH * (1.0 + xH * (t19 + t21))
-                                            + mL * (1.0 + xL * (t19 + t22)) + t23 + t24 + t25 + t26
-                                            + t27 + t28 + t29 + t30) + xH * mH * (-4.0 + 2.0 * t8 * xH)
-                                        + mL * xL * (-4.0 + 2.0 * t8 * xL) + 2.0 * t8 * IHzz
-                                        + 2.0 * t8 * IFxx + 2.0 * t8 * ILzz) + mH * (t31 - t2)
-                                - IHxx + IHzz + mL * (t32 - t0) - ILxx + ILzz - t4 * mF)
-                        + w * (2.0 * sin_lam * zH * mH + 2.0 * sin_lam * mL * zL)
+                                        * (mH * (S::constant(1.0) + xH * (t19 + t21))
+                                            + mL * (S::constant(1.0) + xL * (t19 + t22)) + t23 + t24
+                                            + t25 + t26 + t27 + t28 + t29 + t30)
+                                        + xH * mH * (-S::constant(4.0) + S::constant(2.0) * t8 * xH)
+                                        + mL * xL * (-S::constant(4.0) + S::constant(2.0) * t8 * xL)
+                                        + S::constant(2.0) * t8 * IHzz
+                                        + S::constant(2.0) * t8 * IFxx
+                                        + S::constant(2.0) * t8 * ILzz) + mH * (t31 - t2) - IHxx
+                                + IHzz + mL * (t32 - t0) - ILxx + ILzz - t4 * mF)
+                        + w
+                            * (S::constant(2.0) * sin_lam * zH * mH
+                                + S::constant(2.0) * sin_lam * mL * zL)
                         + c
-                            * (sin_lam * mH * (2.0 * zH - 2.0 * t8 * xH * zH)
-                                + sin_lam * mL * (2.0 * zL - 2.0 * t8 * xL * zL)
-                                + sin_lam * (2.0 * t8 * IHxz + 2.0 * t8 * ILxz))) + IHxx
-                    + IFxx + t1 + ILxx + t3 + t5,
+                            * (sin_lam * mH
+                                * (S::constant(2.0) * zH - S::constant(2.0) * t8 * xH * zH)
+                                + sin_lam * mL
+                                    * (S::constant(2.0) * zL - S::constant(2.0) * t8 * xL * zL)
+                                + sin_lam
+                                    * (S::constant(2.0) * t8 * IHxz
+                                        + S::constant(2.0) * t8 * ILxz))) + IHxx + IFxx + t1 + ILxx
+                    + t3 + t5,
             ],
         ],
-        c0: [[0.0, 0.0], [0.0, 0.0]],
+        c0: [[S::constant(0.0), S::constant(0.0)], [S::constant(0.0), S::constant(0.0)]],
         c1: [
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam
                     * (c * t39 + t40 + t11 + t12 + t41 + t13 + t42 + t14 + t15 + t16
                         + t37 * IFyy),
@@ -854,10 +865,10 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
                         + sin_lam * (t40 + t41 + t13 + t42 + t14)
                         + cos_lam
                             * (c
-                                * (t44 + mH * (-1.0 + t20 * t31) + mL * (-1.0 + t20 * t32)
-                                    + t23 + t24 + t25 + t26 + t27 + t28 + t29 + t30)
-                                + xH * mH * t45 + mL * xL * t46 + t8 * IHzz + t8 * IFxx
-                                + t8 * ILzz)),
+                                * (t44 + mH * (-S::constant(1.0) + t20 * t31)
+                                    + mL * (-S::constant(1.0) + t20 * t32) + t23 + t24 + t25
+                                    + t26 + t27 + t28 + t29 + t30) + xH * mH * t45
+                                + mL * xL * t46 + t8 * IHzz + t8 * IFxx + t8 * ILzz)),
             ],
         ],
         k0: [
@@ -869,15 +880,15 @@ pub fn canonical(p: &[f64; 40usize]) -> Canonical<2usize> {
             ],
         ],
         k2: [
-            [0.0, cos_lam * t39],
+            [S::constant(0.0), cos_lam * t39],
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam
                     * (sin_lam * (t34 + t38) - sin_lam * t8 * zH * mH
                         - sin_lam * t8 * mL * zL + cos_lam * (t44 + mH * t45 + mL * t46)),
             ],
         ],
-        ks: [[0.0, 0.0], [0.0, 0.0]],
+        ks: [[S::constant(0.0), S::constant(0.0)], [S::constant(0.0), S::constant(0.0)]],
     }
 }
 /// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
@@ -2476,8 +2487,8 @@ pub fn positions(p: &[f64; 40usize], q: &[f64; 6usize]) -> [[f64; 3]; 6usize] {
         ],
     ]
 }
-fn canonical_into(p: &[f64], out: &mut [f64]) {
-    canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+fn canonical_into<S: Scalar>(p: &[S], out: &mut [S]) {
+    canonical::<S>(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
 fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
     let a = velocity_constraints::<
@@ -2542,7 +2553,8 @@ pub const MODEL: crate::Model = crate::Model {
     joint_springs: &JOINT_SPRINGS,
     roles: ROLES,
     coordinates: &CANONICAL_COORDINATES,
-    canonical_into,
+    canonical_into: canonical_into::<f64>,
+    canonical_dual_into: canonical_into::<Dual>,
     nonlinear: Nonlinear {
         coordinates: &COORDINATES,
         speeds: &SPEEDS,

@@ -697,9 +697,10 @@ impl Parameters {
         canonical(&self.to_array())
     }
 }
-/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
+/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set, on f64 or dual
+/// numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
+pub fn canonical<S: Scalar>(p: &[S; 36usize]) -> Canonical<3usize, S> {
     let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, _, IBzz, IBxz, xH, zH, mH,
     IHxx, _, IHzz, IHxz, rF, mF, IFxx, IFyy, mU, xU, zU, IUxx, _, IUzz, IUxz, zP, kP, cP,
     ] = *p;
@@ -708,8 +709,8 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
     let t1 = t0 * mH;
     let t2 = rF * rF;
     let t3 = t2 * mF;
-    let t4 = 1.0 / w;
-    let t5 = 1.0 - t4 * xH;
+    let t4 = S::constant(1.0) / w;
+    let t5 = S::constant(1.0) - t4 * xH;
     let t6 = -t4 * xB * zB * mB;
     let t7 = t4 * IBxz;
     let t8 = t4 * IHxz;
@@ -721,7 +722,7 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
                 + IHxz);
     let t12 = zU - zP;
     let t13 = mU * zU * t12 + IUxx;
-    let t14 = 1.0 / (w * w);
+    let t14 = S::constant(1.0) / (w * w);
     let t15 = t14 * xH;
     let t16 = t14 * IRxx;
     let t17 = t14 * IBzz;
@@ -734,8 +735,8 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
     let t24 = -t4 * zU + t4 * zP;
     let t25 = cos_lam * c * (mU * xU * t24 + t10);
     let t26 = t4 * rF * mF;
-    let t27 = 1.0 / rR;
-    let t28 = 1.0 / rF;
+    let t27 = S::constant(1.0) / rR;
+    let t28 = S::constant(1.0) / rF;
     let t29 = t4 * t28 * IFyy;
     let t30 = t4 * rR * mR - t4 * zB * mB - t4 * zH * mH + t26 - t4 * mU * zU
         + t4 * t27 * IRyy + t29;
@@ -761,32 +762,44 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
             [
                 t11,
                 cos_lam
-                    * (2.0 * sin_lam * w * zH * mH - 2.0 * sin_lam * xH * zH * mH
-                        + 2.0 * sin_lam * IHxz
+                    * (S::constant(2.0) * sin_lam * w * zH * mH
+                        - S::constant(2.0) * sin_lam * xH * zH * mH
+                        + S::constant(2.0) * sin_lam * IHxz
                         + cos_lam
-                            * (w * (w * mH + 2.0 * c * mH - 2.0 * xH * mH)
+                            * (w
+                                * (w * mH + S::constant(2.0) * c * mH
+                                    - S::constant(2.0) * xH * mH)
                                 + c
                                     * (c
-                                        * (mH * (1.0 + xH * (-2.0 * t4 + t15)) + t16 + t17 + t18
-                                            + t19 + t20 + t21 + t22) + xH * mH * (-4.0 + 2.0 * t4 * xH)
-                                        + 2.0 * t4 * IHzz + 2.0 * t4 * IFxx) + mH * (t23 - t0)
-                                - IHxx + IHzz - t2 * mF)
+                                        * (mH
+                                            * (S::constant(1.0) + xH * (-S::constant(2.0) * t4 + t15))
+                                            + t16 + t17 + t18 + t19 + t20 + t21 + t22)
+                                        + xH * mH * (-S::constant(4.0) + S::constant(2.0) * t4 * xH)
+                                        + S::constant(2.0) * t4 * IHzz
+                                        + S::constant(2.0) * t4 * IFxx) + mH * (t23 - t0) - IHxx
+                                + IHzz - t2 * mF)
                         + c
-                            * (2.0 * sin_lam * t4 * IHxz
-                                + mH * (2.0 * sin_lam * zH - 2.0 * sin_lam * t4 * xH * zH)))
-                    + IHxx + IFxx + t1 + t3,
+                            * (S::constant(2.0) * sin_lam * t4 * IHxz
+                                + mH
+                                    * (S::constant(2.0) * sin_lam * zH
+                                        - S::constant(2.0) * sin_lam * t4 * xH * zH))) + IHxx + IFxx
+                    + t1 + t3,
                 t25,
             ],
-            [t13, t25, mU * (zU * (zU - 2.0 * zP) + zP * zP) + IUxx],
+            [t13, t25, mU * (zU * (zU - S::constant(2.0) * zP) + zP * zP) + IUxx],
         ],
-        c0: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, cP]],
+        c0: [
+            [S::constant(0.0), S::constant(0.0), S::constant(0.0)],
+            [S::constant(0.0), S::constant(0.0), S::constant(0.0)],
+            [S::constant(0.0), S::constant(0.0), cP],
+        ],
         c1: [
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam
                     * (c * t30 + t31 + t6 + t7 - t4 * xH * zH * mH + t8 + t9 + t10
                         + t28 * IFyy),
-                0.0,
+                S::constant(0.0),
             ],
             [
                 cos_lam * (c * (-t4 * t27 * IRyy - t4 * t28 * IFyy) - t28 * IFyy),
@@ -794,35 +807,46 @@ pub fn canonical(p: &[f64; 36usize]) -> Canonical<3usize> {
                     * (sin_lam * (t31 + t8) - sin_lam * t4 * xH * zH * mH
                         + cos_lam
                             * (c
-                                * (c * (mH * t32 + t33 + t34) + mH * (-1.0 + t14 * t23)
-                                    + t16 + t17 + t18 + t19 + t20 + t21 + t22)
-                                + xH * mH * (-1.0 + t35) + t4 * IHzz + t4 * IFxx)
-                        + c * (t36 + sin_lam * t4 * rF * mF)),
-                0.0,
+                                * (c * (mH * t32 + t33 + t34)
+                                    + mH * (-S::constant(1.0) + t14 * t23) + t16 + t17 + t18
+                                    + t19 + t20 + t21 + t22)
+                                + xH * mH * (-S::constant(1.0) + t35) + t4 * IHzz
+                                + t4 * IFxx) + c * (t36 + sin_lam * t4 * rF * mF)),
+                S::constant(0.0),
             ],
-            [0.0, cos_lam * (mU * (c * t24 + xU * t24) + t10), 0.0],
+            [
+                S::constant(0.0),
+                cos_lam * (mU * (c * t24 + xU * t24) + t10),
+                S::constant(0.0),
+            ],
         ],
         k0: [
             [-rR * mR + zB * mB + t37 + t38 + mU * zU, t40, t41],
             [
                 t40,
                 cos_lam * (sin_lam * t39 + cos_lam * (-zH * mH + t31)) + t37 + t38,
-                0.0,
+                S::constant(0.0),
             ],
-            [t41, 0.0, t41],
+            [t41, S::constant(0.0), t41],
         ],
         k2: [
-            [0.0, cos_lam * t30, 0.0],
+            [S::constant(0.0), cos_lam * t30, S::constant(0.0)],
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam
                     * (sin_lam * (t26 + t29) + t36
-                        + cos_lam * (c * (t33 + t34) + mH * (-1.0 + c * t32 + t35))),
-                0.0,
+                        + cos_lam
+                            * (c * (t33 + t34)
+                                + mH * (-S::constant(1.0) + c * t32 + t35))),
+                S::constant(0.0),
             ],
-            [0.0, cos_lam * mU * t24, 0.0],
+            [S::constant(0.0), cos_lam * mU * t24, S::constant(0.0)],
         ],
-        ks: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, kP]],
+        ks: [
+            [S::constant(0.0), S::constant(0.0), S::constant(0.0)],
+            [S::constant(0.0), S::constant(0.0), S::constant(0.0)],
+            [S::constant(0.0), S::constant(0.0), kP],
+        ],
     }
 }
 /// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
@@ -2375,8 +2399,8 @@ pub fn positions(p: &[f64; 36usize], q: &[f64; 7usize]) -> [[f64; 3]; 5usize] {
         ],
     ]
 }
-fn canonical_into(p: &[f64], out: &mut [f64]) {
-    canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+fn canonical_into<S: Scalar>(p: &[S], out: &mut [S]) {
+    canonical::<S>(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
 fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
     let a = velocity_constraints::<
@@ -2441,7 +2465,8 @@ pub const MODEL: crate::Model = crate::Model {
     joint_springs: &JOINT_SPRINGS,
     roles: ROLES,
     coordinates: &CANONICAL_COORDINATES,
-    canonical_into,
+    canonical_into: canonical_into::<f64>,
+    canonical_dual_into: canonical_into::<Dual>,
     nonlinear: Nonlinear {
         coordinates: &COORDINATES,
         speeds: &SPEEDS,

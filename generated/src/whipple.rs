@@ -532,9 +532,10 @@ impl Parameters {
         canonical(&self.to_array())
     }
 }
-/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set.
+/// The canonical matrices M, C0, C1, K0, K2, Ks for one parameter set, on f64 or dual
+/// numbers.
 #[allow(non_snake_case, clippy::all)]
-pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
+pub fn canonical<S: Scalar>(p: &[S; 26usize]) -> Canonical<2usize, S> {
     let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, _, IBzz, IBxz, xH, zH, mH,
     IHxx, _, IHzz, IHxz, rF, mF, IFxx, IFyy] = *p;
     let (sin_lam, cos_lam) = lam.sin_cos();
@@ -542,15 +543,15 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
     let t1 = t0 * mH;
     let t2 = rF * rF;
     let t3 = t2 * mF;
-    let t4 = 1.0 / w;
-    let t5 = 1.0 - t4 * xH;
+    let t4 = S::constant(1.0) / w;
+    let t5 = S::constant(1.0) - t4 * xH;
     let t6 = -t4 * xB * zB * mB;
     let t7 = t4 * IBxz;
     let t8 = t4 * IHxz;
     let t9 = sin_lam * (IHxx + IFxx + t3) + sin_lam * t0 * mH
         + cos_lam
             * (w * zH * mH + c * (zH * mH * t5 + t6 + t7 + t8) - xH * zH * mH + IHxz);
-    let t10 = 1.0 / (w * w);
+    let t10 = S::constant(1.0) / (w * w);
     let t11 = t10 * xH;
     let t12 = t10 * IRxx;
     let t13 = t10 * IBzz;
@@ -559,8 +560,8 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
     let t16 = t10 * (xB * xB) * mB;
     let t17 = xH * xH;
     let t18 = t4 * rF * mF;
-    let t19 = 1.0 / rR;
-    let t20 = 1.0 / rF;
+    let t19 = S::constant(1.0) / rR;
+    let t20 = S::constant(1.0) / rF;
     let t21 = t4 * t20 * IFyy;
     let t22 = t4 * rR * mR - t4 * zB * mB - t4 * zH * mH + t18 + t4 * t19 * IRyy + t21;
     let t23 = rF * mF;
@@ -578,26 +579,34 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
             [
                 t9,
                 cos_lam
-                    * (2.0 * sin_lam * w * zH * mH - 2.0 * sin_lam * xH * zH * mH
-                        + 2.0 * sin_lam * IHxz
+                    * (S::constant(2.0) * sin_lam * w * zH * mH
+                        - S::constant(2.0) * sin_lam * xH * zH * mH
+                        + S::constant(2.0) * sin_lam * IHxz
                         + cos_lam
-                            * (w * (w * mH + 2.0 * c * mH - 2.0 * xH * mH)
+                            * (w
+                                * (w * mH + S::constant(2.0) * c * mH
+                                    - S::constant(2.0) * xH * mH)
                                 + c
                                     * (c
-                                        * (mH * (1.0 + xH * (-2.0 * t4 + t11)) + t12 + t13 + t14
-                                            + t15 + t16) + xH * mH * (-4.0 + 2.0 * t4 * xH)
-                                        + 2.0 * t4 * IHzz + 2.0 * t4 * IFxx) + mH * (t17 - t0)
-                                - IHxx + IHzz - t2 * mF)
+                                        * (mH
+                                            * (S::constant(1.0) + xH * (-S::constant(2.0) * t4 + t11))
+                                            + t12 + t13 + t14 + t15 + t16)
+                                        + xH * mH * (-S::constant(4.0) + S::constant(2.0) * t4 * xH)
+                                        + S::constant(2.0) * t4 * IHzz
+                                        + S::constant(2.0) * t4 * IFxx) + mH * (t17 - t0) - IHxx
+                                + IHzz - t2 * mF)
                         + c
-                            * (2.0 * sin_lam * t4 * IHxz
-                                + mH * (2.0 * sin_lam * zH - 2.0 * sin_lam * t4 * xH * zH)))
-                    + IHxx + IFxx + t1 + t3,
+                            * (S::constant(2.0) * sin_lam * t4 * IHxz
+                                + mH
+                                    * (S::constant(2.0) * sin_lam * zH
+                                        - S::constant(2.0) * sin_lam * t4 * xH * zH))) + IHxx + IFxx
+                    + t1 + t3,
             ],
         ],
-        c0: [[0.0, 0.0], [0.0, 0.0]],
+        c0: [[S::constant(0.0), S::constant(0.0)], [S::constant(0.0), S::constant(0.0)]],
         c1: [
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam * (c * t22 + t23 + t6 + t7 - t4 * xH * zH * mH + t8 + t20 * IFyy),
             ],
             [
@@ -606,8 +615,9 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
                     * (sin_lam * (t23 + t8) - sin_lam * t4 * xH * zH * mH
                         + cos_lam
                             * (c
-                                * (c * (mH * t24 + t10 * xB * mB) + mH * (-1.0 + t10 * t17)
-                                    + t12 + t13 + t14 + t15 + t16) + xH * mH * (-1.0 + t25)
+                                * (c * (mH * t24 + t10 * xB * mB)
+                                    + mH * (-S::constant(1.0) + t10 * t17) + t12 + t13 + t14
+                                    + t15 + t16) + xH * mH * (-S::constant(1.0) + t25)
                                 + t4 * IHzz + t4 * IFxx)
                         + c * (t26 + sin_lam * t4 * rF * mF)),
             ],
@@ -622,15 +632,17 @@ pub fn canonical(p: &[f64; 26usize]) -> Canonical<2usize> {
             ],
         ],
         k2: [
-            [0.0, cos_lam * t22],
+            [S::constant(0.0), cos_lam * t22],
             [
-                0.0,
+                S::constant(0.0),
                 cos_lam
                     * (sin_lam * (t18 + t21) + t26
-                        + cos_lam * (mH * (-1.0 + c * t24 + t25) + t10 * c * xB * mB)),
+                        + cos_lam
+                            * (mH * (-S::constant(1.0) + c * t24 + t25)
+                                + t10 * c * xB * mB)),
             ],
         ],
-        ks: [[0.0, 0.0], [0.0, 0.0]],
+        ks: [[S::constant(0.0), S::constant(0.0)], [S::constant(0.0), S::constant(0.0)]],
     }
 }
 /// The velocity constraints' matrix A(q): A u = 0, on f64 or dual numbers.
@@ -2014,8 +2026,8 @@ pub fn positions(p: &[f64; 26usize], q: &[f64; 6usize]) -> [[f64; 3]; 4usize] {
         ],
     ]
 }
-fn canonical_into(p: &[f64], out: &mut [f64]) {
-    canonical(p.try_into().expect("one value per parameter")).write_row_major(out);
+fn canonical_into<S: Scalar>(p: &[S], out: &mut [S]) {
+    canonical::<S>(p.try_into().expect("one value per parameter")).write_row_major(out);
 }
 fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
     let a = velocity_constraints::<
@@ -2080,7 +2092,8 @@ pub const MODEL: crate::Model = crate::Model {
     joint_springs: &JOINT_SPRINGS,
     roles: ROLES,
     coordinates: &CANONICAL_COORDINATES,
-    canonical_into,
+    canonical_into: canonical_into::<f64>,
+    canonical_dual_into: canonical_into::<Dual>,
     nonlinear: Nonlinear {
         coordinates: &COORDINATES,
         speeds: &SPEEDS,

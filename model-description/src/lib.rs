@@ -174,26 +174,27 @@ pub struct Roles {
 }
 
 /// The canonical form M q̈ + (v C1 + C0) q̇ + (g K0 + v² K2 + Ks) q = T of a model
-/// with N canonical coordinates.
+/// with N canonical coordinates, in numbers of type S (f64, or [`Dual`] for parameter
+/// derivatives).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Canonical<const N: usize> {
+pub struct Canonical<const N: usize, S = f64> {
     /// Mass matrix.
-    pub m: [[f64; N]; N],
+    pub m: [[S; N]; N],
     /// Speed-independent damping (joint dampers).
-    pub c0: [[f64; N]; N],
+    pub c0: [[S; N]; N],
     /// Damping proportional to the forward speed.
-    pub c1: [[f64; N]; N],
+    pub c1: [[S; N]; N],
     /// Stiffness proportional to gravity.
-    pub k0: [[f64; N]; N],
+    pub k0: [[S; N]; N],
     /// Stiffness proportional to the forward speed squared.
-    pub k2: [[f64; N]; N],
+    pub k2: [[S; N]; N],
     /// Speed-independent stiffness (joint springs).
-    pub ks: [[f64; N]; N],
+    pub ks: [[S; N]; N],
 }
 
-impl<const N: usize> Canonical<N> {
+impl<const N: usize, S: Copy> Canonical<N, S> {
     /// Writes M, C0, C1, K0, K2, Ks, each row-major, into the first 6·N² entries of `out`.
-    pub fn write_row_major(&self, out: &mut [f64]) {
+    pub fn write_row_major(&self, out: &mut [S]) {
         let blocks = [&self.m, &self.c0, &self.c1, &self.k0, &self.k2, &self.ks];
         for (slot, value) in out.iter_mut().zip(blocks.into_iter().flatten().flatten()) {
             *slot = *value;
@@ -314,6 +315,9 @@ pub struct Model {
     /// Writes M, C0, C1, K0, K2, Ks (each n×n, row-major) into `out` (6·n² values),
     /// from `p` in `parameters` order.
     pub canonical_into: fn(p: &[f64], out: &mut [f64]),
+    /// [`Model::canonical_into`] on dual numbers: the matrices and their derivatives along
+    /// the direction the parameters are seeded with.
+    pub canonical_dual_into: fn(p: &[Dual], out: &mut [Dual]),
     /// The nonlinear equations of motion.
     pub nonlinear: Nonlinear,
 }

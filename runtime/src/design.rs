@@ -24,6 +24,10 @@ use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, SteadyTurn,
 use crate::models::{self, Model, ModelError};
 use crate::params::{self, ParamError, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
+use crate::uncertainty::{
+    self, Covariance, CriticalSpeedSensitivities, CriticalSpeedUncertainty, MonteCarlo, MonteCarloSummary,
+    UncertainInputs, UncertaintyError,
+};
 use crate::{CanonicalForm, ParameterSet};
 
 /// A validated design: private fields, so its canonical form and polynomial always belong to
@@ -188,6 +192,49 @@ impl Design {
     /// The critical speeds and self-stable intervals on `[0, max_speed]` (m/s).
     pub fn stability(&self, max_speed: f64) -> Result<Stability, AnalysisError> {
         self.polynomial.stability(max_speed)
+    }
+
+    /// The exact derivatives of the weave and capsize speeds on `[0, max_speed]` (m/s) with
+    /// respect to every parameter of the model (the implicit-function theorem on the
+    /// conditions they are roots of).
+    pub fn critical_speed_sensitivities(&self, max_speed: f64) -> Result<CriticalSpeedSensitivities, UncertaintyError> {
+        let stability = self.stability(max_speed)?;
+        let parameters = models::parameter_vector(self.model, &self.parameters)?;
+        uncertainty::sensitivity::sensitivities(self.model, &parameters, &self.form, &stability)
+    }
+
+    /// The first-order standard uncertainties of the weave and capsize speeds on
+    /// `[0, max_speed]` (m/s) for parameters with `covariance`, and each input's share.
+    ///
+    /// ```
+    /// use bikedyn::{Design, models, uncertainty::Covariance, params::library};
+    ///
+    /// let whipple = models::find(models::DEFAULT_MODEL)?;
+    /// let design = Design::new(whipple, library::benchmark())?;
+    /// let trail = Covariance::independent([("c".to_string(), 0.001)]);
+    /// let weave = design.critical_speed_uncertainty(&trail, 20.0)?.weave.unwrap();
+    /// assert!(weave.std > 0.0 && weave.contributors[0].0 == "c");
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn critical_speed_uncertainty(
+        &self,
+        covariance: &Covariance,
+        max_speed: f64,
+    ) -> Result<CriticalSpeedUncertainty, UncertaintyError> {
+        uncertainty::propagate(&self.critical_speed_sensitivities(max_speed)?, covariance, self.model.name)
+    }
+
+    /// The critical speeds on `[0, max_speed]` (m/s) of `plan.samples` samples of `inputs`
+    /// (which must give this design's parameters at their values), with this design's model
+    /// and feedback; `progress` is called once per sample done.
+    pub fn monte_carlo(
+        &self,
+        inputs: &UncertainInputs,
+        plan: MonteCarlo,
+        max_speed: f64,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<MonteCarloSummary, UncertaintyError> {
+        uncertainty::monte_carlo::run(self, inputs, plan, max_speed, progress)
     }
 
     /// The gains of `path` that make every eigenvalue's real part negative at speed `v`

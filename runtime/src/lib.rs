@@ -14,6 +14,7 @@ pub mod models;
 pub mod params;
 pub mod simulation;
 pub mod study;
+pub mod uncertainty;
 #[cfg(feature = "web")]
 pub mod web;
 

@@ -1,13 +1,38 @@
 //! Small dense kernels on caller-owned buffers, for the loops that evaluate a determinant at
 //! hundreds of speeds without allocating.
 
+use generated::{Dual, Scalar};
+
+/// A number the kernels that pivot can run on: f64, or a dual number (derivatives ride
+/// along; pivots are chosen by the value alone).
+pub(crate) trait Real: Scalar + PartialEq {
+    /// The magnitude of the value, by which pivots are chosen.
+    fn magnitude(self) -> f64;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn magnitude(self) -> f64 {
+        self.abs()
+    }
+}
+
+impl Real for Dual {
+    #[inline]
+    fn magnitude(self) -> f64 {
+        self.value.abs()
+    }
+}
+
 /// Determinant of the `n`×`n` row-major matrix in `a` by Gaussian elimination with partial
 /// pivoting; `a` is overwritten.
-pub(crate) fn determinant(a: &mut [f64], n: usize) -> f64 {
-    let mut det = 1.0;
+pub(crate) fn determinant<S: Real>(a: &mut [S], n: usize) -> S {
+    let zero = S::constant(0.0);
+    let mut det = S::constant(1.0);
     for pivot in 0..n {
-        let best =
-            (pivot..n).max_by(|&i, &j| a[i * n + pivot].abs().total_cmp(&a[j * n + pivot].abs())).unwrap_or(pivot);
+        let best = (pivot..n)
+            .max_by(|&i, &j| a[i * n + pivot].magnitude().total_cmp(&a[j * n + pivot].magnitude()))
+            .unwrap_or(pivot);
         if best != pivot {
             for column in pivot..n {
                 a.swap(pivot * n + column, best * n + column);
@@ -15,18 +40,18 @@ pub(crate) fn determinant(a: &mut [f64], n: usize) -> f64 {
             det = -det;
         }
         let head = a[pivot * n + pivot];
-        if head == 0.0 {
-            return 0.0;
+        if head.magnitude() == 0.0 {
+            return zero;
         }
-        det *= head;
-        let inverse = 1.0 / head;
+        det = det * head;
+        let inverse = S::constant(1.0) / head;
         for row in pivot + 1..n {
             let below = a[row * n + pivot];
             // Bézout and Hurwitz matrices are partly zero: skip rows with nothing to eliminate.
-            if below != 0.0 {
+            if below != zero {
                 let factor = below * inverse;
                 for column in pivot + 1..n {
-                    a[row * n + column] -= factor * a[pivot * n + column];
+                    a[row * n + column] = a[row * n + column] - factor * a[pivot * n + column];
                 }
             }
         }
@@ -89,12 +114,13 @@ pub(crate) fn lu_solve(a: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
 /// padded with zeros to the length of `f`), which vanishes exactly when they have a common
 /// root: it is ±f_m^(m - deg g) times their resultant, with m = deg f (Sylvester's matrix
 /// for the same resultant has order m + deg g). `scratch` holds m² values.
-pub(super) fn bezout_determinant(f: &[f64], g: &[f64], scratch: &mut [f64]) -> f64 {
+pub(crate) fn bezout_determinant<S: Real>(f: &[S], g: &[S], scratch: &mut [S]) -> S {
     let m = f.len() - 1;
     let matrix = &mut scratch[..m * m];
     for i in 0..m {
         for j in 0..m {
-            matrix[i * m + j] = bezout_terms(m, i, j).map(|(h, l)| f[h] * g[l] - f[l] * g[h]).sum();
+            matrix[i * m + j] =
+                bezout_terms(m, i, j).fold(S::constant(0.0), |sum, (h, l)| sum + (f[h] * g[l] - f[l] * g[h]));
         }
     }
     determinant(matrix, m)

@@ -3,6 +3,7 @@
 //! entries, no division).
 
 use crate::CanonicalForm;
+use crate::analysis::linalg::Real;
 
 /// The product of two polynomials.
 pub fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
@@ -34,25 +35,31 @@ pub fn entry(form: &CanonicalForm, v: f64, row: usize, column: usize) -> [f64; 3
 
 /// `det A(s)` of the square matrix whose entries are `entry(row, column)` for the given rows
 /// and columns, expanded over column subsets: `minors[mask]` is the determinant of the first
-/// |mask| rows on the columns in `mask`.
-fn determinant(rows: &[usize], columns: &[usize], entry: impl Fn(usize, usize) -> [f64; 3]) -> Vec<f64> {
+/// |mask| rows on the columns in `mask`. On f64, or on dual numbers for derivatives.
+pub(crate) fn determinant<S: Real>(
+    rows: &[usize],
+    columns: &[usize],
+    entry: impl Fn(usize, usize) -> [S; 3],
+) -> Vec<S> {
     let n = rows.len();
     let width = 2 * n + 1;
-    let mut minors = vec![0.0; (1 << n) * width];
-    minors[0] = 1.0;
+    let zero = S::constant(0.0);
+    let mut minors = vec![zero; (1 << n) * width];
+    minors[0] = S::constant(1.0);
     for mask in 0..(1usize << n).saturating_sub(1) {
         let row = mask.count_ones() as usize;
         for column in (0..n).filter(|c| mask & (1 << c) == 0) {
             // Placing `column` after the columns already used adds one inversion per used
             // column to its right.
-            let sign = if (mask >> column).count_ones() % 2 == 0 { 1.0 } else { -1.0 };
+            let sign = S::constant(if (mask >> column).count_ones() % 2 == 0 { 1.0 } else { -1.0 });
             let a = entry(rows[row], columns[column]);
             let extended = mask | (1 << column);
             for k in 0..=2 * row {
                 let term = sign * minors[mask * width + k];
-                if term != 0.0 {
+                if term != zero {
                     for (d, &x) in a.iter().enumerate() {
-                        minors[extended * width + k + d] += term * x;
+                        let slot = &mut minors[extended * width + k + d];
+                        *slot = *slot + term * x;
                     }
                 }
             }

@@ -369,7 +369,7 @@ mod tests {
     /// A model description with names unlike any generated model's; its evaluators are never
     /// called.
     fn ballast_model() -> Model {
-        fn unused(_: &[f64], _: &mut [f64]) {}
+        fn unused<S>(_: &[S], _: &mut [S]) {}
         /// The ballast's mass centre 1 m above the ground, the roller's centre at its radius.
         fn positions(p: &[f64], _: &[f64], out: &mut [f64]) {
             out[..6].copy_from_slice(&[0.0, 0.0, -1.0, 0.0, 0.0, -p[6]]);
@@ -490,6 +490,7 @@ mod tests {
             roles: Roles::default(),
             coordinates: &[],
             canonical_into: unused,
+            canonical_dual_into: unused,
             nonlinear: crate::models::Nonlinear { positions_into: positions, down: 2, ..whipple.nonlinear },
         }
     }
