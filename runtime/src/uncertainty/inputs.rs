@@ -6,39 +6,39 @@ use nalgebra::DMatrix;
 use crate::ParameterSet;
 use crate::models::Model;
 use crate::params::ParamError;
+use crate::params::measured::{MeasuredInput, Measurements};
 
 use super::UncertaintyError;
-
-/// One independent input: a parameter given with `±`, or a raw measurement.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UncertainInput {
-    /// Its name, as its source writes it.
-    pub name: String,
-    /// Its value.
-    pub value: f64,
-    /// Its standard uncertainty (0 when exact).
-    pub std: f64,
-}
 
 /// Independent, normally distributed inputs and how a design's parameters follow from them:
 /// what both the first-order propagation (through [`UncertainInputs::covariance`]) and a
 /// Monte Carlo run (through [`UncertainInputs::parameters_at`]) need.
 #[derive(Debug, Clone)]
 pub struct UncertainInputs {
-    inputs: Vec<UncertainInput>,
+    inputs: Vec<MeasuredInput>,
     nominal: ParameterSet,
+    origin: Origin,
+}
+
+/// What the inputs are.
+#[derive(Debug, Clone)]
+enum Origin {
+    /// Parameters themselves, independent.
+    Parameters,
+    /// Raw measurements, with the parameters' derivatives in them.
+    Measurements { measurements: Box<Measurements>, sensitivities: Vec<(String, Vec<f64>)> },
 }
 
 impl UncertainInputs {
     /// The parameters of `set` that carry a standard uncertainty (a file's `±`), as
     /// independent inputs, in `model`'s parameter order; the other parameters are exact.
     pub fn from_parameter_set(model: &Model, set: &ParameterSet) -> Result<Self, UncertaintyError> {
-        let inputs: Vec<UncertainInput> = model
+        let inputs: Vec<MeasuredInput> = model
             .parameters
             .iter()
             .filter_map(|p| {
                 let (value, std) = (set.get(p.name)?, set.uncertainty(p.name)?);
-                Some(UncertainInput { name: p.name.to_string(), value, std })
+                Some(MeasuredInput { name: p.name.to_string(), value, std })
             })
             .collect();
         if inputs.is_empty() {
@@ -51,11 +51,25 @@ impl UncertainInputs {
                 value: bad.std,
             });
         }
-        Ok(Self { inputs, nominal: set.clone() })
+        Ok(Self { inputs, nominal: set.clone(), origin: Origin::Parameters })
+    }
+
+    /// The raw measurements of a bicycle as inputs: the parameters are Moore's estimate from
+    /// them, correlated through the measurements they share.
+    pub fn from_measurements(measurements: Measurements) -> Result<Self, ParamError> {
+        let estimate = measurements.estimate()?;
+        Ok(Self {
+            inputs: measurements.inputs().to_vec(),
+            nominal: estimate.parameters,
+            origin: Origin::Measurements {
+                measurements: Box::new(measurements),
+                sensitivities: estimate.sensitivities,
+            },
+        })
     }
 
     /// The inputs, in a fixed order.
-    pub fn inputs(&self) -> &[UncertainInput] {
+    pub fn inputs(&self) -> &[MeasuredInput] {
         &self.inputs
     }
 
@@ -64,18 +78,31 @@ impl UncertainInputs {
         &self.nominal
     }
 
-    /// The covariance of the parameters: here each input is a parameter, so it is diagonal.
+    /// The covariance of the parameters: diagonal for independent parameters, J diag(σ²) Jᵀ
+    /// from raw measurements.
     pub fn covariance(&self) -> Covariance {
-        Covariance::independent(self.inputs.iter().map(|input| (input.name.clone(), input.std)))
+        let named_std = self.inputs.iter().map(|input| (input.name.clone(), input.std));
+        match &self.origin {
+            Origin::Parameters => Covariance::independent(named_std),
+            Origin::Measurements { sensitivities, .. } => {
+                Covariance::from_sensitivities(&named_std.collect::<Vec<_>>(), sensitivities)
+                    .expect("the estimate gives one derivative per input")
+            }
+        }
     }
 
     /// The parameter set at other input values (in [`UncertainInputs::inputs`] order).
     pub fn parameters_at(&self, values: &[f64]) -> Result<ParameterSet, ParamError> {
-        let mut set = self.nominal.clone();
-        for (input, &value) in self.inputs.iter().zip(values) {
-            set.set(input.name.as_str(), value);
+        match &self.origin {
+            Origin::Parameters => {
+                let mut set = self.nominal.clone();
+                for (input, &value) in self.inputs.iter().zip(values) {
+                    set.set(input.name.as_str(), value);
+                }
+                Ok(set)
+            }
+            Origin::Measurements { measurements, .. } => measurements.parameters_at(values),
         }
-        Ok(set)
     }
 }
 

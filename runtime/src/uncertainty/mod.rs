@@ -23,7 +23,7 @@ use serde::Serialize;
 use crate::analysis::AnalysisError;
 use crate::models::ModelError;
 
-pub use inputs::{Covariance, UncertainInput, UncertainInputs};
+pub use inputs::{Covariance, UncertainInputs};
 pub use monte_carlo::{MAX_SAMPLES, MonteCarlo, MonteCarloSummary, SampleStatistics};
 pub use sensitivity::{CriticalSpeedSensitivities, SpeedSensitivity};
 
@@ -34,6 +34,9 @@ pub struct SpeedUncertainty {
     pub speed: f64,
     /// Its standard uncertainty (m/s).
     pub std: f64,
+    /// ∂speed/∂input for every input of the covariance, in its order (m/s per the input's
+    /// unit).
+    pub gradient: Vec<f64>,
     /// Each input's share of the variance, largest first; inputs that contribute nothing are
     /// left out (all of them when the variance is 0).
     pub contributors: Vec<(String, f64)>,
@@ -69,13 +72,11 @@ pub fn propagate(
     let of = |sensitivity: &SpeedSensitivity| {
         // dv/dx_k = Σ_i ∂v/∂p_i ∂p_i/∂x_k; each input's variance term (dv/dx_k σ_k)².
         let jacobian = covariance.jacobian();
-        let terms: Vec<f64> = (0..covariance.inputs().len())
-            .map(|k| {
-                let derivative: f64 =
-                    indices.iter().enumerate().map(|(i, &p)| sensitivity.gradient[p] * jacobian[(i, k)]).sum();
-                (derivative * covariance.input_std()[k]).powi(2)
-            })
+        let gradient: Vec<f64> = (0..covariance.inputs().len())
+            .map(|k| indices.iter().enumerate().map(|(i, &p)| sensitivity.gradient[p] * jacobian[(i, k)]).sum())
             .collect();
+        let terms: Vec<f64> =
+            gradient.iter().zip(covariance.input_std()).map(|(derivative, std)| (derivative * std).powi(2)).collect();
         let variance: f64 = terms.iter().sum();
         let mut contributors: Vec<(String, f64)> = covariance
             .inputs()
@@ -85,7 +86,7 @@ pub fn propagate(
             .map(|(name, &term)| (name.clone(), term / variance))
             .collect();
         contributors.sort_by(|a, b| b.1.total_cmp(&a.1));
-        SpeedUncertainty { speed: sensitivity.speed, std: variance.sqrt(), contributors }
+        SpeedUncertainty { speed: sensitivity.speed, std: variance.sqrt(), gradient, contributors }
     };
     Ok(CriticalSpeedUncertainty {
         weave: sensitivities.weave.as_ref().map(of),
