@@ -8,6 +8,12 @@ use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
 use bikedyn::Design;
+use bikedyn::params::measured::Measurements;
+use bikedyn::uncertainty::{
+    CriticalSpeedUncertainty, MonteCarlo, MonteCarloSummary, SpeedUncertainty, UncertainInputs, UncertaintyError,
+};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
 
 use super::batch::{Batch, Columns};
 use super::output::{self, print_json};
@@ -45,6 +51,19 @@ pub struct Args {
     /// concatenated
     #[arg(long, requires = "batch")]
     pub no_header: bool,
+    /// The weave and capsize speeds with their standard uncertainties, by first-order
+    /// propagation through exact derivatives: from the `±` values of the parameter file or
+    /// library bicycle (independent), or from the raw measurements of --measured (correlated)
+    #[arg(long, conflicts_with_all = ["batch", "check_speed"])]
+    pub uncertainty: bool,
+    /// With --uncertainty: also sample the inputs N times (normal, independent; 1 to
+    /// 100000) and give the mean, standard deviation and 5th and 95th percentiles of each speed
+    #[arg(long, value_name = "N", requires = "uncertainty")]
+    pub monte_carlo: Option<usize>,
+    /// With --monte-carlo: the seed of the samples (default 0); a seed gives the same result
+    /// on any number of threads
+    #[arg(long, value_name = "S", requires = "monte_carlo")]
+    pub seed: Option<u64>,
 }
 
 fn analyse(design: &Design, max_speed: f64) -> Result<Stability, String> {
@@ -110,23 +129,158 @@ pub fn run(args: &Args) -> Result<(), String> {
         outln!("{} ({}) is {}.", design.model().name, design.source(), range_text(&s));
         return Ok(());
     }
+    let uncertainty = args.uncertainty.then(|| uncertainty(args, &design)).transpose()?;
     if args.json {
-        return print_json(&serde_json::to_value(&s).map_err(|e| e.to_string())?);
+        let mut json = serde_json::to_value(&s).map_err(|e| e.to_string())?;
+        if let (Some(found), Some(object)) = (&uncertainty, json.as_object_mut()) {
+            object.insert("uncertainty".into(), uncertainty_json(found));
+        }
+        return print_json(&json);
     }
-    print_stability(&design, &s);
+    print_stability(&design, &s, uncertainty.as_ref());
     Ok(())
 }
 
-fn print_stability(design: &Design, s: &Stability) {
+/// What `--uncertainty` (and `--monte-carlo`) found.
+struct Uncertainty {
+    first_order: CriticalSpeedUncertainty,
+    monte_carlo: Option<MonteCarloSummary>,
+}
+
+/// Samples from which a progress bar is shown on a terminal.
+const PROGRESS_MIN_SAMPLES: usize = 2000;
+
+fn uncertainty(args: &Args, design: &Design) -> Result<Uncertainty, String> {
+    let inputs = match &args.source.measured {
+        Some(path) => {
+            Measurements::from_file(path).and_then(UncertainInputs::from_measurements).map_err(|e| e.to_string())?
+        }
+        None => UncertainInputs::from_parameter_set(design.model(), design.parameters()).map_err(|e| match e {
+            UncertaintyError::NoUncertainty { .. } => format!("{e}; {}", sources_with_uncertainty()),
+            e => e.to_string(),
+        })?,
+    };
+    let max_speed = analysed_up_to(args);
+    let first_order = design.critical_speed_uncertainty(&inputs.covariance(), max_speed).map_err(|e| e.to_string())?;
+    let monte_carlo = match args.monte_carlo {
+        Some(samples) => {
+            let plan = MonteCarlo { samples, seed: args.seed.unwrap_or(0) };
+            let progress = if std::io::stderr().is_terminal() && samples >= PROGRESS_MIN_SAMPLES {
+                ProgressBar::new(samples as u64).with_style(
+                    ProgressStyle::with_template("{bar:40} {pos}/{len} samples, {eta} left")
+                        .map_err(|e| e.to_string())?,
+                )
+            } else {
+                ProgressBar::hidden()
+            };
+            let summary = design.monte_carlo(&inputs, plan, max_speed, &|| progress.inc(1));
+            progress.finish_and_clear();
+            Some(summary.map_err(|e| e.to_string())?)
+        }
+        None => None,
+    };
+    Ok(Uncertainty { first_order, monte_carlo })
+}
+
+/// Where uncertainties come from, with the library bicycles that carry some.
+fn sources_with_uncertainty() -> String {
+    let carrying: Vec<&str> = library::entries()
+        .into_iter()
+        .filter(|entry| entry.valid.is_ok())
+        .filter(|entry| library::bicycle(entry.name).is_ok_and(|set| set.uncertainties().any(|(_, std)| std > 0.0)))
+        .map(|entry| entry.name)
+        .collect();
+    format!(
+        "so do raw measurements (--measured FILE) and these library bicycles (--bicycle NAME): {}",
+        carrying.join(", ")
+    )
+}
+
+fn uncertainty_json(found: &Uncertainty) -> Value {
+    let contributors = |speed: &Option<SpeedUncertainty>| {
+        speed
+            .as_ref()
+            .map_or(Vec::new(), |speed| speed.contributors.iter().map(|(name, share)| json!([name, share])).collect())
+    };
+    let weave = &found.first_order.weave;
+    let capsize = &found.first_order.capsize;
+    json!({
+        "weave_speed_std": weave.as_ref().map(|speed| speed.std),
+        "capsize_speed_std": capsize.as_ref().map(|speed| speed.std),
+        "largest_contributors": contributors(weave),
+        "capsize_largest_contributors": contributors(capsize),
+        "monte_carlo": found.monte_carlo.as_ref().map(|summary| json!(summary)),
+    })
+}
+
+/// `value ± std` with the digits the uncertainty supports: the uncertainty to two significant
+/// digits when they read below 30, else to one, and the value to the same decimal.
+pub(super) fn with_uncertainty(value: f64, std: f64) -> String {
+    if !(std > 0.0 && std.is_finite()) {
+        return format!("{value:.6} ± 0");
+    }
+    let exponent = std.log10().floor() as i32;
+    let leading = std / 10f64.powi(exponent - 1);
+    let significant = if leading.round() < 30.0 { 2 } else { 1 };
+    let decimals = (significant - 1 - exponent).max(0) as usize;
+    format!("{value:.decimals$} ± {std:.decimals$}")
+}
+
+fn print_uncertainty(found: &Uncertainty) {
+    for (what, speed) in [("weave", &found.first_order.weave), ("capsize", &found.first_order.capsize)] {
+        let Some(speed) = speed else { continue };
+        let shares: Vec<String> =
+            speed.contributors.iter().take(5).map(|(name, share)| format!("{name} {:.0} %", 100.0 * share)).collect();
+        if !shares.is_empty() {
+            outln!("  {what} speed's variance: {}", shares.join(", "));
+        }
+    }
+    let Some(summary) = &found.monte_carlo else { return };
+    outln!("  Monte Carlo, {} samples (seed {}):", summary.samples, summary.seed);
+    for (what, statistics) in [("weave speed  ", &summary.weave_speed), ("capsize speed", &summary.capsize_speed)] {
+        match statistics {
+            Some(s) => outln!(
+                "    {what}  mean {:.4} m/s, std {:.4} m/s, 5–95 % {:.4}–{:.4} m/s ({} samples)",
+                s.mean,
+                s.std,
+                s.p5,
+                s.p95,
+                s.samples
+            ),
+            None => outln!("    {what}  in no sample"),
+        }
+    }
+    let percent = |fraction: f64| 100.0 * fraction;
+    outln!(
+        "    no self-stable range in {:.2} % of the samples, no capsize speed in range in {:.2} %, invalid parameters in {:.2} %",
+        percent(summary.no_stable_range_fraction),
+        percent(summary.no_capsize_fraction),
+        percent(summary.invalid_fraction)
+    );
+}
+
+fn print_stability(design: &Design, s: &Stability, uncertainty: Option<&Uncertainty>) {
     let speed = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.6} m/s ({:.2} km/h)", v * 3.6));
+    let uncertain = |v: Option<f64>, found: Option<&SpeedUncertainty>| match found {
+        Some(found) => format!(
+            "{} m/s ({} km/h)",
+            with_uncertainty(found.speed, found.std),
+            with_uncertainty(3.6 * found.speed, 3.6 * found.std)
+        ),
+        None => speed(v),
+    };
+    let first_order = uncertainty.map(|found| &found.first_order);
     outln!("{} ({}):", design.model().name, design.source());
-    outln!("  weave speed        {}", speed(s.weave_speed));
-    outln!("  capsize speed      {}", speed(s.capsize_speed));
+    outln!("  weave speed        {}", uncertain(s.weave_speed, first_order.and_then(|u| u.weave.as_ref())));
+    outln!("  capsize speed      {}", uncertain(s.capsize_speed, first_order.and_then(|u| u.capsize.as_ref())));
     outln!("  weave born at      {}", speed(s.weave_birth_speed));
     outln!("  {}", range_text(s));
     if s.stable_intervals.len() > 1 {
         let list: Vec<String> = s.stable_intervals.iter().map(|(lo, hi)| format!("[{lo:.4}, {hi:.4}]")).collect();
         outln!("  stable intervals   {} m/s", list.join(", "));
+    }
+    if let Some(found) = uncertainty {
+        print_uncertainty(found);
     }
 }
 
@@ -203,7 +357,7 @@ pub fn summary() -> Result<(), String> {
     let design = source.load()?;
     let s = analyse(&design, analysis::DEFAULT_MAX_SPEED)?;
     outln!("The Meijaard et al. (2007) benchmark bicycle, linearised Whipple model:");
-    print_stability(&design, &s);
+    print_stability(&design, &s, None);
     outln!();
     let speeds: Vec<f64> = (0..=10).map(f64::from).collect();
     let table = design.polynomial().sweep(&speeds);

@@ -151,9 +151,8 @@ impl fmt::Display for UncertaintyError {
         match self {
             UncertaintyError::NoUncertainty { source } => write!(
                 f,
-                "{source} carries no uncertainties: uncertainties come from a parameter file with \
-                 `value+/-sigma` values (BicycleParameters text) or an [uncertainty] table (TOML), \
-                 or from a library bicycle whose file has them"
+                "{source} carries no uncertainties: they come from a parameter file with \
+                 `value+/-sigma` values (BicycleParameters text) or an [uncertainty] table (TOML)"
             ),
             UncertaintyError::BadStandardUncertainty { source, name, value } => write!(
                 f,

@@ -13,6 +13,7 @@ mod cli_models;
 mod cli_output;
 mod cli_simulate;
 mod cli_speed_check;
+mod cli_uncertainty;
 mod fuzz;
 mod reproducers;
 mod web_api;
