@@ -9,3 +9,4 @@ mod independent_derivation;
 mod nonlinear_consistency;
 mod rider_lean;
 mod simulation;
+mod uncertainty;
