@@ -223,7 +223,7 @@ function setStatus(message, isError = false) {
 function render() {
   const result = state.current;
   if (!result) return;
-  renderHeadline(result.stability);
+  renderHeadline(result.stability, result.uncertainty);
   renderCheck();
   renderRiderEffort();
   drawPlot(result);
@@ -231,7 +231,7 @@ function render() {
   if (state.push) drawPush(state.push);
 }
 
-function renderHeadline(stability) {
+function renderHeadline(stability, uncertainty) {
   const text = $("range-text");
   const range = stability.stable_range;
   text.dataset.weaveSpeed = stability.weave_speed ?? "";
@@ -241,10 +241,14 @@ function renderHeadline(stability) {
     return;
   }
   const [low, high] = range;
-  const upper = high === null ? `beyond ${ANALYSED_KMH} km/h` : `<span id="capsize-kmh">${kmh(high)}</span> km/h`;
+  // "± 0.2" after a speed whose measured parameters carry an uncertainty (km/h, one std).
+  const band = (std) => (std ? `<span class="band"> ± ${kmh(std)}</span>` : "");
+  const upper = high === null
+    ? `beyond ${ANALYSED_KMH} km/h`
+    : `<span id="capsize-kmh">${kmh(high)}</span>${band(uncertainty?.capsize_speed_std)} km/h`;
   text.innerHTML =
-    `Ridden hands-free, it balances itself from <span class="speeds"><span id="weave-kmh">${kmh(low)}</span> km/h ` +
-    `to ${upper}</span>.`;
+    `Ridden hands-free, it balances itself from <span class="speeds"><span id="weave-kmh">${kmh(low)}</span>` +
+    `${band(uncertainty?.weave_speed_std)} km/h to ${upper}</span>.`;
   const analysedMps = ANALYSED_KMH / KMH_PER_MPS;
   text.title = `${low.toFixed(3)} m/s to ${high === null ? `beyond ${analysedMps} m/s` : `${high.toFixed(3)} m/s`}`;
 }
@@ -492,6 +496,17 @@ function drawPlot(result) {
 
   // The critical speeds and the checked speed.
   const stability = result.stability;
+  // Their uncertainty bands (± one standard uncertainty), where the parameters carry one.
+  const uncertainty = result.uncertainty;
+  g.fillStyle = "rgba(46, 157, 87, 0.22)";
+  for (const [speed, std] of [
+    [stability.weave_speed, uncertainty?.weave_speed_std],
+    [stability.capsize_speed, uncertainty?.capsize_speed_std],
+  ]) {
+    if (speed === null || !std || speed - std > maxSpeed) continue;
+    const [from, to] = [x(Math.max(speed - std, 0)), x(Math.min(speed + std, maxSpeed))];
+    g.fillRect(from, margin.top, to - from, y(-GROWTH_LIMIT) - margin.top);
+  }
   // Labels: the weave speed's to the left of its line, the capsize speed's to the right,
   // the checked speed's at the bottom.
   const marks = [

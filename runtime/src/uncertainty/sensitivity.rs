@@ -14,8 +14,8 @@ use generated::{Dual, Scalar};
 
 use crate::CanonicalForm;
 use crate::analysis::Stability;
-use crate::analysis::linalg::bezout_determinant;
-use crate::control::polynomial::determinant;
+use crate::analysis::linalg::{bezout_determinant, determinant};
+use crate::control::polynomial::determinant as polynomial_determinant;
 use crate::models::Model;
 
 use super::UncertaintyError;
@@ -63,14 +63,16 @@ impl DualForm {
     fn condition(&self, condition: Condition, v: Dual) -> Dual {
         let n = self.dof;
         let at = |block: usize, row: usize, column: usize| self.blocks[block * n * n + row * n + column];
-        let entry = |r: usize, c: usize| {
-            [at(3, r, c) * self.g + v * v * at(4, r, c) + at(5, r, c), v * at(2, r, c) + at(1, r, c), at(0, r, c)]
-        };
-        let all: Vec<usize> = (0..n).collect();
-        let c = determinant(&all, &all, entry);
+        let stiffness = |r: usize, c: usize| at(3, r, c) * self.g + v * v * at(4, r, c) + at(5, r, c);
         match condition {
-            Condition::RealCrossing => c[0],
+            Condition::RealCrossing => {
+                let mut k: Vec<Dual> = (0..n * n).map(|index| stiffness(index / n, index % n)).collect();
+                determinant(&mut k, n)
+            }
             Condition::OscillatoryCrossing => {
+                let all: Vec<usize> = (0..n).collect();
+                let entry = |r: usize, c: usize| [stiffness(r, c), v * at(2, r, c) + at(1, r, c), at(0, r, c)];
+                let c = polynomial_determinant(&all, &all, entry);
                 // p(s) = E(s²) + s O(s²); O padded to the length of E, as the critical speeds
                 // take them.
                 let even: Vec<Dual> = c.iter().step_by(2).copied().collect();
@@ -119,15 +121,15 @@ pub(crate) fn sensitivities(
     let mut seeded: Vec<Dual> = parameters.iter().map(|&x| Dual::constant(x)).collect();
     let mut derivatives = vec![Dual::default(); 6 * n * n];
     let mut gradients = vec![Vec::with_capacity(parameters.len()); roots.len()];
+    let mut along = DualForm { dof: n, blocks: constant.blocks.clone(), g: constant.g };
     for j in 0..parameters.len() {
         seeded[j].derivative = 1.0;
         (model.canonical_dual_into)(&seeded, &mut derivatives);
         seeded[j].derivative = 0.0;
-        let along = DualForm {
-            dof: n,
-            blocks: values.iter().zip(&derivatives).map(|(&x, d)| Dual::new(x, d.derivative)).collect(),
-            g: Dual::new(form.g, if Some(j) == gravity { 1.0 } else { 0.0 }),
-        };
+        for (entry, computed) in along.blocks.iter_mut().zip(&derivatives) {
+            entry.derivative = computed.derivative;
+        }
+        along.g.derivative = if Some(j) == gravity { 1.0 } else { 0.0 };
         for ((gradient, &(condition, v)), &slope) in gradients.iter_mut().zip(&roots).zip(&by_speed) {
             gradient.push(-along.condition(condition, Dual::constant(v)).derivative / slope);
         }

@@ -20,6 +20,7 @@ use crate::inverse_design::{self, DesignInput, Target};
 use crate::models::Model;
 use crate::params::library;
 use crate::simulation::{self, Loads, Settings, Start};
+use crate::uncertainty::UncertainInputs;
 use crate::{Design, ParameterSet};
 
 /// Speeds in an eigenvalue sweep, evenly spaced from 0 to the maximum speed.
@@ -134,6 +135,7 @@ fn analysis_with_eigenvalues(
         _ => Value::Null,
     };
     let speeds: Vec<f64> = (0..SWEEP_POINTS).map(|k| max_speed * k as f64 / (SWEEP_POINTS - 1) as f64).collect();
+    let uncertainty = speed_uncertainty(&design, check_speed);
     Ok(json!({
         "source": design.parameters().source,
         "stability": stability,
@@ -143,7 +145,34 @@ fn analysis_with_eigenvalues(
         "eigenvalues": design.eigenvalue_sweep(&speeds),
         "side_view": side_view,
         "warnings": warnings,
+        "uncertainty": uncertainty,
     }))
+}
+
+/// The first-order standard uncertainties (m/s) of the weave and capsize speeds,
+/// `{"weave_speed_std", "capsize_speed_std"}`, where the bicycle's parameters carry
+/// uncertainties that are not all zero; else null.
+fn speed_uncertainty(design: &Design, check_speed: Option<f64>) -> Value {
+    let Ok(inputs) = UncertainInputs::from_parameter_set(design.model(), design.parameters()) else {
+        return Value::Null;
+    };
+    if inputs.inputs().iter().all(|input| input.std == 0.0) {
+        return Value::Null;
+    }
+    match design.critical_speed_uncertainty(&inputs.covariance(), analysed_to(check_speed)) {
+        Ok(found) => json!({
+            "weave_speed_std": found.weave.map(|speed| speed.std),
+            "capsize_speed_std": found.capsize.map(|speed| speed.std),
+        }),
+        // A double root has no first-order band: the page shows the speeds alone.
+        Err(_) => Value::Null,
+    }
+}
+
+/// The highest speed analysed: the checked speed when that is above the default range, as
+/// `bikedyn stability` does.
+fn analysed_to(check_speed: Option<f64>) -> f64 {
+    check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED))
 }
 
 /// Everything of an analysis that can fail.
@@ -162,9 +191,8 @@ impl Analysis {
         check_speed: Option<f64>,
     ) -> Result<Analysis, ApiError> {
         let design = Design::new(model, parameters).map_err(|error| ApiError::invalid(error.to_string()))?;
-        // Analysed up to the checked speed when that is higher, as `bikedyn stability` does.
-        let analysed_to = check_speed.map_or(DEFAULT_MAX_SPEED, |speed| speed.max(DEFAULT_MAX_SPEED));
-        let stability = design.stability(analysed_to).map_err(|error| ApiError::invalid(error.to_string()))?;
+        let stability =
+            design.stability(analysed_to(check_speed)).map_err(|error| ApiError::invalid(error.to_string()))?;
         let mut warnings: Vec<String> = match geometry {
             Some(geometry) => geometry.warnings()?.iter().map(ToString::to_string).collect(),
             None => Vec::new(),

@@ -141,7 +141,7 @@ fn bad_requests_get_json_errors_and_the_server_keeps_serving() {
         "geometry.fork_rake is not an adjustable input",
     );
     contains(analyse_error("{\"geometry\": {\"wheelbase\": 1.4}}", 422), "the arms cannot reach the handlebar");
-    contains(analyse_error("{\"bicycle\": \"Stratos\"}", 422), "no bicycle `Stratos` in the library");
+    contains(analyse_error("{\"bicycle\": \"Stradivarius\"}", 422), "no bicycle `Stradivarius` in the library");
     contains(analyse_error("{\"bicycle\": \"Tms\"}", 422), "wheel radius");
     contains(analyse_error("{\"bicycle\": \"Benchmark\", \"geometry\": {}}", 422), "not both");
     contains(analyse_error("{\"max_speed\": 0}", 422), "max_speed = 0 m/s is out of range");
@@ -207,6 +207,21 @@ fn a_push_is_simulated_like_the_command_line() {
     contains(error("{\"speed\": 25}"), "speed = 25 m/s is out of range: expected 0 to 20 m/s");
     contains(error("{\"speed\": 5, \"lean_rate\": 3}"), "lean_rate = 3 rad/s is out of range");
     contains(error("{\"speed\": 5, \"duration\": 100}"), "duration = 100 s is out of range");
-    contains(error("{\"speed\": 5, \"bicycle\": \"Stratos\"}"), "no bicycle `Stratos` in the library");
+    contains(error("{\"speed\": 5, \"bicycle\": \"Stradivarius\"}"), "no bicycle `Stradivarius` in the library");
     contains(error("{}"), "missing field `speed`");
+}
+
+#[test]
+fn the_analysis_gives_the_uncertainty_band_where_the_bicycle_carries_one() {
+    let browser = post_json("/api/analyse", &json!({ "bicycle": "Browser" }));
+    let model = whipple();
+    let set = bikedyn::params::library::bicycle("Browser").unwrap();
+    let inputs = bikedyn::uncertainty::UncertainInputs::from_parameter_set(model, &set).unwrap();
+    let design = bikedyn::Design::new(model, set).unwrap();
+    let expected = design.critical_speed_uncertainty(&inputs.covariance(), 20.0).unwrap();
+    assert_eq!(browser["uncertainty"]["weave_speed_std"], json!(expected.weave.unwrap().std));
+    assert_eq!(browser["uncertainty"]["capsize_speed_std"], json!(expected.capsize.unwrap().std));
+    // The benchmark's values are exact, and the adjustable bicycle's computed.
+    assert_eq!(post_json("/api/analyse", &json!({ "bicycle": "Benchmark" }))["uncertainty"], Value::Null);
+    assert_eq!(post_json("/api/analyse", &json!({}))["uncertainty"], Value::Null);
 }
