@@ -221,6 +221,13 @@ async function main() {
     await waitForBicycle(page, "Browser+Jason");
     await checkHeadline(page, cli("stability", "--bicycle", "Browser+Jason"), "Browser+Jason");
     check(await slider.isDisabled(), "a measured bicycle's sliders are disabled");
+    // Its measured parameters carry uncertainties: the headline gives the band, as the CLI.
+    const uncertain = cli("stability", "--bicycle", "Browser+Jason", "--uncertainty");
+    const bands = await page.$$eval("#range-text .band", (spans) => spans.map((span) => span.textContent));
+    const expectedBands = [uncertain.uncertainty.weave_speed_std, uncertain.uncertainty.capsize_speed_std]
+      .map((std) => ` ± ${kmh(std)}`);
+    check(JSON.stringify(bands) === JSON.stringify(expectedBands),
+      `Browser+Jason: the headline's bands ${JSON.stringify(bands)} are the CLI's ${JSON.stringify(expectedBands)}`);
     await page.screenshot({ path: screenshot.replace(/\.png$/, "-measured.png"), fullPage: true });
   } finally {
     await context.close();
