@@ -14,7 +14,8 @@ fn uncertainty_benches(c: &mut Criterion) {
     let model = models::find(models::DEFAULT_MODEL).unwrap();
     let browser = library::bicycle("Browser").unwrap();
     let independent = UncertainInputs::from_parameter_set(model, &browser).unwrap();
-    let raw = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bicycleparameters/bicycles/Browser/RawData/BrowserMeasured.txt");
+    let raw =
+        concat!(env!("CARGO_MANIFEST_DIR"), "/data/bicycleparameters/bicycles/Browser/RawData/BrowserMeasured.txt");
     let measured = UncertainInputs::from_measurements(Measurements::from_file(raw.as_ref()).unwrap()).unwrap();
     let design = Design::new(model, browser).unwrap();
     let mut group = c.benchmark_group("uncertainty");

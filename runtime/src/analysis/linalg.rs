@@ -40,7 +40,9 @@ pub(crate) fn determinant<S: Real>(a: &mut [S], n: usize) -> S {
             det = -det;
         }
         let head = a[pivot * n + pivot];
-        if head.magnitude() == 0.0 {
+        // Only an exact zero ends the elimination: a dual pivot whose value is 0 still
+        // carries the derivative, as the last one does at a root of the determinant.
+        if head == zero {
             return zero;
         }
         det = det * head;

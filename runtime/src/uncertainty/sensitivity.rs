@@ -131,7 +131,13 @@ pub(crate) fn sensitivities(
         }
         along.g.derivative = if Some(j) == gravity { 1.0 } else { 0.0 };
         for ((gradient, &(condition, v)), &slope) in gradients.iter_mut().zip(&roots).zip(&by_speed) {
-            gradient.push(-along.condition(condition, Dual::constant(v)).derivative / slope);
+            let derivative = -along.condition(condition, Dual::constant(v)).derivative / slope;
+            // A pivot of value 0 before the last (a condition singular twice over) gives no
+            // derivative: say so rather than return NaN.
+            if !derivative.is_finite() {
+                return Err(UncertaintyError::NotSimpleRoot { speed: speed_name(condition), value: v });
+            }
+            gradient.push(derivative);
         }
     }
     let mut result = CriticalSpeedSensitivities {
@@ -228,6 +234,22 @@ mod tests {
             }
         }
         eprintln!("{}: largest relative difference {largest_error:.1e}", model.name);
+    }
+
+    #[test]
+    fn every_library_bicycle_has_exact_derivatives_of_its_speeds() {
+        // At a root the last pivot of the determinant is 0 or nearly: its derivative must
+        // survive (Browser+Jason's capsize condition has an exactly zero one).
+        let whipple = models::find("whipple").unwrap();
+        for entry in library::entries().into_iter().filter(|entry| entry.valid.is_ok()) {
+            let design = Design::new(whipple, library::bicycle(entry.name).unwrap()).unwrap();
+            let sensitivities = design.critical_speed_sensitivities(DEFAULT_MAX_SPEED).unwrap();
+            for speed in sensitivities.weave.iter().chain(&sensitivities.capsize) {
+                assert!(speed.gradient.iter().all(|d| d.is_finite()), "{}", entry.name);
+                assert!(speed.gradient.iter().any(|&d| d != 0.0), "{}", entry.name);
+            }
+        }
+        check_against_central_differences(whipple, library::bicycle("Browser+Jason").unwrap());
     }
 
     #[test]
