@@ -210,3 +210,18 @@ fn a_push_is_simulated_like_the_command_line() {
     contains(error("{\"speed\": 5, \"bicycle\": \"Tandem\"}"), "no bicycle `Tandem` in the library");
     contains(error("{}"), "missing field `speed`");
 }
+
+#[test]
+fn the_analysis_gives_the_uncertainty_band_where_the_bicycle_carries_one() {
+    let browser = post_json("/api/analyse", &json!({ "bicycle": "Browser" }));
+    let model = whipple();
+    let set = bikedyn::params::library::bicycle("Browser").unwrap();
+    let inputs = bikedyn::uncertainty::UncertainInputs::from_parameter_set(model, &set).unwrap();
+    let design = bikedyn::Design::new(model, set).unwrap();
+    let expected = design.critical_speed_uncertainty(&inputs.covariance(), 20.0).unwrap();
+    assert_eq!(browser["uncertainty"]["weave_speed_std"], json!(expected.weave.unwrap().std));
+    assert_eq!(browser["uncertainty"]["capsize_speed_std"], json!(expected.capsize.unwrap().std));
+    // The benchmark's values are exact, and the adjustable bicycle's computed.
+    assert_eq!(post_json("/api/analyse", &json!({ "bicycle": "Benchmark" }))["uncertainty"], Value::Null);
+    assert_eq!(post_json("/api/analyse", &json!({}))["uncertainty"], Value::Null);
+}
