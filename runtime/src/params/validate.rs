@@ -240,6 +240,8 @@ struct InertiaTensor {
     wheel: bool,
     names: [[Option<&'static str>; 3]; 3],
     matrix: Matrix3<f64>,
+    /// The standard uncertainty of each entry, where the set gives one (0 for a zero product).
+    sigmas: [[Option<f64>; 3]; 3],
     /// Ascending.
     principal_moments: [f64; 3],
 }
@@ -258,7 +260,8 @@ impl InertiaTensor {
 
     fn new(of: &'static str, wheel: bool, names: [[Option<&'static str>; 3]; 3], set: &ParameterSet) -> Self {
         let matrix = Matrix3::from_fn(|i, j| names[i][j].and_then(|n| set.get(n)).unwrap_or(0.0));
-        InertiaTensor { of, wheel, names, matrix, principal_moments: symmetric_eigenvalues(&matrix) }
+        let sigmas = names.map(|row| row.map(|name| name.map_or(Some(0.0), |n| set.uncertainty(n))));
+        InertiaTensor { of, wheel, names, matrix, sigmas, principal_moments: symmetric_eigenvalues(&matrix) }
     }
 
     /// e.g. `the rear frame inertia tensor (IBxx, IByy, IBzz, IBxz)`.
@@ -319,16 +322,38 @@ impl InertiaTensor {
             // against the in-plane pair (xx + zz)/2 ± spread/2.
             let (x, y, z) = (moment(0), moment(1), moment(2));
             let spread = (m[(0, 0)] - m[(2, 2)]).hypot(2.0 * m[(0, 2)]);
-            let expected = if m[(1, 1)] > m[(0, 0)] + m[(2, 2)] + slack {
-                format!("{y} must not exceed {x} + {z} = {} kg m²", m[(0, 0)] + m[(2, 2)])
+            let sigma = |i: usize, j: usize| self.sigmas[i][j];
+            let (expected, excess, variance) = if m[(1, 1)] > m[(0, 0)] + m[(2, 2)] + slack {
+                let variance =
+                    [sigma(0, 0), sigma(1, 1), sigma(2, 2)].into_iter().try_fold(0.0, |sum, s| Some(sum + s? * s?));
+                let bound = m[(0, 0)] + m[(2, 2)];
+                (format!("{y} must not exceed {x} + {z} = {bound} kg m²"), m[(1, 1)] - bound, variance)
             } else {
                 let product = self.names[0][2].map_or(String::new(), |p| format!(" + 4·{p}²"));
-                format!(
+                // First order: ∂spread/∂xx = −∂spread/∂zz = (xx − zz)/spread, ∂spread/∂xz = 4 xz/spread.
+                let slope = (m[(0, 0)] - m[(2, 2)]) / spread;
+                let terms = [
+                    (1.0, sigma(1, 1)),
+                    (slope, sigma(0, 0)),
+                    (slope, sigma(2, 2)),
+                    (4.0 * m[(0, 2)] / spread, sigma(0, 2)),
+                ];
+                let variance = terms.into_iter().try_fold(0.0, |sum, (d, s)| Some(sum + (d * s?).powi(2)));
+                let expected = format!(
                     "{y} must be at least the difference of the in-plane principal moments, √(({x} − {z})²{product}) \
                      = {spread} kg m²"
-                )
+                );
+                (expected, spread - m[(1, 1)], variance)
             };
-            return Some((y, format!("{not_triangle}: {expected}")));
+            let by = match variance.map(f64::sqrt).filter(|sigma| *sigma > 0.0) {
+                Some(sigma) => format!(
+                    ", missed by {excess:.3e} kg m², {:.1} standard uncertainties of that difference (first order, \
+                     the entries' uncertainties taken as independent)",
+                    excess / sigma
+                ),
+                None => format!(", missed by {excess:.3e} kg m²"),
+            };
+            return Some((y, format!("{not_triangle}: {expected}{by}")));
         }
         // Otherwise blame the moment about the axis nearest the largest principal axis.
         let eigen = SymmetricEigen::new(self.matrix);
@@ -588,6 +613,24 @@ mod tests {
         let [warning] =
             validate(&model, &ballast_set(&[("Jax", 0.13)]), Strictness::Lenient).unwrap().try_into().unwrap();
         assert_eq!(warning.parameter, "Jax", "{warning}");
+    }
+
+    #[test]
+    fn a_missed_triangle_inequality_says_by_how_much_and_by_how_many_standard_uncertainties() {
+        // The Browser's rear frame: IByy above IBxx + IBzz, each with its measured uncertainty.
+        let set = library::bicycle("Browser").unwrap();
+        let [warning] = validate(whipple(), &set, Strictness::Lenient).unwrap().try_into().unwrap();
+        let entry = |name: &str| (set.get(name).unwrap(), set.uncertainty(name).unwrap());
+        let [(xx, sxx), (yy, syy), (zz, szz)] = ["IBxx", "IByy", "IBzz"].map(entry);
+        let excess = yy - xx - zz;
+        let sigma = (sxx * sxx + syy * syy + szz * szz).sqrt();
+        let expected = format!("missed by {excess:.3e} kg m², {:.1} standard uncertainties", excess / sigma);
+        assert!(warning.message.contains(&expected), "{warning}\nexpected: {expected}");
+        // Without uncertainties, the amount alone.
+        let mut exact = ParameterSet::new("exact");
+        set.iter().for_each(|(name, value)| exact.set(name, value));
+        let [warning] = validate(whipple(), &exact, Strictness::Lenient).unwrap().try_into().unwrap();
+        assert!(warning.message.contains(&format!("missed by {excess:.3e} kg m²:")), "{warning}");
     }
 
     #[test]
