@@ -54,7 +54,7 @@ pub struct Coordinate {
     pub meaning: &'static str,
     /// How it is determined.
     pub role: Role,
-    /// Index of its rate among the speeds: q̇ = u[speed].
+    /// Index of its rate among the speeds: `q̇ = u[speed]`.
     pub speed: usize,
     /// A wheel's rotation relative to its carrier.
     pub wheel: bool,

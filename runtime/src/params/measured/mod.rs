@@ -4,7 +4,7 @@
 //!
 //! Every reading of the file is an independent input with its standard uncertainty (a
 //! repeated measurement `dF = a+/-s, b+/-s` gives two, averaged). Each derived quantity
-//! carries its gradient over all inputs ([`first_order`]), so quantities computed from
+//! carries its gradient over all inputs (forward mode, in the private `first_order` module), so quantities computed from
 //! shared measurements stay correlated, and the steer axis tilt solved from the
 //! table-height geometry is a function of the measurements (implicit-function theorem).
 //! BicycleParameters instead makes that tilt a new independent variable with the
