@@ -41,7 +41,7 @@ pub struct ParameterSet {
     // Hashed, because validation and evaluation look every parameter up by name; a model's
     // names are kept borrowed, so a set built from them allocates no key.
     values: HashMap<Cow<'static, str>, f64, BuildHasherDefault<NameHasher>>,
-    uncertainties: BTreeMap<String, f64>,
+    uncertainties: BTreeMap<Cow<'static, str>, f64>,
 }
 
 impl ParameterSet {
@@ -73,7 +73,13 @@ impl ParameterSet {
 
     /// Sets the standard uncertainty `sigma` of the parameter `name` (in the value's unit).
     pub fn set_uncertainty(&mut self, name: impl Into<String>, sigma: f64) {
-        self.uncertainties.insert(name.into(), sigma);
+        self.uncertainties.insert(Cow::Owned(name.into()), sigma);
+    }
+
+    /// [`Self::set_uncertainty`] for a name that lives as long as the program, without
+    /// copying it.
+    pub fn set_uncertainty_static(&mut self, name: &'static str, sigma: f64) {
+        self.uncertainties.insert(Cow::Borrowed(name), sigma);
     }
 
     /// Removes the parameter `name` and its uncertainty; returns the value it had.
@@ -91,7 +97,7 @@ impl ParameterSet {
 
     /// Names and standard uncertainties, in name order, of the values that have one.
     pub fn uncertainties(&self) -> impl Iterator<Item = (&str, f64)> {
-        self.uncertainties.iter().map(|(k, v)| (k.as_str(), *v))
+        self.uncertainties.iter().map(|(k, v)| (k.as_ref(), *v))
     }
 }
 

@@ -122,6 +122,7 @@ impl FirstOrder {
     }
 
     /// ∂self/∂input `index`.
+    #[cfg(test)]
     pub fn derivative(&self, index: usize) -> f64 {
         self.gradient.get(index).copied().unwrap_or(0.0)
     }
@@ -159,7 +160,7 @@ impl FirstOrder {
     }
 
     /// The gradient, moved out (`self` is left a constant).
-    fn take_gradient(&mut self) -> Vec<f64> {
+    pub fn take_gradient(&mut self) -> Vec<f64> {
         std::mem::take(&mut self.gradient)
     }
 }

@@ -110,10 +110,13 @@ impl Measurements {
                 })
             }
         };
-        for (name, quantity) in BENCHMARK_PARAMETERS.iter().zip(&derived.benchmark) {
+        for (name, mut quantity) in BENCHMARK_PARAMETERS.iter().zip(derived.benchmark) {
             parameters.set_static(name, quantity.value);
-            parameters.set_uncertainty(*name, std(name, quantity)?);
-            sensitivities.push((name.to_string(), (0..count).map(|i| quantity.derivative(i)).collect()));
+            parameters.set_uncertainty_static(name, std(name, &quantity)?);
+            // A constant's gradient is empty: its derivatives are zeros.
+            let mut gradient = quantity.take_gradient();
+            gradient.resize(count, 0.0);
+            sensitivities.push((name.to_string(), gradient));
         }
         let extra = derived
             .extra

@@ -3,13 +3,14 @@
 //! (`dF = a+/-s, b+/-s`), each reading an independent input.
 
 use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::hash::BuildHasherDefault;
 
 use super::MeasuredInput;
 use crate::params::{NameHasher, ParamError};
 
 /// Separates a reading from its standard uncertainty.
-const UNCERTAINTY_SEPARATOR: &str = "+/-";
+const UNCERTAINTY_SEPARATOR: &[u8] = b"+/-";
 
 /// A key of the file: its line and its readings, `inputs[first..first + count]`.
 #[derive(Debug, Clone, Copy)]
@@ -49,17 +50,22 @@ fn positive_quantity(key: &str) -> Option<&'static str> {
 
 impl Readings {
     pub fn parse(text: &str, source: &str) -> Result<Self, ParamError> {
-        // A key a line, give or take comments.
-        let lines = text.lines().count();
+        // About one key a line: a line is rarely shorter than 16 bytes.
+        let expected_keys = text.len() / 16;
         let mut readings = Self {
             source: source.to_string(),
-            inputs: Vec::with_capacity(lines),
-            keys: HashMap::with_capacity_and_hasher(lines, BuildHasherDefault::default()),
+            inputs: Vec::with_capacity(expected_keys),
+            keys: HashMap::with_capacity_and_hasher(expected_keys, BuildHasherDefault::default()),
         };
-        for (index, raw) in text.lines().enumerate() {
-            let content = raw.split('#').next().unwrap_or_default();
-            if !content.trim().is_empty() {
-                readings.add_line(index + 1, content)?;
+        let mut rest = text;
+        let mut line = 0;
+        while !rest.is_empty() {
+            line += 1;
+            let raw;
+            (raw, rest) = split_at_byte(rest, b'\n').unwrap_or((rest, ""));
+            let content = split_at_byte(raw, b'#').map_or(raw, |(content, _)| content).trim();
+            if !content.is_empty() {
+                readings.add_line(line, content)?;
             }
         }
         Ok(readings)
@@ -70,33 +76,39 @@ impl Readings {
             source: self.source.clone(),
             line,
             message: format!(
-                "malformed line `{}`: expected `name = value`, `name = value+/-sigma` or a comma list of them",
-                content.trim()
+                "malformed line `{content}`: expected `name = value`, `name = value+/-sigma` or a comma list of them"
             ),
         };
-        let (key, list) = content.split_once('=').ok_or_else(malformed)?;
-        let key = key.trim();
+        let (key, list) = split_at_byte(content, b'=').ok_or_else(malformed)?;
+        let key = key.trim_end();
         if !key.starts_with(|c: char| c.is_ascii_alphabetic())
-            || !key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            || !key.bytes().all(|c| c.is_ascii_alphanumeric() || c == b'_')
         {
             return Err(malformed());
         }
-        if let Some(first) = self.keys.get(key) {
-            return Err(ParamError::DuplicateKey {
-                source: self.source.clone(),
-                line,
-                key: key.to_string(),
-                first_line: first.line,
-            });
-        }
-        let items: Vec<&str> = list.split(',').collect();
         let first = self.inputs.len();
-        for item in &items {
+        let count = list.bytes().filter(|&byte| byte == b',').count() + 1;
+        match self.keys.entry(key.to_string()) {
+            Entry::Occupied(entry) => {
+                return Err(ParamError::DuplicateKey {
+                    source: self.source.clone(),
+                    line,
+                    key: key.to_string(),
+                    first_line: entry.get().line,
+                });
+            }
+            Entry::Vacant(entry) => {
+                entry.insert(Key { line, first, count });
+            }
+        }
+        let mut items = list;
+        for index in 0..count {
+            let item;
+            (item, items) = split_at_byte(items, b',').unwrap_or((items, ""));
             let (value, std) = self.reading(line, key, item)?;
-            let name = if items.len() == 1 { key.to_string() } else { format!("{key}[{}]", self.inputs.len() - first) };
+            let name = if count == 1 { key.to_string() } else { format!("{key}[{index}]") };
             self.inputs.push(MeasuredInput { name, value, std });
         }
-        self.keys.insert(key.to_string(), Key { line, first, count: items.len() });
         Ok(())
     }
 
@@ -109,8 +121,10 @@ impl Readings {
             found: found.trim().to_string(),
             expected,
         };
-        let (value, std) = match item.split_once(UNCERTAINTY_SEPARATOR) {
-            Some((value, std)) => (value, Some(std)),
+        // A byte search: the general substring search costs more to set up than this scan.
+        let separator = item.as_bytes().windows(UNCERTAINTY_SEPARATOR.len()).position(|w| w == UNCERTAINTY_SEPARATOR);
+        let (value, std) = match separator {
+            Some(at) => (&item[..at], Some(&item[at + UNCERTAINTY_SEPARATOR.len()..])),
             None => (item, None),
         };
         let value =
@@ -126,6 +140,13 @@ impl Readings {
             _ => Ok((value, std)),
         }
     }
+}
+
+/// `text` before and after the first `byte` (ASCII), if it has one. A plain scan: the lines
+/// and fields of these files are a few dozen bytes, shorter than a vectorised search pays for.
+fn split_at_byte(text: &str, byte: u8) -> Option<(&str, &str)> {
+    let at = text.bytes().position(|b| b == byte)?;
+    Some((&text[..at], &text[at + 1..]))
 }
 
 fn finite(text: &str) -> Option<f64> {
