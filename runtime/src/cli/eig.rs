@@ -106,12 +106,12 @@ impl Table<'_> {
         if self.vectors { Needs::Shapes } else { Needs::Eigenvalues }
     }
 
-    /// Writes `format(first, speeds, eigenvalues, shapes)` of each block of [`SWEEP_RUN`]
-    /// speeds (`first` the index of its first speed), with what `needs` asks for computed
-    /// (and the rest empty).
+    /// Writes `format(row, out)` of each speed, with what `needs` asks for computed (and the
+    /// rest empty): block by block of [`SWEEP_RUN`] speeds on all cores, each block's
+    /// eigenvalues formatted as the sweep finds them, without a table.
     fn stream<F>(&self, needs: Needs, format: F) -> Result<(), String>
     where
-        F: Fn(usize, &[f64], &[Vec<Eigenvalue>], &[Vec<ModeShape>], &mut Vec<u8>) + Sync,
+        F: Fn(Row, &mut Vec<u8>) + Sync,
     {
         let n = self.design.canonical().coordinates.len();
         for (w, wave) in self.speeds.chunks(WAVE).enumerate() {
@@ -119,16 +119,30 @@ impl Table<'_> {
                 .par_chunks(SWEEP_RUN)
                 .enumerate()
                 .map(|(b, block)| {
-                    let eigenvalues =
-                        if needs == Needs::Speeds { Vec::new() } else { self.design.polynomial().sweep(block) };
-                    let shapes = if needs == Needs::Shapes {
-                        shape_table(self.design, block, &eigenvalues)?
-                    } else {
-                        Vec::new()
-                    };
+                    let first = w * WAVE + b * SWEEP_RUN;
                     let mut out = Vec::with_capacity(BYTES_PER_NUMBER * (1 + 4 * n) * block.len());
-                    format(w * WAVE + b * SWEEP_RUN, block, &eigenvalues, &shapes, &mut out);
-                    Ok(out)
+                    if needs == Needs::Speeds {
+                        for (i, &speed) in block.iter().enumerate() {
+                            format(Row { index: first + i, speed, eigenvalues: &[], shapes: &[] }, &mut out);
+                        }
+                        return Ok(out);
+                    }
+                    let mut failure = None;
+                    self.design.polynomial().sweep_with(block, |i, eigenvalues| {
+                        let speed = block[i];
+                        let shapes = match needs {
+                            Needs::Shapes if failure.is_none() => match shapes_at(self.design, speed, eigenvalues) {
+                                Ok(shapes) => shapes,
+                                Err(error) => {
+                                    failure = Some(error);
+                                    return;
+                                }
+                            },
+                            _ => Vec::new(),
+                        };
+                        format(Row { index: first + i, speed, eigenvalues, shapes: &shapes }, &mut out);
+                    });
+                    failure.map_or(Ok(out), Err)
                 })
                 .collect();
             for block in blocks {
@@ -159,14 +173,12 @@ impl Table<'_> {
         layout.key(&mut out, index, 1, name);
         out.push(b'[');
         output::write_bytes(&out)?;
-        self.stream(needs, |first, speeds, eigenvalues, shapes, out| {
-            for i in 0..speeds.len() {
-                layout.element(out, first + i, 2);
-                match needs {
-                    Needs::Speeds => speeds[i].write_json(out, layout, 2),
-                    Needs::Eigenvalues => eigenvalues[i].write_json(out, layout, 2),
-                    Needs::Shapes => shapes[i].write_json(out, layout, 2),
-                }
+        self.stream(needs, |row, out| {
+            layout.element(out, row.index, 2);
+            match needs {
+                Needs::Speeds => row.speed.write_json(out, layout, 2),
+                Needs::Eigenvalues => row.eigenvalues.write_json(out, layout, 2),
+                Needs::Shapes => row.shapes.write_json(out, layout, 2),
             }
         })?;
         let mut out = Vec::new();
@@ -188,22 +200,19 @@ impl Table<'_> {
             );
         }
         outln!("speed_m_per_s,{}", header.join(","));
-        self.stream(self.needs(), |_, speeds, eigenvalues, shapes, out| {
-            for (i, (&v, row)) in speeds.iter().zip(eigenvalues).enumerate() {
-                output::write_number(out, v);
-                for &(re, im) in row {
-                    for part in [re, im] {
-                        out.push(b',');
-                        output::write_number(out, part);
-                    }
-                }
-                for amplitude in shapes.get(i).into_iter().flatten().flat_map(|shape| shape.amplitudes.iter().flatten())
-                {
+        self.stream(self.needs(), |row, out| {
+            output::write_number(out, row.speed);
+            for &(re, im) in row.eigenvalues {
+                for part in [re, im] {
                     out.push(b',');
-                    output::write_number(out, *amplitude);
+                    output::write_number(out, part);
                 }
-                out.push(b'\n');
             }
+            for amplitude in row.shapes.iter().flat_map(|shape| shape.amplitudes.iter().flatten()) {
+                out.push(b',');
+                output::write_number(out, *amplitude);
+            }
+            out.push(b'\n');
         })
     }
 
@@ -212,18 +221,16 @@ impl Table<'_> {
     fn write_text(&self) -> Result<(), String> {
         outln!("{:>9}  eigenvalues", "v (m/s)");
         let coordinates = &self.design.canonical().coordinates;
-        self.stream(self.needs(), |_, speeds, eigenvalues, shapes, out| {
-            for (i, (&v, row)) in speeds.iter().zip(eigenvalues).enumerate() {
-                write_row(out, v, row);
-                for shape in shapes.get(i).into_iter().flatten() {
-                    let _ = write!(out, "{:>11}", "");
-                    write_cell(out, shape.eigenvalue);
-                    for (k, name) in coordinates.iter().enumerate() {
-                        let (modulus, phase) = (shape.modulus(k).unwrap_or(0.0), shape.phase_degrees(k).unwrap_or(0.0));
-                        let _ = write!(out, "  {name} {modulus:.4}∠{phase:>6.1}°");
-                    }
-                    out.push(b'\n');
+        self.stream(self.needs(), |row, out| {
+            write_row(out, row.speed, row.eigenvalues);
+            for shape in row.shapes {
+                let _ = write!(out, "{:>11}", "");
+                write_cell(out, shape.eigenvalue);
+                for (k, name) in coordinates.iter().enumerate() {
+                    let (modulus, phase) = (shape.modulus(k).unwrap_or(0.0), shape.phase_degrees(k).unwrap_or(0.0));
+                    let _ = write!(out, "  {name} {modulus:.4}∠{phase:>6.1}°");
                 }
+                out.push(b'\n');
             }
         })
     }
@@ -235,16 +242,19 @@ impl JsonNumbers for ModeShape {
     }
 }
 
-/// The eigenvectors of the eigenvalues in `table`, speed by speed.
-fn shape_table(design: &Design, speeds: &[f64], table: &[Vec<Eigenvalue>]) -> Result<Vec<Vec<ModeShape>>, String> {
-    speeds
-        .iter()
-        .zip(table)
-        .map(|(&v, row)| {
-            analysis::mode_shapes(design.canonical(), v, row)
-                .map_err(|e| format!("--vectors: {} at {v} m/s: {e}", design.source()))
-        })
-        .collect()
+/// One speed of a streamed table: its index in the grid, the speed (m/s), and what the pass
+/// computed of its eigenvalues and eigenvectors.
+struct Row<'r> {
+    index: usize,
+    speed: f64,
+    eigenvalues: &'r [Eigenvalue],
+    shapes: &'r [ModeShape],
+}
+
+/// The eigenvectors of `eigenvalues`, those at speed `v`.
+fn shapes_at(design: &Design, v: f64, eigenvalues: &[Eigenvalue]) -> Result<Vec<ModeShape>, String> {
+    analysis::mode_shapes(design.canonical(), v, eigenvalues)
+        .map_err(|e| format!("--vectors: {} at {v} m/s: {e}", design.source()))
 }
 
 /// The canonical indices of the coordinates the model's roles name lean and steer, for the
