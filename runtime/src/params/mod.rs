@@ -31,7 +31,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 use std::path::Path;
 
 pub use error::ParamError;
-pub use validate::{Strictness, Warning, validate};
+pub use validate::{Rules, Strictness, Warning, validate};
 
 /// A named set of model parameters, e.g. the 25 benchmark parameters and g.
 #[derive(Debug, Clone, PartialEq, Default)]

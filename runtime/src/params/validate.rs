@@ -5,6 +5,8 @@
 use nalgebra::{Matrix3, SymmetricEigen};
 
 use super::placement;
+use std::sync::OnceLock;
+
 use super::{ParamError, ParameterSet};
 use crate::models::{Body, Model, Parameter, Wheel};
 
@@ -62,88 +64,155 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
     if !missing.is_empty() {
         return Err(ParamError::MissingKeys { source: set.source.clone(), missing });
     }
-    let value = |name: &str| set.get(name).expect("every parameter is present");
-    let invalid = |parameter: &str, expected: String| ParamError::Invalid {
-        source: set.source.clone(),
-        parameter: parameter.to_string(),
-        value: value(parameter),
-        expected,
-    };
+    let values: Vec<f64> = model.parameters.iter().filter_map(|p| set.get(p.name)).collect();
+    let uncertainty = |k: usize| set.uncertainty(model.parameters[k].name);
+    let check = |rules: &Rules| rules.check_with(&values, &set.source, &uncertainty, strictness);
+    match Rules::of_registered(model) {
+        Some(rules) => check(rules),
+        None => check(&Rules::new(model)),
+    }
+}
 
-    if let Some(p) = model.parameters.iter().find(|p| !value(p.name).is_finite()) {
-        return Err(invalid(p.name, "every parameter must be a finite number".to_string()));
-    }
-    if let Some(p) = model.parameters.iter().find(|p| value(p.name).is_subnormal()) {
-        return Err(invalid(
-            p.name,
-            format!(
-                "a subnormal number (non-zero, below {:e} in magnitude) carries too few digits to compute with; \
-                 every parameter must be 0 or at least that large",
-                f64::MIN_POSITIVE
-            ),
-        ));
-    }
-    for p in model.parameters {
-        if let Some(expected) = outside_bounds(p, value(p.name)) {
-            return Err(invalid(p.name, expected));
-        }
-    }
-    for rule in sign_rules(model) {
-        if !rule.admits(value(rule.parameter)) {
-            return Err(invalid(rule.parameter, rule.expected(model)));
-        }
+/// The rules of [`validate`] for one model, every parameter they read resolved once to its
+/// index in the model's parameter vector, so that many vectors (a batch's rows) are checked
+/// without looking a name up.
+#[derive(Debug, Clone)]
+pub struct Rules<'m> {
+    model: &'m Model,
+    signs: Vec<SignRule>,
+    tensors: Vec<TensorLayout>,
+    /// (wheel, axial moment, mass, radius).
+    wheels: Vec<(&'m Wheel, usize, usize, usize)>,
+    placement: placement::Layout,
+}
+
+impl<'m> Rules<'m> {
+    /// The rules of `model`'s description.
+    pub fn new(model: &'m Model) -> Self {
+        let index = |name| parameter_index(model, name);
+        let tensors = model
+            .bodies
+            .iter()
+            .map(|b| TensorLayout::of_body(b, model))
+            .chain(model.wheels.iter().map(|w| TensorLayout::of_wheel(w, model)))
+            .collect();
+        let wheels = model.wheels.iter().map(|w| (w, index(w.axial_inertia), index(w.mass), index(w.radius))).collect();
+        Rules { model, signs: sign_rules(model).collect(), tensors, wheels, placement: placement::Layout::new(model) }
     }
 
-    let mut warnings = Vec::new();
-    for tensor in model
-        .bodies
-        .iter()
-        .map(|b| InertiaTensor::of_body(b, set))
-        .chain(model.wheels.iter().map(|w| InertiaTensor::of_wheel(w, set)))
-    {
-        tensor.positive_semi_definite().map_err(|(entry, expected)| invalid(entry, expected))?;
-        if let Some((entry, message)) = tensor.triangle_violation() {
-            match strictness {
-                Strictness::Strict => return Err(invalid(entry, message)),
-                Strictness::Lenient => warnings.push(Warning {
-                    source: set.source.clone(),
-                    parameter: entry.to_string(),
-                    value: value(entry),
-                    message: format!("{message}: no rigid body has such moments, though a measurement can"),
-                }),
-            }
-        }
+    /// The rules of a generated model, resolved once per process; `None` for a description
+    /// that is not in the registry.
+    fn of_registered(model: &Model) -> Option<&'static Rules<'static>> {
+        static REGISTERED: OnceLock<Vec<Rules<'static>>> = OnceLock::new();
+        let position = crate::models::all().iter().position(|m| std::ptr::eq(m, model))?;
+        REGISTERED.get_or_init(|| crate::models::all().iter().map(Rules::new).collect()).get(position)
     }
-    for wheel in model.wheels {
-        let (axial, mass, radius) = (value(wheel.axial_inertia), value(wheel.mass), value(wheel.radius));
-        let rim = mass * radius * radius;
-        if axial > rim * (1.0 + EQUALITY_TOLERANCE) {
+
+    /// The model the rules are of.
+    pub fn model(&self) -> &'m Model {
+        self.model
+    }
+
+    /// [`validate`] of the parameter vector `values` (the model's order, one value a
+    /// parameter), without uncertainties; `source` names the vector in messages.
+    pub fn check(&self, values: &[f64], source: &str, strictness: Strictness) -> Result<Vec<Warning>, ParamError> {
+        assert_eq!(values.len(), self.model.parameters.len(), "one value per parameter of the model");
+        self.check_with(values, source, &|_| None, strictness)
+    }
+
+    /// [`validate`] of `values`, with the standard uncertainty of parameter `k` from
+    /// `uncertainty(k)` where the source gives one (the triangle inequality's message says by
+    /// how many of them it is missed).
+    fn check_with(
+        &self,
+        values: &[f64],
+        source: &str,
+        uncertainty: &dyn Fn(usize) -> Option<f64>,
+        strictness: Strictness,
+    ) -> Result<Vec<Warning>, ParamError> {
+        let parameters = self.model.parameters;
+        let invalid = |k: usize, expected: String| ParamError::Invalid {
+            source: source.to_string(),
+            parameter: parameters[k].name.to_string(),
+            value: values[k],
+            expected,
+        };
+        let warning = |k: usize, message: String| Warning {
+            source: source.to_string(),
+            parameter: parameters[k].name.to_string(),
+            value: values[k],
+            message,
+        };
+
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            return Err(invalid(k, "every parameter must be a finite number".to_string()));
+        }
+        if let Some(k) = values.iter().position(|v| v.is_subnormal()) {
             return Err(invalid(
-                wheel.axial_inertia,
+                k,
                 format!(
-                    "the {} axial moment must not exceed {}·{}² = {rim} kg m², its moment with all its mass at the \
-                     rim (its mass lies within its radius {} = {radius} m)",
-                    wheel.meaning, wheel.mass, wheel.radius, wheel.radius
+                    "a subnormal number (non-zero, below {:e} in magnitude) carries too few digits to compute with; \
+                     every parameter must be 0 or at least that large",
+                    f64::MIN_POSITIVE
                 ),
             ));
         }
-    }
-    let p: Vec<f64> = model.parameters.iter().map(|p| value(p.name)).collect();
-    placement::check(model, &p).map_err(|misplaced| invalid(misplaced.parameter, misplaced.expected))?;
-    for parameter in model.parameters {
-        if let Some(message) = implausible(parameter, value(parameter.name)) {
-            if strictness == Strictness::Strict {
-                return Err(invalid(parameter.name, message));
+        for (k, p) in parameters.iter().enumerate() {
+            if let Some(expected) = outside_bounds(p, values[k]) {
+                return Err(invalid(k, expected));
             }
-            warnings.push(Warning {
-                source: set.source.clone(),
-                parameter: parameter.name.to_string(),
-                value: value(parameter.name),
-                message,
-            });
         }
+        for rule in &self.signs {
+            if !rule.admits(values[rule.parameter]) {
+                return Err(invalid(rule.parameter, rule.expected(self.model)));
+            }
+        }
+
+        let mut warnings = Vec::new();
+        for layout in &self.tensors {
+            let tensor = InertiaTensor::new(layout, values);
+            tensor.positive_semi_definite().map_err(|(entry, expected)| invalid(entry, expected))?;
+            if let Some((entry, message)) = tensor.triangle_violation(uncertainty) {
+                match strictness {
+                    Strictness::Strict => return Err(invalid(entry, message)),
+                    Strictness::Lenient => warnings
+                        .push(warning(entry, format!("{message}: no rigid body has such moments, though a measurement can"))),
+                }
+            }
+        }
+        for &(wheel, axial, mass, radius) in &self.wheels {
+            let (axial_moment, radius_value) = (values[axial], values[radius]);
+            let rim = values[mass] * radius_value * radius_value;
+            if axial_moment > rim * (1.0 + EQUALITY_TOLERANCE) {
+                return Err(invalid(
+                    axial,
+                    format!(
+                        "the {} axial moment must not exceed {}·{}² = {rim} kg m², its moment with all its mass at \
+                         the rim (its mass lies within its radius {} = {radius_value} m)",
+                        wheel.meaning, wheel.mass, wheel.radius, wheel.radius
+                    ),
+                ));
+            }
+        }
+        self.placement
+            .check(self.model, values)
+            .map_err(|misplaced| invalid(parameter_index(self.model, misplaced.parameter), misplaced.expected))?;
+        for (k, parameter) in parameters.iter().enumerate() {
+            if let Some(message) = implausible(parameter, values[k]) {
+                if strictness == Strictness::Strict {
+                    return Err(invalid(k, message));
+                }
+                warnings.push(warning(k, message));
+            }
+        }
+        Ok(warnings)
     }
-    Ok(warnings)
+}
+
+/// The index of parameter `name` in the model's parameter vector; the description names only
+/// its own parameters.
+fn parameter_index(model: &Model, name: &str) -> usize {
+    model.parameters.iter().position(|p| p.name == name).expect("a model's description names its own parameters")
 }
 
 /// What the warning says when `value` is outside the parameter's declared plausible range.
@@ -178,7 +247,7 @@ fn outside_bounds(p: &Parameter, value: f64) -> Option<String> {
 }
 
 /// What a scalar parameter is, for the message when its sign is wrong.
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 enum Quantity {
     /// A parameter named by its declared meaning (gravity, a spring, a damper).
     Declared,
@@ -190,9 +259,10 @@ enum Quantity {
 
 /// A scalar parameter that must be positive or, where zero is physical (no spring, no
 /// damper), non-negative. Messages are written only for a parameter that fails.
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 struct SignRule {
-    parameter: &'static str,
+    /// Its index in the parameter vector.
+    parameter: usize,
     quantity: Quantity,
     zero_allowed: bool,
 }
@@ -203,22 +273,25 @@ impl SignRule {
     }
 
     fn expected(&self, model: &Model) -> String {
-        let declared = model.parameter(self.parameter);
-        let unit = declared.map_or(String::new(), |p| written(p.unit));
+        let declared = &model.parameters[self.parameter];
         let quantity = match self.quantity {
-            Quantity::Declared => format!("the {}", declared.map_or("", |p| p.meaning)),
+            Quantity::Declared => format!("the {}", declared.meaning),
             Quantity::Radius(of) => format!("the {of} radius"),
             Quantity::Mass(of) => format!("the {of} mass"),
         };
         let bound = if self.zero_allowed { "≥ 0" } else { "> 0" };
-        format!("{quantity} must be {bound} {unit}")
+        format!("{quantity} must be {bound} {}", written(declared.unit))
     }
 }
 
 /// Gravity, masses and wheel radii positive; joint stiffness and damping non-negative. Units
 /// and meanings come from the spec's declarations.
 fn sign_rules(model: &Model) -> impl Iterator<Item = SignRule> + '_ {
-    let rule = |parameter, quantity, zero_allowed| SignRule { parameter, quantity, zero_allowed };
+    let rule = move |name, quantity, zero_allowed| SignRule {
+        parameter: parameter_index(model, name),
+        quantity,
+        zero_allowed,
+    };
     let gravity = rule(model.gravity, Quantity::Declared, false);
     let wheels = model.wheels.iter().flat_map(move |w| {
         [rule(w.radius, Quantity::Radius(w.meaning), false), rule(w.mass, Quantity::Mass(w.meaning), false)]
@@ -231,52 +304,69 @@ fn sign_rules(model: &Model) -> impl Iterator<Item = SignRule> + '_ {
     std::iter::once(gravity).chain(wheels).chain(bodies).chain(springs)
 }
 
-/// A body's inertia tensor about its mass centre, with the parameter behind each entry
-/// (`None`: a zero product). Descriptions for messages are written only on failure.
-struct InertiaTensor {
+/// Where a body's inertia tensor about its mass centre comes from: the parameter behind each
+/// entry (`None`: a zero product), by name for messages and by index for values.
+#[derive(Debug, Clone)]
+struct TensorLayout {
     /// The body's or wheel's meaning.
     of: &'static str,
     /// Whether it is a wheel's diag(diametral, axial, diametral).
     wheel: bool,
     names: [[Option<&'static str>; 3]; 3],
+    indices: [[Option<usize>; 3]; 3],
+}
+
+impl TensorLayout {
+    fn of_body(body: &Body, model: &Model) -> Self {
+        let names = std::array::from_fn(|i| std::array::from_fn(|j| body.inertia.entry(i, j)));
+        Self::new(body.meaning, false, names, model)
+    }
+
+    /// diag(diametral, axial, diametral): a wheel is axisymmetric about its axle.
+    fn of_wheel(wheel: &Wheel, model: &Model) -> Self {
+        let (d, a) = (Some(wheel.diametral_inertia), Some(wheel.axial_inertia));
+        Self::new(wheel.meaning, true, [[d, None, None], [None, a, None], [None, None, d]], model)
+    }
+
+    fn new(of: &'static str, wheel: bool, names: [[Option<&'static str>; 3]; 3], model: &Model) -> Self {
+        let indices = names.map(|row| row.map(|name| name.map(|n| parameter_index(model, n))));
+        TensorLayout { of, wheel, names, indices }
+    }
+}
+
+/// A body's inertia tensor about its mass centre, from one parameter vector. Descriptions for
+/// messages are written only on failure.
+struct InertiaTensor<'a> {
+    layout: &'a TensorLayout,
     matrix: Matrix3<f64>,
-    /// The standard uncertainty of each entry, where the set gives one (0 for a zero product).
-    sigmas: [[Option<f64>; 3]; 3],
     /// Ascending.
     principal_moments: [f64; 3],
 }
 
-impl InertiaTensor {
-    fn of_body(body: &Body, set: &ParameterSet) -> Self {
-        let names = std::array::from_fn(|i| std::array::from_fn(|j| body.inertia.entry(i, j)));
-        Self::new(body.meaning, false, names, set)
+impl<'a> InertiaTensor<'a> {
+    fn new(layout: &'a TensorLayout, values: &[f64]) -> Self {
+        let matrix = Matrix3::from_fn(|i, j| layout.indices[i][j].map_or(0.0, |k| values[k]));
+        InertiaTensor { layout, matrix, principal_moments: symmetric_eigenvalues(&matrix) }
     }
 
-    /// diag(diametral, axial, diametral): a wheel is axisymmetric about its axle.
-    fn of_wheel(wheel: &Wheel, set: &ParameterSet) -> Self {
-        let (d, a) = (Some(wheel.diametral_inertia), Some(wheel.axial_inertia));
-        Self::new(wheel.meaning, true, [[d, None, None], [None, a, None], [None, None, d]], set)
-    }
-
-    fn new(of: &'static str, wheel: bool, names: [[Option<&'static str>; 3]; 3], set: &ParameterSet) -> Self {
-        let matrix = Matrix3::from_fn(|i, j| names[i][j].and_then(|n| set.get(n)).unwrap_or(0.0));
-        let sigmas = names.map(|row| row.map(|name| name.map_or(Some(0.0), |n| set.uncertainty(n))));
-        InertiaTensor { of, wheel, names, matrix, sigmas, principal_moments: symmetric_eigenvalues(&matrix) }
+    /// The index of the parameter behind diagonal entry `i`.
+    fn moment(&self, i: usize) -> usize {
+        self.layout.indices[i][i].expect("moments are declared")
     }
 
     /// e.g. `the rear frame inertia tensor (IBxx, IByy, IBzz, IBxz)`.
     fn tensor(&self) -> String {
-        let entries = if self.wheel {
-            let [d, a] = [self.names[0][0], self.names[1][1]].map(|n| n.unwrap_or_default());
+        let entries = if self.layout.wheel {
+            let [d, a] = [self.layout.names[0][0], self.layout.names[1][1]].map(|n| n.unwrap_or_default());
             format!("diag({d}, {a}, {d})")
         } else {
             let listed: Vec<&str> = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
                 .into_iter()
-                .filter_map(|(i, j)| self.names[i][j])
+                .filter_map(|(i, j)| self.layout.names[i][j])
                 .collect();
             format!("({})", listed.join(", "))
         };
-        format!("the {} inertia tensor {entries}", self.of)
+        format!("the {} inertia tensor {entries}", self.layout.of)
     }
 
     fn slack(&self) -> f64 {
@@ -284,52 +374,53 @@ impl InertiaTensor {
     }
 
     /// `Err` names the entry to blame and what is expected of it.
-    fn positive_semi_definite(&self) -> Result<(), (&'static str, String)> {
+    fn positive_semi_definite(&self) -> Result<(), (usize, String)> {
         let not_psd = || format!("{} is not positive semi-definite", self.tensor());
-        let moment = |i: usize| self.names[i][i].expect("moments are declared");
         if let Some(i) = (0..3).find(|&i| self.matrix[(i, i)] < 0.0) {
-            return Err((moment(i), format!("{}: a moment of inertia must be ≥ 0 kg m²", not_psd())));
+            return Err((self.moment(i), format!("{}: a moment of inertia must be ≥ 0 kg m²", not_psd())));
         }
         for (i, j) in [(0, 2), (0, 1), (1, 2)] {
-            let Some(product) = self.names[i][j] else { continue };
+            let Some(product) = self.layout.indices[i][j] else { continue };
             let bound = (self.matrix[(i, i)] * self.matrix[(j, j)]).sqrt();
             if self.matrix[(i, j)].abs() > bound + self.slack() {
-                let (a, b) = (moment(i), moment(j));
-                let expected = format!("|{product}| must not exceed √({a}·{b}) = {bound} kg m²");
+                let names = &self.layout.names;
+                let (a, b, p) = (names[i][i].unwrap_or_default(), names[j][j].unwrap_or_default(), names[i][j].unwrap_or_default());
+                let expected = format!("|{p}| must not exceed √({a}·{b}) = {bound} kg m²");
                 return Err((product, format!("{}: {expected}", not_psd())));
             }
         }
         let smallest = self.principal_moments[0];
         if smallest < -self.slack() {
-            let blamed = [(0, 1), (0, 2), (1, 2)].into_iter().find_map(|(i, j)| self.names[i][j]).unwrap_or(moment(0));
+            let blamed =
+                [(0, 1), (0, 2), (1, 2)].into_iter().find_map(|(i, j)| self.layout.indices[i][j]).unwrap_or(self.moment(0));
             return Err((blamed, format!("{}: its smallest principal moment is {smallest} kg m²", not_psd())));
         }
         Ok(())
     }
 
     /// The entry to blame and the message when the largest principal moment exceeds the sum
-    /// of the other two.
-    fn triangle_violation(&self) -> Option<(&'static str, String)> {
+    /// of the other two; `uncertainty(k)` is parameter k's standard uncertainty, where known.
+    fn triangle_violation(&self, uncertainty: &dyn Fn(usize) -> Option<f64>) -> Option<(usize, String)> {
         let [low, middle, high] = self.principal_moments;
         if high <= low + middle + self.slack() {
             return None;
         }
         let not_triangle = format!("{} violates the triangle inequality of its principal moments", self.tensor());
-        let moment = |i: usize| self.names[i][i].expect("moments are declared");
+        let names = &self.layout.names;
         let (m, slack) = (&self.matrix, self.slack());
-        if self.names[0][1].is_none() && self.names[1][2].is_none() {
+        if names[0][1].is_none() && names[1][2].is_none() {
             // Lateral symmetry: y is a principal axis, and its moment is the one to blame,
             // against the in-plane pair (xx + zz)/2 ± spread/2.
-            let (x, y, z) = (moment(0), moment(1), moment(2));
+            let [x, y, z] = [0, 1, 2].map(|i| names[i][i].unwrap_or_default());
             let spread = (m[(0, 0)] - m[(2, 2)]).hypot(2.0 * m[(0, 2)]);
-            let sigma = |i: usize, j: usize| self.sigmas[i][j];
+            let sigma = |i: usize, j: usize| self.layout.indices[i][j].map_or(Some(0.0), uncertainty);
             let (expected, excess, variance) = if m[(1, 1)] > m[(0, 0)] + m[(2, 2)] + slack {
                 let variance =
                     [sigma(0, 0), sigma(1, 1), sigma(2, 2)].into_iter().try_fold(0.0, |sum, s| Some(sum + s? * s?));
                 let bound = m[(0, 0)] + m[(2, 2)];
                 (format!("{y} must not exceed {x} + {z} = {bound} kg m²"), m[(1, 1)] - bound, variance)
             } else {
-                let product = self.names[0][2].map_or(String::new(), |p| format!(" + 4·{p}²"));
+                let product = names[0][2].map_or(String::new(), |p| format!(" + 4·{p}²"));
                 // First order: ∂spread/∂xx = −∂spread/∂zz = (xx − zz)/spread, ∂spread/∂xz = 4 xz/spread.
                 let slope = (m[(0, 0)] - m[(2, 2)]) / spread;
                 let terms = [
@@ -353,7 +444,7 @@ impl InertiaTensor {
                 ),
                 None => format!(", missed by {excess:.3e} kg m²"),
             };
-            return Some((y, format!("{not_triangle}: {expected}{by}")));
+            return Some((self.moment(1), format!("{not_triangle}: {expected}{by}")));
         }
         // Otherwise blame the moment about the axis nearest the largest principal axis.
         let eigen = SymmetricEigen::new(self.matrix);
@@ -361,7 +452,7 @@ impl InertiaTensor {
         let direction = eigen.eigenvectors.column(largest);
         let nearest = (0..3).max_by(|&a, &b| direction[a].abs().total_cmp(&direction[b].abs())).unwrap_or(0);
         Some((
-            moment(nearest),
+            self.moment(nearest),
             format!(
                 "{not_triangle}: the largest, {high} kg m², exceeds the sum of the other two, {} kg m²",
                 low + middle
