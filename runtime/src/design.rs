@@ -21,8 +21,8 @@ use std::fmt;
 
 use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, ModeShape, Stability};
 use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, SteadyTurn, TransferFunction, TurnError, Turns};
-use crate::models::{self, Model, ModelError};
-use crate::params::{self, ParamError, Strictness, Warning};
+use crate::models::{self, CanonicalEvaluator, Model, ModelError};
+use crate::params::{self, ParamError, Rules, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
 use crate::uncertainty::{
     self, Covariance, CriticalSpeedSensitivities, CriticalSpeedUncertainty, MonteCarlo, MonteCarloSummary,
@@ -106,8 +106,7 @@ impl Design {
     ) -> Result<Self, DesignError> {
         let warnings = params::validate(model, &parameters, strictness)?;
         let form = models::canonical_form(model, &parameters)?;
-        let polynomial = CharacteristicPolynomial::new(&form)
-            .map_err(|error| DesignError::Analysis { source: parameters.source.clone(), error })?;
+        let polynomial = polynomial_of(&form, &parameters.source)?;
         Ok(Design { model, parameters, warnings, feedback: Feedback::default(), form, polynomial })
     }
 
@@ -128,8 +127,7 @@ impl Design {
     pub fn with_feedback(self, feedback: Feedback) -> Result<Self, DesignError> {
         let open = models::canonical_form(self.model, &self.parameters)?;
         let form = feedback.close(&open);
-        let polynomial = CharacteristicPolynomial::new(&form)
-            .map_err(|error| DesignError::Analysis { source: self.parameters.source.clone(), error })?;
+        let polynomial = polynomial_of(&form, &self.parameters.source)?;
         Ok(Design { feedback, form, polynomial, ..self })
     }
 
@@ -271,5 +269,71 @@ impl Design {
     /// The constrained nonlinear equations of motion on the generated evaluators.
     pub fn equations(&self) -> Result<Equations, EquationsError> {
         Equations::new(self.model, &self.parameters)
+    }
+}
+
+/// The characteristic polynomial of `form`; an error names `source`, the parameter set.
+fn polynomial_of(form: &CanonicalForm, source: &str) -> Result<CharacteristicPolynomial, DesignError> {
+    CharacteristicPolynomial::new(form).map_err(|error| DesignError::Analysis { source: source.to_string(), error })
+}
+
+/// Many designs of one model, each given as a parameter vector in the model's order (a
+/// batch's rows): checked by the rules of [`Design::new`], resolved once, and the canonical
+/// form evaluated into the same buffers each time, without a parameter set. Each design's
+/// characteristic polynomial is all a batch's critical speeds need; everything else about a
+/// design goes through [`Design`].
+///
+/// ```
+/// use bikedyn::{Design, design::ParameterVectors, models, params::{library, Strictness}};
+///
+/// let whipple = models::find(models::DEFAULT_MODEL)?;
+/// let mut designs = ParameterVectors::new(whipple, Strictness::Lenient, Default::default());
+/// let benchmark = models::parameter_vector(whipple, &library::benchmark())?;
+/// let design = designs.design(&benchmark, "benchmark")?;
+/// let weave = design.polynomial.stability(20.0)?.weave_speed.unwrap();
+/// assert_eq!(weave, Design::new(whipple, library::benchmark())?.stability(20.0)?.weave_speed.unwrap());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct ParameterVectors {
+    rules: Rules<'static>,
+    strictness: Strictness,
+    feedback: Feedback,
+    evaluator: CanonicalEvaluator,
+}
+
+/// One design of [`ParameterVectors`].
+#[derive(Debug, Clone)]
+pub struct VectorDesign {
+    /// det(M s² + C(v) s + K(v)), with the feedback's loop closed.
+    pub polynomial: CharacteristicPolynomial,
+    /// What validation found possible but implausible.
+    pub warnings: Vec<Warning>,
+}
+
+impl ParameterVectors {
+    /// Designs of `model`, validated with `strictness`, with the loop closed by `feedback`
+    /// (none when it is empty).
+    pub fn new(model: &'static Model, strictness: Strictness, feedback: Feedback) -> Self {
+        ParameterVectors { rules: Rules::new(model), strictness, feedback, evaluator: CanonicalEvaluator::new(model) }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &'static Model {
+        self.rules.model()
+    }
+
+    /// The design with the parameter vector `values` (one value a parameter of the model, in
+    /// its order), with the errors and warnings [`Design::with_strictness`] gives; `source`
+    /// names the vector in them.
+    pub fn design(&mut self, values: &[f64], source: &str) -> Result<VectorDesign, DesignError> {
+        let warnings = self.rules.check(values, source, self.strictness)?;
+        let open = self.evaluator.evaluate(values);
+        let polynomial = if self.feedback.is_empty() {
+            polynomial_of(open, source)?
+        } else {
+            polynomial_of(&self.feedback.close(open), source)?
+        };
+        Ok(VectorDesign { polynomial, warnings })
     }
 }

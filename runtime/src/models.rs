@@ -40,21 +40,64 @@ pub fn parameter_vector(model: &Model, set: &ParameterSet) -> Result<Vec<f64>, M
 /// The canonical matrices of `model` for the parameter set.
 pub fn canonical_form(model: &Model, set: &ParameterSet) -> Result<CanonicalForm, ModelError> {
     let p = parameter_vector(model, set)?;
-    let n = model.coordinates.len();
-    let mut out = vec![0.0; 6 * n * n];
-    (model.canonical_into)(&p, &mut out);
-    let block = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
-    Ok(CanonicalForm {
-        coordinates: model.coordinates.to_vec(),
-        mode_coordinates: model.lean_index().into_iter().chain(model.steer_index()).collect(),
-        m: block(0),
-        c0: block(1),
-        c1: block(2),
-        k0: block(3),
-        k2: block(4),
-        ks: block(5),
-        g: p[gravity_index(model)],
-    })
+    let mut evaluator = CanonicalEvaluator::new(model);
+    evaluator.evaluate(&p);
+    Ok(evaluator.form)
+}
+
+/// The canonical form of one model evaluated again and again into the same buffers: for
+/// many parameter vectors (a batch's rows) without allocating.
+#[derive(Debug, Clone)]
+pub struct CanonicalEvaluator {
+    evaluate: fn(&[f64], &mut [f64]),
+    gravity: usize,
+    /// M, C0, C1, K0, K2, Ks row by row, as the generated evaluator writes them.
+    flat: Vec<f64>,
+    form: CanonicalForm,
+}
+
+impl CanonicalEvaluator {
+    /// Buffers for `model`'s canonical form.
+    pub fn new(model: &Model) -> Self {
+        let n = model.coordinates.len();
+        let zero = DMatrix::zeros(n, n);
+        CanonicalEvaluator {
+            evaluate: model.canonical_into,
+            gravity: gravity_index(model),
+            flat: vec![0.0; 6 * n * n],
+            form: CanonicalForm {
+                coordinates: model.coordinates.to_vec(),
+                mode_coordinates: model.lean_index().into_iter().chain(model.steer_index()).collect(),
+                m: zero.clone(),
+                c0: zero.clone(),
+                c1: zero.clone(),
+                k0: zero.clone(),
+                k2: zero.clone(),
+                ks: zero,
+                g: 0.0,
+            },
+        }
+    }
+
+    /// The canonical form for the parameter vector `p` (the model's order).
+    pub fn evaluate(&mut self, p: &[f64]) -> &CanonicalForm {
+        (self.evaluate)(p, &mut self.flat);
+        let form = &mut self.form;
+        let n = form.m.nrows();
+        for (block, matrix) in
+            [&mut form.m, &mut form.c0, &mut form.c1, &mut form.k0, &mut form.k2, &mut form.ks].into_iter().enumerate()
+        {
+            let rows = &self.flat[block * n * n..][..n * n];
+            // Row by row into nalgebra's column-major storage.
+            for (i, row) in rows.chunks_exact(n).enumerate() {
+                for (j, &value) in row.iter().enumerate() {
+                    matrix[(i, j)] = value;
+                }
+            }
+        }
+        form.g = p[self.gravity];
+        &self.form
+    }
 }
 
 /// The index in the parameter vector of the model's gravity parameter.

@@ -7,6 +7,7 @@ use super::elements::Element;
 use super::input::{Input, Inputs};
 use super::primitives::parallel_axis;
 use crate::ParameterSet;
+use crate::generated::whipple;
 use crate::params::Body;
 
 /// Gravitational acceleration of the benchmark convention (m/s²); the generator itself
@@ -69,33 +70,42 @@ impl RigidBody {
     }
 }
 
-/// The benchmark parameter set (spec §9): geometry from the inputs, and each body's mass,
-/// centre and inertia turned into benchmark axes (x forward, y right, z down), which is
-/// G turned 180° about x: p ↦ Q p, I ↦ Q I Q with Q = diag(1, −1, −1).
-pub(super) fn benchmark_parameters(bodies: &[RigidBody], inputs: &Inputs, source: &str) -> ParameterSet {
-    let mut set = ParameterSet::new(source);
-    set.set("w", inputs[Input::Wheelbase]);
-    set.set("c", inputs[Input::Trail]);
-    set.set("lam", std::f64::consts::FRAC_PI_2 - inputs.radians(Input::HeadTubeAngle));
-    set.set("rR", inputs.rear_wheel_radius());
-    set.set("rF", inputs.front_wheel_radius());
-    set.set("g", BENCHMARK_GRAVITY);
+/// The benchmark parameters (spec §9), typed by the generated Whipple model's names: geometry
+/// from the inputs, and each body's mass, centre and inertia turned into benchmark axes
+/// (x forward, y right, z down), which is G turned 180° about x: p ↦ Q p, I ↦ Q I Q with
+/// Q = diag(1, −1, −1).
+pub(super) fn benchmark_parameters(bodies: &[RigidBody], inputs: &Inputs) -> whipple::Parameters {
+    let zero = [0.0; whipple::PARAMETERS.len()];
+    let mut p = whipple::Parameters::from_array(&zero);
+    p.w = inputs[Input::Wheelbase];
+    p.c = inputs[Input::Trail];
+    p.lam = std::f64::consts::FRAC_PI_2 - inputs.radians(Input::HeadTubeAngle);
+    p.rR = inputs.rear_wheel_radius();
+    p.rF = inputs.front_wheel_radius();
+    p.g = BENCHMARK_GRAVITY;
     let flip = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, -1.0));
     for body in bodies {
-        let letter = body.body.letter();
         let inertia = flip * body.inertia * flip;
-        set.set(format!("m{letter}"), body.mass);
-        set.set(format!("I{letter}xx"), inertia[(0, 0)]);
-        set.set(format!("I{letter}yy"), inertia[(1, 1)]);
-        // The wheels are axisymmetric (Izz = Ixx) and centred on their hubs, which the
-        // wheel radii already place.
-        if !body.body.is_wheel() {
-            let centre = flip * body.centre;
-            set.set(format!("x{letter}"), centre.x);
-            set.set(format!("z{letter}"), centre.z);
-            set.set(format!("I{letter}zz"), inertia[(2, 2)]);
-            set.set(format!("I{letter}xz"), inertia[(0, 2)]);
+        let (xx, yy, zz, xz) = (inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)], inertia[(0, 2)]);
+        let centre = flip * body.centre;
+        let (m, x, z) = (body.mass, centre.x, centre.z);
+        // The wheels are axisymmetric (Izz = Ixx) and centred on their hubs, which the wheel
+        // radii already place.
+        match body.body {
+            Body::RearWheel => (p.mR, p.IRxx, p.IRyy) = (m, xx, yy),
+            Body::FrontWheel => (p.mF, p.IFxx, p.IFyy) = (m, xx, yy),
+            Body::RearFrame => (p.mB, p.xB, p.zB, p.IBxx, p.IByy, p.IBzz, p.IBxz) = (m, x, z, xx, yy, zz, xz),
+            Body::FrontFrame => (p.mH, p.xH, p.zH, p.IHxx, p.IHyy, p.IHzz, p.IHxz) = (m, x, z, xx, yy, zz, xz),
         }
+    }
+    p
+}
+
+/// The benchmark parameters as a parameter set from `source`.
+pub(super) fn parameter_set(p: &whipple::Parameters, source: &str) -> ParameterSet {
+    let mut set = ParameterSet::new(source);
+    for (parameter, value) in whipple::PARAMETERS.iter().zip(p.to_array()) {
+        set.set_static(parameter.name, value);
     }
     set
 }

@@ -78,6 +78,61 @@ struct Build {
     bodies: Vec<RigidBody>,
 }
 
+impl Build {
+    /// The points and bodies of `inputs` with the element table `elements`; an error names
+    /// the geometry as [`Geometry::source`] does.
+    fn new(file_name: &str, elements: &[ElementSpec], inputs: &Inputs) -> Result<Self, GeometryError> {
+        let located = |fault: Fault| fault.located(&source_of(file_name, inputs));
+        let points = Points::compute(inputs).map_err(|kind| located(Fault::from(kind)))?;
+        let elements = elements
+            .iter()
+            .map(|element| element.build(inputs, &points))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(located)?;
+        let bodies = Body::ALL.into_iter().map(|body| RigidBody::assemble(body, &elements)).collect();
+        Ok(Build { points, bodies })
+    }
+
+    /// [`Geometry::warnings`]: the points', the inputs' and the element table's.
+    fn warnings(&self, inputs: &Inputs, element_warnings: &[GeometryWarning]) -> Vec<GeometryWarning> {
+        let implausible = inputs.implausible().into_iter().map(|message| GeometryWarning::Implausible { message });
+        self.points.warnings().into_iter().chain(implausible).chain(element_warnings.iter().cloned()).collect()
+    }
+}
+
+/// The file name, followed by the inputs set since reading it.
+fn source_of(file_name: &str, inputs: &Inputs) -> String {
+    let changes = inputs.changes();
+    if changes.is_empty() { file_name.to_string() } else { format!("{file_name} with {}", changes.join(", ")) }
+}
+
+/// A geometry with some of its inputs set again and again ([`Geometry::overrides`]).
+#[derive(Debug, Clone)]
+pub struct Overrides {
+    base: Geometry,
+    inputs: Vec<Input>,
+    element_warnings: Vec<GeometryWarning>,
+}
+
+impl Overrides {
+    /// The benchmark parameters, in the generated Whipple model's order, and the warnings of
+    /// the base geometry with the inputs set to `values` (one a key, in order): the errors and
+    /// warnings of [`Geometry::with_input`] key by key, then [`Geometry::warnings`] and
+    /// [`Geometry::benchmark_parameters`], from one build.
+    pub fn benchmark_parameters(
+        &self,
+        values: &[f64],
+    ) -> Result<([f64; generated::whipple::PARAMETERS.len()], Vec<GeometryWarning>), GeometryError> {
+        let mut inputs = self.base.inputs.clone();
+        for (&input, &value) in self.inputs.iter().zip(values) {
+            inputs.set(input, value).map_err(|kind| Fault::from(kind).located(&source_of(&self.base.file_name, &inputs)))?;
+        }
+        let build = Build::new(&self.base.file_name, &self.base.elements, &inputs)?;
+        let warnings = build.warnings(&inputs, &self.element_warnings);
+        Ok((assembly::benchmark_parameters(&build.bodies, &inputs).to_array(), warnings))
+    }
+}
+
 impl Geometry {
     /// Reads a geometry file's text; `source_name` names it in messages. Checks each
     /// input's range and the element table; whether the inputs admit a geometry (§3.3) is
@@ -110,12 +165,7 @@ impl Geometry {
     /// The file name, followed by the inputs set since reading it, e.g.
     /// `nominal-bicycle.toml with frame.trail = 0.08 m`.
     pub fn source(&self) -> String {
-        let changes = self.inputs.changes();
-        if changes.is_empty() {
-            self.file_name.clone()
-        } else {
-            format!("{} with {}", self.file_name, changes.join(", "))
-        }
+        source_of(&self.file_name, &self.inputs)
     }
 
     /// Every numeric input, as `table.key` (e.g. `frame.trail`, `rider.mass`), in file order.
@@ -158,7 +208,7 @@ impl Geometry {
     /// z down).
     pub fn benchmark_parameters(&self) -> Result<ParameterSet, GeometryError> {
         let build = self.build()?;
-        Ok(assembly::benchmark_parameters(&build.bodies, &self.inputs, &self.source()))
+        Ok(assembly::parameter_set(&assembly::benchmark_parameters(&build.bodies, &self.inputs), &self.source()))
     }
 
     /// The 25 geometry points with their names (`rear_contact`, `rear_hub`, …, in the
@@ -171,27 +221,24 @@ impl Geometry {
     /// Unusual but admissible features of the geometry (spec §10, caveat 1), and inputs and
     /// element dimensions outside their plausible ranges.
     pub fn warnings(&self) -> Result<Vec<GeometryWarning>, GeometryError> {
-        let implausible =
-            self.inputs.implausible().into_iter().chain(self.elements.iter().flat_map(|e| e.implausible_dimensions()));
-        Ok(self
-            .build()?
-            .points
-            .warnings()
-            .into_iter()
-            .chain(implausible.map(|message| GeometryWarning::Implausible { message }))
-            .collect())
+        Ok(self.build()?.warnings(&self.inputs, &self.element_warnings()))
+    }
+
+    /// The element table's dimensions outside their plausible ranges, which no input changes.
+    fn element_warnings(&self) -> Vec<GeometryWarning> {
+        let messages = self.elements.iter().flat_map(|e| e.implausible_dimensions());
+        messages.map(|message| GeometryWarning::Implausible { message }).collect()
     }
 
     fn build(&self) -> Result<Build, GeometryError> {
-        let points = Points::compute(&self.inputs).map_err(|kind| self.error(kind))?;
-        let elements = self
-            .elements
-            .iter()
-            .map(|element| element.build(&self.inputs, &points))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|fault| fault.located(&self.source()))?;
-        let bodies = Body::ALL.into_iter().map(|body| RigidBody::assemble(body, &elements)).collect();
-        Ok(Build { points, bodies })
+        Build::new(&self.file_name, &self.elements, &self.inputs)
+    }
+
+    /// The same geometry with the inputs `keys` (as for [`Geometry::get`]) set again and again:
+    /// the keys resolved once, for a batch of designs that each override them.
+    pub fn overrides(&self, keys: &[&str]) -> Result<Overrides, GeometryError> {
+        let inputs = keys.iter().map(|key| self.find_input(key)).collect::<Result<_, _>>()?;
+        Ok(Overrides { base: self.clone(), inputs, element_warnings: self.element_warnings() })
     }
 
     fn find_input(&self, key: &str) -> Result<Input, GeometryError> {

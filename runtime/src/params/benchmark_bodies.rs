@@ -22,9 +22,4 @@ impl Body {
             Body::FrontWheel => 'F',
         }
     }
-
-    /// A wheel is axisymmetric about its axle: its inertia tensor is diag(Ixx, Iyy, Ixx).
-    pub(crate) fn is_wheel(self) -> bool {
-        matches!(self, Body::RearWheel | Body::FrontWheel)
-    }
 }
