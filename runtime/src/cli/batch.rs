@@ -9,31 +9,33 @@
 use std::collections::HashSet;
 use std::fs::File;
 use std::io::{self, BufRead, BufReader, Read};
+use std::ops::Range;
 use std::path::Path;
 
 use bikedyn::analysis::Stability;
 use bikedyn::control::Feedback;
-use bikedyn::geometry::Geometry;
+use bikedyn::design::ParameterVectors;
+use bikedyn::generated::whipple;
+use bikedyn::geometry::{Geometry, Overrides};
 use bikedyn::models::Model;
-use bikedyn::params::Strictness;
-use bikedyn::{Design, ParameterSet};
+use bikedyn::params::{ParamError, Strictness};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use super::output::{self, JsonLayout, JsonNumbers};
 use super::warnings;
 
-/// The source a row's parameter set names in its messages.
+/// The source a row's design names in its messages.
 const ROW: &str = "the row";
 
 /// What the messages of a row start with.
 const ROW_PREFIX: &str = "the row: ";
 
-/// Rows analysed together on all cores before they are written.
+/// Rows read before they are analysed together on all cores and written.
 const BLOCK: usize = 16_384;
 
-/// Rows a core formats into one piece of output.
-const WRITE_PIECE: usize = 1024;
+/// Rows a core parses, analyses and formats in one go, with one set of buffers.
+const PIECE: usize = 512;
 
 /// What the columns of a batch file set.
 pub enum Columns {
@@ -65,10 +67,111 @@ pub struct Batch<'a> {
     pub path: &'a Path,
 }
 
-/// One design's result.
+/// How a row's numbers become the model's parameter vector, decided once from the header.
+#[derive(Clone)]
+enum RowDesign {
+    /// Column k is parameter `index[k]` of the model.
+    Parameters { index: Vec<usize> },
+    /// The columns override the base geometry's inputs; parameter k of the model is the
+    /// Whipple parameter `index[k]` of the geometry's benchmark parameters, or the model
+    /// needs parameters a geometry does not give (`missing`, for every row's error).
+    Geometry { overrides: Box<Overrides>, index: Vec<usize>, missing: Vec<String> },
+}
+
+/// What a core needs to analyse rows: the designs' buffers, its own.
+#[derive(Clone)]
+struct Analyser {
+    designs: ParameterVectors,
+    rows: RowDesign,
+    /// The row's parameter vector, in the model's order.
+    parameters: Vec<f64>,
+}
+
+/// One design's result: its stability, or why it is none, and whether it carried a warning.
 struct Row {
     stability: Result<Stability, String>,
-    warnings: Vec<String>,
+    first_warning: Option<String>,
+}
+
+/// Rows of a block, parsed, analysed and formatted on one core.
+#[derive(Default)]
+struct Piece {
+    out: Vec<u8>,
+    /// The line and message of the first warning, and how many rows carried one.
+    first_warning: Option<(usize, String)>,
+    warned: usize,
+}
+
+/// The rows of a block: the text of their lines, one buffer, and where each line is in it.
+#[derive(Default)]
+struct Block {
+    text: Vec<u8>,
+    /// The line number and the byte range of each non-blank line.
+    lines: Vec<(usize, Range<usize>)>,
+}
+
+impl Block {
+    fn line(&self, k: usize) -> &str {
+        // Whole lines are checked as UTF-8 when they are read.
+        std::str::from_utf8(&self.text[self.lines[k].1.clone()]).expect("lines are checked as UTF-8")
+    }
+}
+
+/// The lines of the input, read into a block's buffer as `BufRead::lines` reads them (`\n` or
+/// `\r\n` ends a line; each must be UTF-8), numbered from 1.
+struct LineReader<R> {
+    reader: R,
+    number: usize,
+    name: String,
+}
+
+impl<R: BufRead> LineReader<R> {
+    /// Appends the next line to `text`, without its line ending; its range in `text`, or
+    /// `None` at the end of the input.
+    fn next_into(&mut self, text: &mut Vec<u8>) -> Result<Option<Range<usize>>, String> {
+        let start = text.len();
+        let read = self.reader.read_until(b'\n', text).map_err(|e| self.read_error(e))?;
+        if read == 0 {
+            return Ok(None);
+        }
+        self.number += 1;
+        if text.last() == Some(&b'\n') {
+            text.pop();
+            if text.last() == Some(&b'\r') {
+                text.pop();
+            }
+        }
+        if std::str::from_utf8(&text[start..]).is_err() {
+            text.truncate(start);
+            let invalid = io::Error::new(io::ErrorKind::InvalidData, "stream did not contain valid UTF-8");
+            return Err(self.read_error(invalid));
+        }
+        Ok(Some(start..text.len()))
+    }
+
+    fn read_error(&self, e: io::Error) -> String {
+        format!("{}: cannot read the file: {e}", self.name)
+    }
+
+    /// The next block of at most [`BLOCK`] non-blank lines, into `block`.
+    fn next_block(&mut self, block: &mut Block) -> Result<(), String> {
+        block.text.clear();
+        block.lines.clear();
+        while block.lines.len() < BLOCK {
+            let Some(range) = self.next_into(&mut block.text)? else { break };
+            if is_blank(&block.text[range.clone()]) {
+                block.text.truncate(range.start);
+            } else {
+                block.lines.push((self.number, range));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether a line is empty or white space only (as `str::trim` sees it).
+fn is_blank(line: &[u8]) -> bool {
+    std::str::from_utf8(line).is_ok_and(|line| line.trim().is_empty())
 }
 
 impl Batch<'_> {
@@ -84,65 +187,55 @@ impl Batch<'_> {
             (Box::new(file), length)
         };
         let progress = progress_bar(length);
-        let mut lines = BufReader::with_capacity(1 << 16, progress.wrap_read(reader)).lines();
-        let read_error = |e: io::Error| format!("{name}: cannot read the file: {e}");
-        let mut line_number = 0;
+        let reader = BufReader::with_capacity(1 << 16, progress.wrap_read(reader));
+        let mut lines = LineReader { reader, number: 0, name: name.clone() };
+        let mut block = Block::default();
         let header = loop {
-            line_number += 1;
-            match lines.next().transpose().map_err(read_error)? {
-                None => return Err(format!("{name}: the file is empty: expected a header line naming the columns")),
-                Some(line) if line.trim().is_empty() => continue,
-                Some(line) => break line,
+            let Some(range) = lines.next_into(&mut block.text)? else {
+                return Err(format!("{name}: the file is empty: expected a header line naming the columns"));
+            };
+            let line = std::str::from_utf8(&block.text[range]).expect("lines are checked as UTF-8");
+            if !line.trim().is_empty() {
+                break line.to_string();
             }
         };
-        let columns = self.header_columns(&name, line_number, &header)?;
-        let parameters = self.parameter_names(&columns);
+        let columns = self.header_columns(&name, lines.number, &header)?;
+        let analyser = self.analyser(&columns)?;
         let mut written = 0;
         let mut warned = 0;
         self.start(&columns)?;
         loop {
-            let mut block = Vec::with_capacity(BLOCK);
-            while block.len() < BLOCK {
-                let Some(line) = lines.next().transpose().map_err(read_error)? else { break };
-                line_number += 1;
-                if !line.trim().is_empty() {
-                    block.push((line_number, line));
-                }
-            }
-            if block.is_empty() {
+            lines.next_block(&mut block)?;
+            if block.lines.is_empty() {
                 break;
             }
-            // Rows are parsed, analysed and written on all cores; a file error (a bad cell)
-            // is the first in file order.
-            let cells = block
-                .par_iter()
-                .map(|(number, line)| parse_row(&name, *number, line, &columns))
-                .collect::<Result<Vec<_>, String>>()?;
-            let rows: Vec<Row> = cells.par_iter().map(|values| self.analyse(&columns, &parameters, values)).collect();
-            for (row, (number, _)) in rows.iter().zip(&block) {
-                if let Some(first) = row.warnings.first() {
+            // Pieces of rows are parsed, analysed and formatted on all cores; a file error
+            // (a bad cell) is the first in file order, and stops the batch before the block
+            // is written.
+            let pieces: Vec<Result<Piece, String>> = (0..block.lines.len())
+                .into_par_iter()
+                .step_by(PIECE)
+                .map_init(
+                    || analyser.clone(),
+                    |analyser, first| {
+                        let rows = first..(first + PIECE).min(block.lines.len());
+                        self.piece(&name, &columns, &block, rows, written, analyser)
+                    },
+                )
+                .collect();
+            let pieces = pieces.into_iter().collect::<Result<Vec<_>, String>>()?;
+            for piece in &pieces {
+                if let Some((number, first)) = &piece.first_warning {
                     if warned == 0 {
                         warnings::warn(format!("{name} line {number}: {}", first.trim_start_matches(ROW_PREFIX)));
                     }
-                    warned += 1;
                 }
+                warned += piece.warned;
             }
-            let pieces: Vec<Vec<u8>> = (0..rows.len())
-                .into_par_iter()
-                .step_by(WRITE_PIECE)
-                .map(|first| {
-                    let last = (first + WRITE_PIECE).min(rows.len());
-                    let mut out = Vec::with_capacity(256 * (last - first));
-                    for k in first..last {
-                        self.write_row(&mut out, written + k, &columns, &cells[k], &block[k].1, &rows[k]);
-                    }
-                    out
-                })
-                .collect();
-            for piece in pieces {
-                output::write_bytes(&piece)?;
+            for piece in &pieces {
+                output::write_bytes(&piece.out)?;
             }
-            written += rows.len();
+            written += block.lines.len();
         }
         progress.finish_and_clear();
         if warned > 1 {
@@ -151,6 +244,60 @@ impl Batch<'_> {
             ));
         }
         self.end(written)
+    }
+
+    /// How the rows of `columns` become designs.
+    fn analyser(&self, columns: &[String]) -> Result<Analyser, String> {
+        let parameters = self.model.parameters;
+        let rows = match &self.columns {
+            Columns::Parameters => RowDesign::Parameters {
+                // The header names every parameter once, and nothing else.
+                index: columns
+                    .iter()
+                    .map(|c| parameters.iter().position(|p| p.name == c).expect("a checked column"))
+                    .collect(),
+            },
+            Columns::Geometry(base) => {
+                let keys: Vec<&str> = columns.iter().map(String::as_str).collect();
+                let overrides = base.overrides(&keys).map_err(|e| e.to_string())?;
+                let given = |name: &str| whipple::PARAMETERS.iter().position(|p| p.name == name);
+                let index = parameters.iter().filter_map(|p| given(p.name)).collect();
+                let missing =
+                    parameters.iter().filter(|p| given(p.name).is_none()).map(|p| p.name.to_string()).collect();
+                RowDesign::Geometry { overrides: Box::new(overrides), index, missing }
+            }
+        };
+        Ok(Analyser {
+            designs: ParameterVectors::new(self.model, self.strictness, self.feedback.clone()),
+            rows,
+            parameters: vec![0.0; parameters.len()],
+        })
+    }
+
+    /// Rows `rows` of `block` (the first of the block is row `written` of the output): each
+    /// parsed, analysed and formatted.
+    fn piece(
+        &self,
+        name: &str,
+        columns: &[String],
+        block: &Block,
+        rows: Range<usize>,
+        written: usize,
+        analyser: &mut Analyser,
+    ) -> Result<Piece, String> {
+        let mut piece = Piece { out: Vec::with_capacity(256 * rows.len()), ..Piece::default() };
+        let mut values = Vec::with_capacity(columns.len());
+        for k in rows {
+            let (number, line) = (block.lines[k].0, block.line(k));
+            parse_row(name, number, line, columns, &mut values)?;
+            let row = analyser.analyse(&values, self.max_speed);
+            if let Some(first) = &row.first_warning {
+                piece.warned += 1;
+                piece.first_warning.get_or_insert_with(|| (number, first.clone()));
+            }
+            self.write_row(&mut piece.out, written + k, columns, &values, line, &row);
+        }
+        Ok(piece)
     }
 
     /// The column names of the header, each checked against what the columns may set.
@@ -193,42 +340,6 @@ impl Batch<'_> {
             }
         }
         Ok(columns)
-    }
-
-    /// The design a row describes, and its critical speeds. Its messages name "the row", not
-    /// the file and line, so that a row's output is the same in any part of a split file.
-    fn analyse(&self, columns: &[String], parameters: &[&'static str], values: &[f64]) -> Row {
-        let mut warned = Vec::new();
-        let parameters = match &self.columns {
-            Columns::Parameters => {
-                let mut set = ParameterSet::new(ROW);
-                for (&name, &value) in parameters.iter().zip(values) {
-                    set.set_static(name, value);
-                }
-                Ok(set)
-            }
-            Columns::Geometry(base) => geometry_parameters(base, columns, values, &mut warned),
-        };
-        let stability = parameters.and_then(|parameters| {
-            let mut design =
-                Design::with_strictness(self.model, parameters, self.strictness).map_err(|e| e.to_string())?;
-            warned.extend(design.warnings().iter().map(ToString::to_string));
-            if !self.feedback.is_empty() {
-                design = design.with_feedback(self.feedback.clone()).map_err(|e| e.to_string())?;
-            }
-            design.stability(self.max_speed).map_err(|e| e.to_string())
-        });
-        Row { stability, warnings: warned }
-    }
-
-    /// The model's own names of the parameters the (checked) columns set, which a parameter
-    /// set keeps without copying; none for geometry columns.
-    fn parameter_names(&self, columns: &[String]) -> Vec<&'static str> {
-        let names = self.model.parameters.iter().map(|p| p.name);
-        match self.columns {
-            Columns::Parameters => columns.iter().filter_map(|c| names.clone().find(|name| name == c)).collect(),
-            Columns::Geometry(_) => Vec::new(),
-        }
     }
 
     /// The CSV header or the JSON opening.
@@ -322,37 +433,63 @@ impl Batch<'_> {
     }
 }
 
-/// The benchmark parameters of `base` with the row's inputs; its warnings go to `warned`.
-fn geometry_parameters(
-    base: &Geometry,
-    columns: &[String],
-    values: &[f64],
-    warned: &mut Vec<String>,
-) -> Result<ParameterSet, String> {
-    let in_row = |e: &dyn std::fmt::Display| format!("{ROW_PREFIX}{e}");
-    let mut geometry = base.clone();
-    for (column, &value) in columns.iter().zip(values) {
-        geometry = geometry.with_input(column, value).map_err(|e| in_row(&e))?;
+impl Analyser {
+    /// The design a row describes, and its critical speeds. Its messages name "the row", not
+    /// the file and line, so that a row's output is the same in any part of a split file.
+    fn analyse(&mut self, values: &[f64], max_speed: f64) -> Row {
+        let mut first_warning = None;
+        let mut warn = |message: String| {
+            first_warning.get_or_insert(message);
+        };
+        let parameters = &mut self.parameters;
+        let ready = match &self.rows {
+            RowDesign::Parameters { index } => {
+                for (&k, &value) in index.iter().zip(values) {
+                    parameters[k] = value;
+                }
+                Ok(())
+            }
+            RowDesign::Geometry { overrides, index, missing } => {
+                overrides.benchmark_parameters(values).map_err(|e| format!("{ROW_PREFIX}{e}")).and_then(|(given, warnings)| {
+                    if let Some(first) = warnings.first() {
+                        warn(format!("{ROW_PREFIX}{first}"));
+                    }
+                    if !missing.is_empty() {
+                        let error = ParamError::MissingKeys { source: ROW.to_string(), missing: missing.clone() };
+                        return Err(error.to_string());
+                    }
+                    for (parameter, &k) in parameters.iter_mut().zip(index) {
+                        *parameter = given[k];
+                    }
+                    Ok(())
+                })
+            }
+        };
+        let stability = ready.and_then(|()| {
+            let design = self.designs.design(parameters, ROW).map_err(|e| e.to_string())?;
+            if let Some(first) = design.warnings.first() {
+                warn(first.to_string());
+            }
+            design.polynomial.stability(max_speed).map_err(|e| e.to_string())
+        });
+        Row { stability, first_warning }
     }
-    warned.extend(geometry.warnings().map_err(|e| in_row(&e))?.iter().map(|w| in_row(w)));
-    let mut parameters = geometry.benchmark_parameters().map_err(|e| in_row(&e))?;
-    parameters.source = ROW.to_string();
-    Ok(parameters)
 }
 
-/// The numbers of one row, as many as there are columns.
-fn parse_row(name: &str, line: usize, text: &str, columns: &[String]) -> Result<Vec<f64>, String> {
-    let count = text.split(',').count();
+/// The numbers of one row into `values`, as many as there are columns.
+fn parse_row(name: &str, line: usize, text: &str, columns: &[String], values: &mut Vec<f64>) -> Result<(), String> {
+    let count = text.bytes().filter(|&b| b == b',').count() + 1;
     if count != columns.len() {
         return Err(format!("{name}: line {line}: {count} cells, expected {} (one a column)", columns.len()));
     }
-    text.split(',')
-        .map(str::trim)
-        .zip(columns)
-        .map(|(cell, column)| {
-            cell.parse::<f64>().map_err(|_| format!("{name}: line {line}, column `{column}`: `{cell}` is not a number"))
-        })
-        .collect()
+    values.clear();
+    for (cell, column) in text.split(',').map(str::trim).zip(columns) {
+        let value = cell
+            .parse::<f64>()
+            .map_err(|_| format!("{name}: line {line}, column `{column}`: `{cell}` is not a number"))?;
+        values.push(value);
+    }
+    Ok(())
 }
 
 /// A progress bar on standard error (drawn only when that is a terminal): bytes of the file
