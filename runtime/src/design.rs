@@ -307,8 +307,8 @@ pub struct ParameterVectors {
 pub struct VectorDesign {
     /// det(M s² + C(v) s + K(v)), with the feedback's loop closed.
     pub polynomial: CharacteristicPolynomial,
-    /// What validation found possible but implausible.
-    pub warnings: Vec<Warning>,
+    /// How many warnings validation gave ([`ParameterVectors::warnings`] writes them).
+    pub warnings: usize,
 }
 
 impl ParameterVectors {
@@ -324,10 +324,10 @@ impl ParameterVectors {
     }
 
     /// The design with the parameter vector `values` (one value a parameter of the model, in
-    /// its order), with the errors and warnings [`Design::with_strictness`] gives; `source`
-    /// names the vector in them.
+    /// its order), with the errors [`Design::with_strictness`] gives and the number of its
+    /// warnings; `source` names the vector in the errors.
     pub fn design(&mut self, values: &[f64], source: &str) -> Result<VectorDesign, DesignError> {
-        let warnings = self.rules.check(values, source, self.strictness)?;
+        let warnings = self.rules.count_warnings(values, source, self.strictness)?;
         let open = self.evaluator.evaluate(values);
         let polynomial = if self.feedback.is_empty() {
             polynomial_of(open, source)?
@@ -335,5 +335,10 @@ impl ParameterVectors {
             polynomial_of(&self.feedback.close(open), source)?
         };
         Ok(VectorDesign { polynomial, warnings })
+    }
+
+    /// The warnings of the parameter vector `values` that [`Design::warnings`] gives.
+    pub fn warnings(&self, values: &[f64], source: &str) -> Result<Vec<Warning>, ParamError> {
+        self.rules.check(values, source, self.strictness)
     }
 }

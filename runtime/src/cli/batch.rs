@@ -90,7 +90,7 @@ struct Analyser {
 /// One design's result: its stability, or why it is none, and whether it carried a warning.
 struct Row {
     stability: Result<Stability, String>,
-    first_warning: Option<String>,
+    warned: bool,
 }
 
 /// Rows of a block, parsed, analysed and formatted on one core.
@@ -291,9 +291,11 @@ impl Batch<'_> {
             let (number, line) = (block.lines[k].0, block.line(k));
             parse_row(name, number, line, columns, &mut values)?;
             let row = analyser.analyse(&values, self.max_speed);
-            if let Some(first) = &row.first_warning {
+            if row.warned {
                 piece.warned += 1;
-                piece.first_warning.get_or_insert_with(|| (number, first.clone()));
+                if piece.first_warning.is_none() {
+                    piece.first_warning = Some((number, analyser.first_warning(&values)));
+                }
             }
             self.write_row(&mut piece.out, written + k, columns, &values, line, &row);
         }
@@ -382,7 +384,7 @@ impl Batch<'_> {
         let self_stable = self.check_speed.map(|v| stability.map(|s| s.at(v).self_stable));
         let error = row.stability.as_ref().err();
         let Some(layout) = self.json else {
-            for (k, cell) in line.split(',').enumerate() {
+            for (k, cell) in cells(line).enumerate() {
                 if k > 0 {
                     out.push(b',');
                 }
@@ -437,10 +439,7 @@ impl Analyser {
     /// The design a row describes, and its critical speeds. Its messages name "the row", not
     /// the file and line, so that a row's output is the same in any part of a split file.
     fn analyse(&mut self, values: &[f64], max_speed: f64) -> Row {
-        let mut first_warning = None;
-        let mut warn = |message: String| {
-            first_warning.get_or_insert(message);
-        };
+        let mut warned = false;
         let parameters = &mut self.parameters;
         let ready = match &self.rows {
             RowDesign::Parameters { index } => {
@@ -451,9 +450,7 @@ impl Analyser {
             }
             RowDesign::Geometry { overrides, index, missing } => {
                 overrides.benchmark_parameters(values).map_err(|e| format!("{ROW_PREFIX}{e}")).and_then(|(given, warnings)| {
-                    if let Some(first) = warnings.first() {
-                        warn(format!("{ROW_PREFIX}{first}"));
-                    }
+                    warned |= !warnings.is_empty();
                     if !missing.is_empty() {
                         let error = ParamError::MissingKeys { source: ROW.to_string(), missing: missing.clone() };
                         return Err(error.to_string());
@@ -467,12 +464,22 @@ impl Analyser {
         };
         let stability = ready.and_then(|()| {
             let design = self.designs.design(parameters, ROW).map_err(|e| e.to_string())?;
-            if let Some(first) = design.warnings.first() {
-                warn(first.to_string());
-            }
+            warned |= design.warnings > 0;
             design.polynomial.stability(max_speed).map_err(|e| e.to_string())
         });
-        Row { stability, first_warning }
+        Row { stability, warned }
+    }
+
+    /// The first warning of a row that [`Analyser::analyse`] found warned, written out: the
+    /// geometry's, else the design's. Its parameter vector is the one last analysed.
+    fn first_warning(&self, values: &[f64]) -> String {
+        if let RowDesign::Geometry { overrides, .. } = &self.rows {
+            if let Some(first) = overrides.benchmark_parameters(values).ok().and_then(|(_, w)| w.into_iter().next()) {
+                return format!("{ROW_PREFIX}{first}");
+            }
+        }
+        let warnings = self.designs.warnings(&self.parameters, ROW);
+        warnings.ok().and_then(|w| w.into_iter().next()).map_or_else(String::new, |first| first.to_string())
     }
 }
 
@@ -483,13 +490,20 @@ fn parse_row(name: &str, line: usize, text: &str, columns: &[String], values: &m
         return Err(format!("{name}: line {line}: {count} cells, expected {} (one a column)", columns.len()));
     }
     values.clear();
-    for (cell, column) in text.split(',').map(str::trim).zip(columns) {
+    for (cell, column) in cells(text).map(str::trim).zip(columns) {
         let value = cell
             .parse::<f64>()
             .map_err(|_| format!("{name}: line {line}, column `{column}`: `{cell}` is not a number"))?;
         values.push(value);
     }
     Ok(())
+}
+
+/// The cells of a line, as `str::split(',')` gives them; a byte loop, which for cells of a
+/// few characters is quicker than the searcher's `memchr`.
+fn cells(line: &str) -> impl Iterator<Item = &str> {
+    // A comma byte is never inside a multi-byte character, so each cell is whole characters.
+    line.as_bytes().split(|&b| b == b',').map(|cell| std::str::from_utf8(cell).expect("cells of a UTF-8 line"))
 }
 
 /// A progress bar on standard error (drawn only when that is a terminal): bytes of the file

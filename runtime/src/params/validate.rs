@@ -66,11 +66,13 @@ pub fn validate(model: &Model, set: &ParameterSet, strictness: Strictness) -> Re
     }
     let values: Vec<f64> = model.parameters.iter().filter_map(|p| set.get(p.name)).collect();
     let uncertainty = |k: usize| set.uncertainty(model.parameters[k].name);
-    let check = |rules: &Rules| rules.check_with(&values, &set.source, &uncertainty, strictness);
+    let mut warnings = Vec::new();
+    let mut check = |rules: &Rules| rules.check_with(&values, &set.source, &uncertainty, strictness, &mut warnings);
     match Rules::of_registered(model) {
         Some(rules) => check(rules),
         None => check(&Rules::new(model)),
-    }
+    }?;
+    Ok(warnings)
 }
 
 /// The rules of [`validate`] for one model, every parameter they read resolved once to its
@@ -116,21 +118,32 @@ impl<'m> Rules<'m> {
     /// [`validate`] of the parameter vector `values` (the model's order, one value a
     /// parameter), without uncertainties; `source` names the vector in messages.
     pub fn check(&self, values: &[f64], source: &str, strictness: Strictness) -> Result<Vec<Warning>, ParamError> {
-        assert_eq!(values.len(), self.model.parameters.len(), "one value per parameter of the model");
-        self.check_with(values, source, &|_| None, strictness)
+        let mut warnings = Vec::new();
+        self.check_with(values, source, &|_| None, strictness, &mut warnings)?;
+        Ok(warnings)
     }
 
-    /// [`validate`] of `values`, with the standard uncertainty of parameter `k` from
-    /// `uncertainty(k)` where the source gives one (the triangle inequality's message says by
-    /// how many of them it is missed).
+    /// As [`Rules::check`], with the number of warnings instead of their messages, which are
+    /// not written: for many vectors of which few warnings are shown.
+    pub fn count_warnings(&self, values: &[f64], source: &str, strictness: Strictness) -> Result<usize, ParamError> {
+        let mut count = 0;
+        self.check_with(values, source, &|_| None, strictness, &mut count)?;
+        Ok(count)
+    }
+
+    /// [`validate`] of `values` with its warnings into `warnings`, with the standard
+    /// uncertainty of parameter `k` from `uncertainty(k)` where the source gives one (the
+    /// triangle inequality's message says by how many of them it is missed).
     fn check_with(
         &self,
         values: &[f64],
         source: &str,
         uncertainty: &dyn Fn(usize) -> Option<f64>,
         strictness: Strictness,
-    ) -> Result<Vec<Warning>, ParamError> {
+        warnings: &mut impl Warnings,
+    ) -> Result<(), ParamError> {
         let parameters = self.model.parameters;
+        assert_eq!(values.len(), parameters.len(), "one value per parameter of the model");
         let invalid = |k: usize, expected: String| ParamError::Invalid {
             source: source.to_string(),
             parameter: parameters[k].name.to_string(),
@@ -168,15 +181,16 @@ impl<'m> Rules<'m> {
             }
         }
 
-        let mut warnings = Vec::new();
         for layout in &self.tensors {
             let tensor = InertiaTensor::new(layout, values);
             tensor.positive_semi_definite().map_err(|(entry, expected)| invalid(entry, expected))?;
-            if let Some((entry, message)) = tensor.triangle_violation(uncertainty) {
+            if tensor.misses_triangle() {
+                let (entry, message) = tensor.triangle_violation(uncertainty);
                 match strictness {
                     Strictness::Strict => return Err(invalid(entry, message)),
-                    Strictness::Lenient => warnings
-                        .push(warning(entry, format!("{message}: no rigid body has such moments, though a measurement can"))),
+                    Strictness::Lenient => warnings.add(|| {
+                        warning(entry, format!("{message}: no rigid body has such moments, though a measurement can"))
+                    }),
                 }
             }
         }
@@ -198,14 +212,34 @@ impl<'m> Rules<'m> {
             .check(self.model, values)
             .map_err(|misplaced| invalid(parameter_index(self.model, misplaced.parameter), misplaced.expected))?;
         for (k, parameter) in parameters.iter().enumerate() {
-            if let Some(message) = implausible(parameter, values[k]) {
+            if !plausible(parameter, values[k]) {
                 if strictness == Strictness::Strict {
-                    return Err(invalid(k, message));
+                    return Err(invalid(k, implausible(parameter)));
                 }
-                warnings.push(warning(k, message));
+                warnings.add(|| warning(k, implausible(parameter)));
             }
         }
-        Ok(warnings)
+        Ok(())
+    }
+}
+
+/// Where a check puts the warnings it finds.
+trait Warnings {
+    /// One more warning, written by `warning` if it is kept.
+    fn add(&mut self, warning: impl FnOnce() -> Warning);
+}
+
+/// Every warning with its message.
+impl Warnings for Vec<Warning> {
+    fn add(&mut self, warning: impl FnOnce() -> Warning) {
+        self.push(warning());
+    }
+}
+
+/// How many warnings there are; their messages are not written.
+impl Warnings for usize {
+    fn add(&mut self, _: impl FnOnce() -> Warning) {
+        *self += 1;
     }
 }
 
@@ -215,16 +249,15 @@ fn parameter_index(model: &Model, name: &str) -> usize {
     model.parameters.iter().position(|p| p.name == name).expect("a model's description names its own parameters")
 }
 
-/// What the warning says when `value` is outside the parameter's declared plausible range.
-fn implausible(p: &Parameter, value: f64) -> Option<String> {
-    let (low, high) = p.plausible?;
-    (!(low..=high).contains(&value)).then(|| {
-        format!(
-            "outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?)",
-            written(p.unit),
-            p.meaning
-        )
-    })
+/// Whether `value` is inside the parameter's declared plausible range, if it has one.
+fn plausible(p: &Parameter, value: f64) -> bool {
+    p.plausible.is_none_or(|(low, high)| (low..=high).contains(&value))
+}
+
+/// What the warning says of a value outside the parameter's declared plausible range.
+fn implausible(p: &Parameter) -> String {
+    let (low, high) = p.plausible.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+    format!("outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?)", written(p.unit), p.meaning)
 }
 
 /// A spec's unit as messages write it: `m/s^2` as `m/s²`.
@@ -398,13 +431,17 @@ impl<'a> InertiaTensor<'a> {
         Ok(())
     }
 
-    /// The entry to blame and the message when the largest principal moment exceeds the sum
-    /// of the other two; `uncertainty(k)` is parameter k's standard uncertainty, where known.
-    fn triangle_violation(&self, uncertainty: &dyn Fn(usize) -> Option<f64>) -> Option<(usize, String)> {
+    /// Whether the largest principal moment exceeds the sum of the other two.
+    fn misses_triangle(&self) -> bool {
         let [low, middle, high] = self.principal_moments;
-        if high <= low + middle + self.slack() {
-            return None;
-        }
+        high > low + middle + self.slack()
+    }
+
+    /// The entry to blame and the message when the tensor [misses the triangle
+    /// inequality](Self::misses_triangle); `uncertainty(k)` is parameter k's standard
+    /// uncertainty, where known.
+    fn triangle_violation(&self, uncertainty: &dyn Fn(usize) -> Option<f64>) -> (usize, String) {
+        let [low, middle, high] = self.principal_moments;
         let not_triangle = format!("{} violates the triangle inequality of its principal moments", self.tensor());
         let names = &self.layout.names;
         let (m, slack) = (&self.matrix, self.slack());
@@ -444,20 +481,20 @@ impl<'a> InertiaTensor<'a> {
                 ),
                 None => format!(", missed by {excess:.3e} kg m²"),
             };
-            return Some((self.moment(1), format!("{not_triangle}: {expected}{by}")));
+            return (self.moment(1), format!("{not_triangle}: {expected}{by}"));
         }
         // Otherwise blame the moment about the axis nearest the largest principal axis.
         let eigen = SymmetricEigen::new(self.matrix);
         let largest = eigen.eigenvalues.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |(k, _)| k);
         let direction = eigen.eigenvectors.column(largest);
         let nearest = (0..3).max_by(|&a, &b| direction[a].abs().total_cmp(&direction[b].abs())).unwrap_or(0);
-        Some((
+        (
             self.moment(nearest),
             format!(
                 "{not_triangle}: the largest, {high} kg m², exceeds the sum of the other two, {} kg m²",
                 low + middle
             ),
-        ))
+        )
     }
 }
 
