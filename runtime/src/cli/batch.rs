@@ -105,73 +105,92 @@ struct Piece {
 /// The rows of a block: the text of their lines, one buffer, and where each line is in it.
 #[derive(Default)]
 struct Block {
-    text: Vec<u8>,
+    text: String,
     /// The line number and the byte range of each non-blank line.
     lines: Vec<(usize, Range<usize>)>,
 }
 
 impl Block {
     fn line(&self, k: usize) -> &str {
-        // Whole lines are checked as UTF-8 when they are read.
-        std::str::from_utf8(&self.text[self.lines[k].1.clone()]).expect("lines are checked as UTF-8")
+        &self.text[self.lines[k].1.clone()]
     }
 }
 
-/// The lines of the input, read into a block's buffer as `BufRead::lines` reads them (`\n` or
-/// `\r\n` ends a line; each must be UTF-8), numbered from 1.
+/// The lines of the input as `BufRead::lines` reads them (`\n` or `\r\n` ends a line; each
+/// must be UTF-8), numbered from 1, a block at a time into one buffer.
 struct LineReader<R> {
     reader: R,
     number: usize,
     name: String,
+    /// The bytes of the block being read, checked as UTF-8 once it is whole.
+    bytes: Vec<u8>,
 }
 
 impl<R: BufRead> LineReader<R> {
-    /// Appends the next line to `text`, without its line ending; its range in `text`, or
+    /// Appends the next line to the bytes read, without its line ending; its range, or
     /// `None` at the end of the input.
-    fn next_into(&mut self, text: &mut Vec<u8>) -> Result<Option<Range<usize>>, String> {
-        let start = text.len();
-        let read = self.reader.read_until(b'\n', text).map_err(|e| self.read_error(e))?;
+    fn next_line(&mut self) -> Result<Option<Range<usize>>, String> {
+        let start = self.bytes.len();
+        let read = self.reader.read_until(b'\n', &mut self.bytes).map_err(|e| self.read_error(e))?;
         if read == 0 {
             return Ok(None);
         }
         self.number += 1;
-        if text.last() == Some(&b'\n') {
-            text.pop();
-            if text.last() == Some(&b'\r') {
-                text.pop();
+        if self.bytes.last() == Some(&b'\n') {
+            self.bytes.pop();
+            if self.bytes.last() == Some(&b'\r') {
+                self.bytes.pop();
             }
         }
-        if std::str::from_utf8(&text[start..]).is_err() {
-            text.truncate(start);
-            let invalid = io::Error::new(io::ErrorKind::InvalidData, "stream did not contain valid UTF-8");
-            return Err(self.read_error(invalid));
-        }
-        Ok(Some(start..text.len()))
+        Ok(Some(start..self.bytes.len()))
     }
 
     fn read_error(&self, e: io::Error) -> String {
         format!("{}: cannot read the file: {e}", self.name)
     }
 
-    /// The next block of at most [`BLOCK`] non-blank lines, into `block`.
+    /// The bytes read, as text; a line that is not UTF-8 is the error `lines()` gives.
+    fn text(&mut self, into: String) -> Result<String, String> {
+        let mut buffer = into.into_bytes();
+        buffer.clear();
+        std::mem::swap(&mut buffer, &mut self.bytes);
+        String::from_utf8(buffer).map_err(|_| {
+            self.read_error(io::Error::new(io::ErrorKind::InvalidData, "stream did not contain valid UTF-8"))
+        })
+    }
+
+    /// The first non-blank line.
+    fn first_line(&mut self) -> Result<Option<String>, String> {
+        while let Some(range) = self.next_line()? {
+            if !is_blank(&self.bytes[range.clone()]) {
+                let text = self.text(String::new())?;
+                return Ok(Some(text[range].to_string()));
+            }
+            self.bytes.clear();
+        }
+        Ok(None)
+    }
+
+    /// The next block of at most [`BLOCK`] non-blank lines, into `block`, its buffers reused.
     fn next_block(&mut self, block: &mut Block) -> Result<(), String> {
-        block.text.clear();
         block.lines.clear();
         while block.lines.len() < BLOCK {
-            let Some(range) = self.next_into(&mut block.text)? else { break };
-            if is_blank(&block.text[range.clone()]) {
-                block.text.truncate(range.start);
+            let Some(range) = self.next_line()? else { break };
+            if is_blank(&self.bytes[range.clone()]) {
+                self.bytes.truncate(range.start);
             } else {
                 block.lines.push((self.number, range));
             }
         }
+        block.text = self.text(std::mem::take(&mut block.text))?;
         Ok(())
     }
 }
 
-/// Whether a line is empty or white space only (as `str::trim` sees it).
+/// Whether a line is empty or white space only (as `str::trim` sees it; a line that is not
+/// UTF-8 is not blank, and refused with its block).
 fn is_blank(line: &[u8]) -> bool {
-    std::str::from_utf8(line).is_ok_and(|line| line.trim().is_empty())
+    line.iter().all(u8::is_ascii_whitespace) || std::str::from_utf8(line).is_ok_and(|line| line.trim().is_empty())
 }
 
 impl Batch<'_> {
@@ -188,42 +207,27 @@ impl Batch<'_> {
         };
         let progress = progress_bar(length);
         let reader = BufReader::with_capacity(1 << 16, progress.wrap_read(reader));
-        let mut lines = LineReader { reader, number: 0, name: name.clone() };
+        let mut lines = LineReader { reader, number: 0, name: name.clone(), bytes: Vec::new() };
         let mut block = Block::default();
-        let header = loop {
-            let Some(range) = lines.next_into(&mut block.text)? else {
-                return Err(format!("{name}: the file is empty: expected a header line naming the columns"));
-            };
-            let line = std::str::from_utf8(&block.text[range]).expect("lines are checked as UTF-8");
-            if !line.trim().is_empty() {
-                break line.to_string();
-            }
+        let Some(header) = lines.first_line()? else {
+            return Err(format!("{name}: the file is empty: expected a header line naming the columns"));
         };
         let columns = self.header_columns(&name, lines.number, &header)?;
         let analyser = self.analyser(&columns)?;
         let mut written = 0;
         let mut warned = 0;
         self.start(&columns)?;
-        loop {
-            lines.next_block(&mut block)?;
-            if block.lines.is_empty() {
-                break;
-            }
-            // Pieces of rows are parsed, analysed and formatted on all cores; a file error
-            // (a bad cell) is the first in file order, and stops the batch before the block
-            // is written.
-            let pieces: Vec<Result<Piece, String>> = (0..block.lines.len())
-                .into_par_iter()
-                .step_by(PIECE)
-                .map_init(
-                    || analyser.clone(),
-                    |analyser, first| {
-                        let rows = first..(first + PIECE).min(block.lines.len());
-                        self.piece(&name, &columns, &block, rows, written, analyser)
-                    },
-                )
-                .collect();
-            let pieces = pieces.into_iter().collect::<Result<Vec<_>, String>>()?;
+        let mut next = Block::default();
+        lines.next_block(&mut block)?;
+        while !block.lines.is_empty() {
+            // The next block is read while this one is analysed; a read error comes after
+            // this block's output, as it would reading line by line.
+            let mut pieces = Ok(Vec::new());
+            let read = rayon::in_place_scope(|scope| {
+                scope.spawn(|_| pieces = self.pieces(&name, &columns, &block, written, &analyser));
+                lines.next_block(&mut next)
+            });
+            let pieces = pieces?;
             for piece in &pieces {
                 if let Some((number, first)) = &piece.first_warning {
                     if warned == 0 {
@@ -236,6 +240,8 @@ impl Batch<'_> {
                 output::write_bytes(&piece.out)?;
             }
             written += block.lines.len();
+            read?;
+            std::mem::swap(&mut block, &mut next);
         }
         progress.finish_and_clear();
         if warned > 1 {
@@ -272,6 +278,32 @@ impl Batch<'_> {
             rows,
             parameters: vec![0.0; parameters.len()],
         })
+    }
+
+    /// The rows of `block` (its first is row `written` of the output) in pieces parsed,
+    /// analysed and formatted on all cores, in order; a file error (a bad cell) is the first
+    /// in file order, and stops the batch before the block is written.
+    fn pieces(
+        &self,
+        name: &str,
+        columns: &[String],
+        block: &Block,
+        written: usize,
+        analyser: &Analyser,
+    ) -> Result<Vec<Piece>, String> {
+        let pieces: Vec<Result<Piece, String>> = (0..block.lines.len())
+            .into_par_iter()
+            .step_by(PIECE)
+            .map_init(
+                || analyser.clone(),
+                |analyser, first| {
+                    let rows = first..(first + PIECE).min(block.lines.len());
+                    self.piece(name, columns, block, rows, written, analyser)
+                },
+            )
+            .collect();
+        // In file order: a parallel collect into a `Result` may keep any of several errors.
+        pieces.into_iter().collect()
     }
 
     /// Rows `rows` of `block` (the first of the block is row `written` of the output): each
@@ -502,8 +534,14 @@ fn parse_row(name: &str, line: usize, text: &str, columns: &[String], values: &m
 /// The cells of a line, as `str::split(',')` gives them; a byte loop, which for cells of a
 /// few characters is quicker than the searcher's `memchr`.
 fn cells(line: &str) -> impl Iterator<Item = &str> {
+    let ends = line.bytes().enumerate().filter(|&(_, b)| b == b',').map(|(end, _)| end);
+    let mut start = 0;
     // A comma byte is never inside a multi-byte character, so each cell is whole characters.
-    line.as_bytes().split(|&b| b == b',').map(|cell| std::str::from_utf8(cell).expect("cells of a UTF-8 line"))
+    ends.chain(std::iter::once(line.len())).map(move |end| {
+        let cell = &line[start..end];
+        start = end + 1;
+        cell
+    })
 }
 
 /// A progress bar on standard error (drawn only when that is a terminal): bytes of the file

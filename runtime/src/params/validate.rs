@@ -185,10 +185,14 @@ impl<'m> Rules<'m> {
             let tensor = InertiaTensor::new(layout, values);
             tensor.positive_semi_definite().map_err(|(entry, expected)| invalid(entry, expected))?;
             if tensor.misses_triangle() {
-                let (entry, message) = tensor.triangle_violation(uncertainty);
+                let violation = || tensor.triangle_violation(uncertainty);
                 match strictness {
-                    Strictness::Strict => return Err(invalid(entry, message)),
+                    Strictness::Strict => {
+                        let (entry, message) = violation();
+                        return Err(invalid(entry, message));
+                    }
                     Strictness::Lenient => warnings.add(|| {
+                        let (entry, message) = violation();
                         warning(entry, format!("{message}: no rigid body has such moments, though a measurement can"))
                     }),
                 }
