@@ -61,13 +61,17 @@ fn batch_benches(c: &mut Criterion) {
     group.bench_function("64 parameter sets to critical speeds (Design::new)", |b| {
         b.iter(|| {
             sets.iter()
-                .filter_map(|set| Design::new(model, black_box(set).clone()).ok()?.stability(DEFAULT_MAX_SPEED).ok()?.weave_speed)
+                .filter_map(|set| {
+                    Design::new(model, black_box(set).clone()).ok()?.stability(DEFAULT_MAX_SPEED).ok()?.weave_speed
+                })
                 .sum::<f64>()
         })
     });
 
     let overrides = geometry::nominal().overrides(&["frame.wheelbase", "frame.trail"]).unwrap();
-    let rows: Vec<[f64; 2]> = (0..DESIGNS).map(|d| [0.95 + 0.15 * (factor(2 * d) - 0.9) / 0.2, 0.04 + 0.05 * (factor(2 * d + 1) - 0.9) / 0.2]).collect();
+    let rows: Vec<[f64; 2]> = (0..DESIGNS)
+        .map(|d| [0.95 + 0.15 * (factor(2 * d) - 0.9) / 0.2, 0.04 + 0.05 * (factor(2 * d + 1) - 0.9) / 0.2])
+        .collect();
     group.bench_function("64 geometry rows to benchmark parameters (Overrides)", |b| {
         b.iter(|| rows.iter().filter(|row| overrides.benchmark_parameters(black_box(&row[..])).is_ok()).count())
     });

@@ -342,3 +342,61 @@ impl ParameterVectors {
         self.rules.check(values, source, self.strictness)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::library;
+
+    /// A design, its critical speeds and its warnings, or the error, as text.
+    fn outcome(design: Result<(Stability, Vec<String>), String>) -> String {
+        format!("{design:?}")
+    }
+
+    #[test]
+    fn parameter_vectors_give_what_design_new_gives() {
+        let whipple = models::find(models::DEFAULT_MODEL).unwrap();
+        let benchmark = library::benchmark();
+        // Valid, implausible, a missed triangle inequality, a wrong sign, a mass centre below
+        // the ground, overlapping wheels, not positive semi-definite, not finite, subnormal.
+        let changes: [&[(&str, f64)]; 11] = [
+            &[],
+            &[("w", 1e6)],
+            &[("IRyy", 0.13)],
+            &[("IByy", 14.0), ("c", 1000.0)],
+            &[("mF", -3.0)],
+            &[("zB", 0.9)],
+            &[("rR", 1.9)],
+            &[("IBxz", 9.0)],
+            &[("xH", f64::NAN)],
+            &[("mB", 1e-320)],
+            &[("c", -0.2), ("lam", 0.0)],
+        ];
+        let gain = control::Gain::parse(whipple, "steer_torque/lean_rate=-50").unwrap();
+        for feedback in [Feedback::default(), Feedback::new(vec![gain])] {
+            for strictness in [Strictness::Lenient, Strictness::Strict] {
+                let mut vectors = ParameterVectors::new(whipple, strictness, feedback.clone());
+                for change in changes {
+                    let mut set = benchmark.clone();
+                    change.iter().for_each(|&(name, value)| set.set(name, value));
+                    set.source = "the row".to_string();
+                    let expected = Design::with_strictness(whipple, set.clone(), strictness)
+                        .and_then(|design| design.with_feedback(feedback.clone()))
+                        .map_err(|e| e.to_string())
+                        .and_then(|design| {
+                            let stability = design.stability(20.0).map_err(|e| e.to_string())?;
+                            Ok((stability, design.warnings().iter().map(ToString::to_string).collect()))
+                        });
+                    let values = models::parameter_vector(whipple, &set).unwrap();
+                    let found = vectors.design(&values, "the row").map_err(|e| e.to_string()).and_then(|design| {
+                        let warnings = vectors.warnings(&values, "the row").unwrap();
+                        assert_eq!(design.warnings, warnings.len(), "{change:?}");
+                        let stability = design.polynomial.stability(20.0).map_err(|e| e.to_string())?;
+                        Ok((stability, warnings.iter().map(ToString::to_string).collect()))
+                    });
+                    assert_eq!(outcome(found), outcome(expected), "{change:?}, {strictness:?}");
+                }
+            }
+        }
+    }
+}

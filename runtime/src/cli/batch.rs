@@ -93,6 +93,14 @@ struct Row {
     warned: bool,
 }
 
+/// A row's inputs: its numbers, and its line as read (`trimmed`: no cell has white space
+/// around it).
+struct Inputs<'a> {
+    values: &'a [f64],
+    line: &'a str,
+    trimmed: bool,
+}
+
 /// Rows of a block, parsed, analysed and formatted on one core.
 #[derive(Default)]
 struct Piece {
@@ -321,7 +329,7 @@ impl Batch<'_> {
         let mut values = Vec::with_capacity(columns.len());
         for k in rows {
             let (number, line) = (block.lines[k].0, block.line(k));
-            parse_row(name, number, line, columns, &mut values)?;
+            let trimmed = parse_row(name, number, line, columns, &mut values)?;
             let row = analyser.analyse(&values, self.max_speed);
             if row.warned {
                 piece.warned += 1;
@@ -329,7 +337,8 @@ impl Batch<'_> {
                     piece.first_warning = Some((number, analyser.first_warning(&values)));
                 }
             }
-            self.write_row(&mut piece.out, written + k, columns, &values, line, &row);
+            let inputs = Inputs { values: &values, line, trimmed };
+            self.write_row(&mut piece.out, written + k, columns, &inputs, &row);
         }
         Ok(piece)
     }
@@ -406,7 +415,7 @@ impl Batch<'_> {
     }
 
     /// Row `index` of the output: its inputs as given, then its speeds or its error.
-    fn write_row(&self, out: &mut Vec<u8>, index: usize, columns: &[String], values: &[f64], line: &str, row: &Row) {
+    fn write_row(&self, out: &mut Vec<u8>, index: usize, columns: &[String], inputs: &Inputs, row: &Row) {
         let stability = row.stability.as_ref().ok();
         let speeds = [
             ("weave_speed", stability.and_then(|s| s.weave_speed)),
@@ -416,11 +425,15 @@ impl Batch<'_> {
         let self_stable = self.check_speed.map(|v| stability.map(|s| s.at(v).self_stable));
         let error = row.stability.as_ref().err();
         let Some(layout) = self.json else {
-            for (k, cell) in cells(line).enumerate() {
-                if k > 0 {
-                    out.push(b',');
+            if inputs.trimmed {
+                out.extend_from_slice(inputs.line.as_bytes());
+            } else {
+                for (k, cell) in cells(inputs.line).enumerate() {
+                    if k > 0 {
+                        out.push(b',');
+                    }
+                    out.extend_from_slice(cell.trim().as_bytes());
                 }
-                out.extend_from_slice(cell.trim().as_bytes());
             }
             for (_, speed) in speeds {
                 out.push(b',');
@@ -446,7 +459,7 @@ impl Batch<'_> {
             layout.key(out, member, 3, name);
             member += 1;
         };
-        for (column, value) in columns.iter().zip(values) {
+        for (column, value) in columns.iter().zip(inputs.values) {
             key(out, column);
             value.write_json(out, layout, 3);
         }
@@ -480,8 +493,10 @@ impl Analyser {
                 }
                 Ok(())
             }
-            RowDesign::Geometry { overrides, index, missing } => {
-                overrides.benchmark_parameters(values).map_err(|e| format!("{ROW_PREFIX}{e}")).and_then(|(given, warnings)| {
+            RowDesign::Geometry { overrides, index, missing } => overrides
+                .benchmark_parameters(values)
+                .map_err(|e| format!("{ROW_PREFIX}{e}"))
+                .and_then(|(given, warnings)| {
                     warned |= !warnings.is_empty();
                     if !missing.is_empty() {
                         let error = ParamError::MissingKeys { source: ROW.to_string(), missing: missing.clone() };
@@ -491,8 +506,7 @@ impl Analyser {
                         *parameter = given[k];
                     }
                     Ok(())
-                })
-            }
+                }),
         };
         let stability = ready.and_then(|()| {
             let design = self.designs.design(parameters, ROW).map_err(|e| e.to_string())?;
@@ -515,20 +529,39 @@ impl Analyser {
     }
 }
 
-/// The numbers of one row into `values`, as many as there are columns.
-fn parse_row(name: &str, line: usize, text: &str, columns: &[String], values: &mut Vec<f64>) -> Result<(), String> {
-    let count = text.bytes().filter(|&b| b == b',').count() + 1;
+/// The numbers of one row into `values`, as many as there are columns, in one pass over the
+/// line; whether its cells need no trimming (so that the line is its own echo). A wrong number
+/// of cells is reported before a cell that is not a number.
+fn parse_row(name: &str, line: usize, text: &str, columns: &[String], values: &mut Vec<f64>) -> Result<bool, String> {
+    values.clear();
+    let (mut count, mut trimmed, mut not_a_number) = (0, true, None);
+    for cell in cells(text) {
+        let value = trim(cell);
+        trimmed &= value.len() == cell.len();
+        if let (Some(column), None) = (columns.get(count), &not_a_number) {
+            match value.parse::<f64>() {
+                Ok(number) => values.push(number),
+                Err(_) => not_a_number = Some((column, value)),
+            }
+        }
+        count += 1;
+    }
     if count != columns.len() {
         return Err(format!("{name}: line {line}: {count} cells, expected {} (one a column)", columns.len()));
     }
-    values.clear();
-    for (cell, column) in cells(text).map(str::trim).zip(columns) {
-        let value = cell
-            .parse::<f64>()
-            .map_err(|_| format!("{name}: line {line}, column `{column}`: `{cell}` is not a number"))?;
-        values.push(value);
+    match not_a_number {
+        Some((column, cell)) => Err(format!("{name}: line {line}, column `{column}`: `{cell}` is not a number")),
+        None => Ok(trimmed),
     }
-    Ok(())
+}
+
+/// `str::trim`, at once for a cell that starts and ends with a visible ASCII character.
+fn trim(cell: &str) -> &str {
+    match cell.as_bytes() {
+        [first, .., last] if first.is_ascii_graphic() && last.is_ascii_graphic() => cell,
+        [only] if only.is_ascii_graphic() => cell,
+        _ => cell.trim(),
+    }
 }
 
 /// The cells of a line, as `str::split(',')` gives them; a byte loop, which for cells of a

@@ -125,7 +125,9 @@ impl Overrides {
     ) -> Result<([f64; generated::whipple::PARAMETERS.len()], Vec<GeometryWarning>), GeometryError> {
         let mut inputs = self.base.inputs.clone();
         for (&input, &value) in self.inputs.iter().zip(values) {
-            inputs.set(input, value).map_err(|kind| Fault::from(kind).located(&source_of(&self.base.file_name, &inputs)))?;
+            inputs
+                .set(input, value)
+                .map_err(|kind| Fault::from(kind).located(&source_of(&self.base.file_name, &inputs)))?;
         }
         let build = Build::new(&self.base.file_name, &self.base.elements, &inputs)?;
         let warnings = build.warnings(&inputs, &self.element_warnings);
@@ -536,6 +538,39 @@ mod tests {
 
         let error = failure("chain_stay_length", 0.05);
         assert!(error.to_string().contains("frame.chain_stay_length = 0.05 m does not exceed"), "{error}");
+    }
+
+    #[test]
+    fn overrides_give_what_input_by_input_changes_give() {
+        let nominal = nominal();
+        let keys = ["frame.wheelbase", "trail", "frame.head_tube_angle_deg"];
+        let overrides = nominal.overrides(&keys).unwrap();
+        // Feasible, infeasible (the arms cannot reach; the fork offset), out of an input's
+        // domain at the first and at a later key, and with a reversed head tube's warning.
+        for row in [
+            [1.0287, 0.0559, 73.0],
+            [1.05, 0.07, 70.0],
+            [1.5, 0.0559, 73.0],
+            [1.0287, 0.6, 73.0],
+            [-1.0, 0.0559, 73.0],
+            [1.0287, 0.0559, 150.0],
+            [1.0287, -0.2, 60.0],
+        ] {
+            let expected = keys.iter().zip(row).try_fold(nominal.clone(), |g, (key, value)| g.with_input(key, value));
+            let expected = expected.and_then(|g| {
+                let warnings = g.warnings()?;
+                let set = g.benchmark_parameters()?;
+                let values = generated::whipple::PARAMETERS.map(|p| set.get(p.name).unwrap());
+                Ok((values, warnings))
+            });
+            let found = overrides.benchmark_parameters(&row);
+            match (found, expected) {
+                (Ok(found), Ok(expected)) => assert_eq!(found, expected, "{row:?}"),
+                (Err(found), Err(expected)) => assert_eq!(found.to_string(), expected.to_string(), "{row:?}"),
+                (found, expected) => panic!("{row:?}: {found:?} against {expected:?}"),
+            }
+        }
+        assert!(nominal.overrides(&["frame.bogus"]).is_err());
     }
 
     #[test]

@@ -47,7 +47,8 @@ pub(super) struct Layout {
 
 impl Layout {
     pub fn new(model: &Model) -> Self {
-        let index = |name: &str| model.parameters.iter().position(|x| x.name == name).expect("a parameter of the model");
+        let index =
+            |name: &str| model.parameters.iter().position(|x| x.name == name).expect("a parameter of the model");
         Layout { wheel_radii: model.wheels.iter().map(|w| index(w.radius)).collect() }
     }
 

@@ -261,7 +261,11 @@ fn plausible(p: &Parameter, value: f64) -> bool {
 /// What the warning says of a value outside the parameter's declared plausible range.
 fn implausible(p: &Parameter) -> String {
     let (low, high) = p.plausible.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
-    format!("outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?)", written(p.unit), p.meaning)
+    format!(
+        "outside the plausible range [{low}, {high}] {} of the {} (a slip of sign or unit?)",
+        written(p.unit),
+        p.meaning
+    )
 }
 
 /// A spec's unit as messages write it: `m/s^2` as `m/s²`.
@@ -421,15 +425,18 @@ impl<'a> InertiaTensor<'a> {
             let bound = (self.matrix[(i, i)] * self.matrix[(j, j)]).sqrt();
             if self.matrix[(i, j)].abs() > bound + self.slack() {
                 let names = &self.layout.names;
-                let (a, b, p) = (names[i][i].unwrap_or_default(), names[j][j].unwrap_or_default(), names[i][j].unwrap_or_default());
+                let (a, b, p) =
+                    (names[i][i].unwrap_or_default(), names[j][j].unwrap_or_default(), names[i][j].unwrap_or_default());
                 let expected = format!("|{p}| must not exceed √({a}·{b}) = {bound} kg m²");
                 return Err((product, format!("{}: {expected}", not_psd())));
             }
         }
         let smallest = self.principal_moments[0];
         if smallest < -self.slack() {
-            let blamed =
-                [(0, 1), (0, 2), (1, 2)].into_iter().find_map(|(i, j)| self.layout.indices[i][j]).unwrap_or(self.moment(0));
+            let blamed = [(0, 1), (0, 2), (1, 2)]
+                .into_iter()
+                .find_map(|(i, j)| self.layout.indices[i][j])
+                .unwrap_or(self.moment(0));
             return Err((blamed, format!("{}: its smallest principal moment is {smallest} kg m²", not_psd())));
         }
         Ok(())
