@@ -21,8 +21,8 @@ use std::fmt;
 
 use crate::analysis::{self, AnalysisError, CharacteristicPolynomial, Eigenvalue, Mode, ModeShape, Stability};
 use crate::control::{self, Feedback, FeedbackPath, StabilisingGains, SteadyTurn, TransferFunction, TurnError, Turns};
-use crate::models::{self, Model, ModelError};
-use crate::params::{self, ParamError, Strictness, Warning};
+use crate::models::{self, CanonicalEvaluator, Model, ModelError};
+use crate::params::{self, ParamError, Rules, Strictness, Warning};
 use crate::simulation::{Equations, EquationsError};
 use crate::uncertainty::{
     self, Covariance, CriticalSpeedSensitivities, CriticalSpeedUncertainty, MonteCarlo, MonteCarloSummary,
@@ -106,8 +106,7 @@ impl Design {
     ) -> Result<Self, DesignError> {
         let warnings = params::validate(model, &parameters, strictness)?;
         let form = models::canonical_form(model, &parameters)?;
-        let polynomial = CharacteristicPolynomial::new(&form)
-            .map_err(|error| DesignError::Analysis { source: parameters.source.clone(), error })?;
+        let polynomial = polynomial_of(&form, &parameters.source)?;
         Ok(Design { model, parameters, warnings, feedback: Feedback::default(), form, polynomial })
     }
 
@@ -128,8 +127,7 @@ impl Design {
     pub fn with_feedback(self, feedback: Feedback) -> Result<Self, DesignError> {
         let open = models::canonical_form(self.model, &self.parameters)?;
         let form = feedback.close(&open);
-        let polynomial = CharacteristicPolynomial::new(&form)
-            .map_err(|error| DesignError::Analysis { source: self.parameters.source.clone(), error })?;
+        let polynomial = polynomial_of(&form, &self.parameters.source)?;
         Ok(Design { feedback, form, polynomial, ..self })
     }
 
@@ -271,5 +269,134 @@ impl Design {
     /// The constrained nonlinear equations of motion on the generated evaluators.
     pub fn equations(&self) -> Result<Equations, EquationsError> {
         Equations::new(self.model, &self.parameters)
+    }
+}
+
+/// The characteristic polynomial of `form`; an error names `source`, the parameter set.
+fn polynomial_of(form: &CanonicalForm, source: &str) -> Result<CharacteristicPolynomial, DesignError> {
+    CharacteristicPolynomial::new(form).map_err(|error| DesignError::Analysis { source: source.to_string(), error })
+}
+
+/// Many designs of one model, each given as a parameter vector in the model's order (a
+/// batch's rows): checked by the rules of [`Design::new`], resolved once, and the canonical
+/// form evaluated into the same buffers each time, without a parameter set. Each design's
+/// characteristic polynomial is all a batch's critical speeds need; everything else about a
+/// design goes through [`Design`].
+///
+/// ```
+/// use bikedyn::{Design, design::ParameterVectors, models, params::{library, Strictness}};
+///
+/// let whipple = models::find(models::DEFAULT_MODEL)?;
+/// let mut designs = ParameterVectors::new(whipple, Strictness::Lenient, Default::default());
+/// let benchmark = models::parameter_vector(whipple, &library::benchmark())?;
+/// let design = designs.design(&benchmark, "benchmark")?;
+/// let weave = design.polynomial.stability(20.0)?.weave_speed.unwrap();
+/// assert_eq!(weave, Design::new(whipple, library::benchmark())?.stability(20.0)?.weave_speed.unwrap());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct ParameterVectors {
+    rules: Rules<'static>,
+    strictness: Strictness,
+    feedback: Feedback,
+    evaluator: CanonicalEvaluator,
+}
+
+/// One design of [`ParameterVectors`].
+#[derive(Debug, Clone)]
+pub struct VectorDesign {
+    /// det(M s² + C(v) s + K(v)), with the feedback's loop closed.
+    pub polynomial: CharacteristicPolynomial,
+    /// How many warnings validation gave ([`ParameterVectors::warnings`] writes them).
+    pub warnings: usize,
+}
+
+impl ParameterVectors {
+    /// Designs of `model`, validated with `strictness`, with the loop closed by `feedback`
+    /// (none when it is empty).
+    pub fn new(model: &'static Model, strictness: Strictness, feedback: Feedback) -> Self {
+        ParameterVectors { rules: Rules::new(model), strictness, feedback, evaluator: CanonicalEvaluator::new(model) }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &'static Model {
+        self.rules.model()
+    }
+
+    /// The design with the parameter vector `values` (one value a parameter of the model, in
+    /// its order), with the errors [`Design::with_strictness`] gives and the number of its
+    /// warnings; `source` names the vector in the errors.
+    pub fn design(&mut self, values: &[f64], source: &str) -> Result<VectorDesign, DesignError> {
+        let warnings = self.rules.count_warnings(values, source, self.strictness)?;
+        let open = self.evaluator.evaluate(values);
+        let polynomial = if self.feedback.is_empty() {
+            polynomial_of(open, source)?
+        } else {
+            polynomial_of(&self.feedback.close(open), source)?
+        };
+        Ok(VectorDesign { polynomial, warnings })
+    }
+
+    /// The warnings of the parameter vector `values` that [`Design::warnings`] gives.
+    pub fn warnings(&self, values: &[f64], source: &str) -> Result<Vec<Warning>, ParamError> {
+        self.rules.check(values, source, self.strictness)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::library;
+
+    /// A design, its critical speeds and its warnings, or the error, as text.
+    fn outcome(design: Result<(Stability, Vec<String>), String>) -> String {
+        format!("{design:?}")
+    }
+
+    #[test]
+    fn parameter_vectors_give_what_design_new_gives() {
+        let whipple = models::find(models::DEFAULT_MODEL).unwrap();
+        let benchmark = library::benchmark();
+        // Valid, implausible, a missed triangle inequality, a wrong sign, a mass centre below
+        // the ground, overlapping wheels, not positive semi-definite, not finite, subnormal.
+        let changes: [&[(&str, f64)]; 11] = [
+            &[],
+            &[("w", 1e6)],
+            &[("IRyy", 0.13)],
+            &[("IByy", 14.0), ("c", 1000.0)],
+            &[("mF", -3.0)],
+            &[("zB", 0.9)],
+            &[("rR", 1.9)],
+            &[("IBxz", 9.0)],
+            &[("xH", f64::NAN)],
+            &[("mB", 1e-320)],
+            &[("c", -0.2), ("lam", 0.0)],
+        ];
+        let gain = control::Gain::parse(whipple, "steer_torque/lean_rate=-50").unwrap();
+        for feedback in [Feedback::default(), Feedback::new(vec![gain])] {
+            for strictness in [Strictness::Lenient, Strictness::Strict] {
+                let mut vectors = ParameterVectors::new(whipple, strictness, feedback.clone());
+                for change in changes {
+                    let mut set = benchmark.clone();
+                    change.iter().for_each(|&(name, value)| set.set(name, value));
+                    set.source = "the row".to_string();
+                    let expected = Design::with_strictness(whipple, set.clone(), strictness)
+                        .and_then(|design| design.with_feedback(feedback.clone()))
+                        .map_err(|e| e.to_string())
+                        .and_then(|design| {
+                            let stability = design.stability(20.0).map_err(|e| e.to_string())?;
+                            Ok((stability, design.warnings().iter().map(ToString::to_string).collect()))
+                        });
+                    let values = models::parameter_vector(whipple, &set).unwrap();
+                    let found = vectors.design(&values, "the row").map_err(|e| e.to_string()).and_then(|design| {
+                        let warnings = vectors.warnings(&values, "the row").unwrap();
+                        assert_eq!(design.warnings, warnings.len(), "{change:?}");
+                        let stability = design.polynomial.stability(20.0).map_err(|e| e.to_string())?;
+                        Ok((stability, warnings.iter().map(ToString::to_string).collect()))
+                    });
+                    assert_eq!(outcome(found), outcome(expected), "{change:?}, {strictness:?}");
+                }
+            }
+        }
     }
 }
