@@ -65,7 +65,8 @@ impl Measurements {
         let measurements = Self { readings, plan };
         // What the values cannot give (no steer axis, parallel hanging lines) is found here,
         // once, rather than in every later evaluation.
-        measurements.parameters_at(&measurements.values())?;
+        let values = measurements.values();
+        moore::derive(&measurements.plan, &Quantities { readings: &measurements.readings, inputs: &values })?;
         Ok(measurements)
     }
 
