@@ -38,6 +38,7 @@ use serde::Serialize;
 
 use crate::CanonicalForm;
 
+use super::characteristic::MAX_DOF;
 use super::linalg::{bezout_determinant, bezout_terms, determinant};
 use super::polynomial::{MAX_DEGREE, Polynomial, PolynomialMatrix};
 use super::{AnalysisError, CharacteristicPolynomial};
@@ -52,10 +53,12 @@ pub const DEFAULT_MAX_SPEED: f64 = 20.0;
 /// mode whose real part just touches zero, or two collisions in one step.
 pub const BRACKET_STEP: f64 = 0.1;
 
-/// The refinement of a root of an event polynomial on its event function: the second point
-/// of the secant method, the farthest it may move, both relative to the speed (at least
-/// 1 m/s), and the most steps it takes.
-const SECANT_START: f64 = 1e-10;
+/// The refinement of a root of an event polynomial on its event function, all relative to the
+/// speed (at least 1 m/s): a first Newton step (the function's value over the polynomial's
+/// slope) no longer than `NEWTON_SETTLED` is the last, since the root is then off by that
+/// step times the slope's relative error; otherwise secant steps follow, at most
+/// `SECANT_STEPS`, none of which may move farther than `SECANT_REACH` from the estimate.
+const NEWTON_SETTLED: f64 = 1e-10;
 const SECANT_REACH: f64 = 1e-6;
 const SECANT_STEPS: usize = 8;
 
@@ -186,11 +189,12 @@ struct EventFunctions<'a> {
     /// `Some(step)`: roots from sign changes on a grid of this spacing (m/s) rather than from
     /// the event polynomials.
     sampled: Option<f64>,
-    /// Coefficients of p in s at the speed last evaluated, constant term first.
-    coefficients: Vec<f64>,
+    /// Coefficients of p in s at the speed last evaluated, constant term first: the first
+    /// 2n + 1.
+    coefficients: [f64; 2 * MAX_DOF + 1],
     /// The two polynomials whose resultant is being taken: the even and odd parts E, O of
     /// p(s) = E(s²) + s O(s²), or p and p'; the second padded to the length of the first.
-    pair: (Vec<f64>, Vec<f64>),
+    pair: ([f64; 2 * MAX_DOF + 1], [f64; 2 * MAX_DOF + 1]),
     matrix: Vec<f64>,
 }
 
@@ -200,8 +204,8 @@ impl<'a> EventFunctions<'a> {
         Self {
             polynomial,
             sampled,
-            coefficients: vec![0.0; degree + 1],
-            pair: (Vec::with_capacity(degree + 1), Vec::with_capacity(degree + 1)),
+            coefficients: [0.0; 2 * MAX_DOF + 1],
+            pair: ([0.0; 2 * MAX_DOF + 1], [0.0; 2 * MAX_DOF + 1]),
             matrix: vec![0.0; degree * degree],
         }
     }
@@ -210,40 +214,38 @@ impl<'a> EventFunctions<'a> {
         if event == Event::RealCrossing {
             return self.polynomial.coefficient(0, v);
         }
-        self.polynomial.coefficients_at(v, &mut self.coefficients);
+        self.polynomial.coefficients_at(v, &mut self.coefficients[..=self.polynomial.degree()]);
         self.evaluate(event)
     }
 
     /// The event function on the coefficients last computed.
     fn evaluate(&mut self, event: Event) -> f64 {
-        let c = &self.coefficients;
-        let degree = c.len() - 1;
+        let degree = self.polynomial.degree();
+        let c = &self.coefficients[..=degree];
         let (f, g) = &mut self.pair;
-        match event {
+        let length = match event {
             Event::RealCrossing => return c[0],
             // The Bézout determinant of E and O is ± det M times their resultant, which is
             // Δ_{2n-1} up to a constant factor: both vanish exactly when p(s) and p(-s)
             // share a root.
             Event::OscillatoryCrossing => {
                 let n = degree / 2;
-                f.resize(n + 1, 0.0);
-                g.resize(n + 1, 0.0);
                 for k in 0..=n {
                     f[k] = c[2 * k];
                     g[k] = if k < n { c[2 * k + 1] } else { 0.0 };
                 }
+                n + 1
             }
             // The Bézout determinant of p and p' is ± (det M)² times the discriminant of p.
             Event::Collision => {
-                f.resize(degree + 1, 0.0);
-                g.resize(degree + 1, 0.0);
                 for k in 0..=degree {
                     f[k] = c[k];
                     g[k] = if k < degree { (k + 1) as f64 * c[k + 1] } else { 0.0 };
                 }
+                degree + 1
             }
-        }
-        bezout_determinant(f, g, &mut self.matrix)
+        };
+        bezout_determinant(&f[..length], &g[..length], &mut self.matrix)
     }
 
     /// Appends the roots of `event`'s function in `(0, max_speed)`: those of its polynomial
@@ -254,11 +256,14 @@ impl<'a> EventFunctions<'a> {
             (Some(_), _) => None,
             (None, Event::RealCrossing) => self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut speeds),
             (None, _) if resultant_degree(self.polynomial, event) > MAX_DEGREE => None,
-            (None, _) => event_polynomial(self.polynomial, event).roots_below(max_speed, &mut speeds).map(|()| {
-                for speed in &mut speeds {
-                    *speed = self.refined(event, *speed);
-                }
-            }),
+            (None, _) => {
+                let expanded = event_polynomial(self.polynomial, event);
+                expanded.roots_below(max_speed, &mut speeds).map(|()| {
+                    for speed in &mut speeds {
+                        *speed = self.refined(event, *speed, &expanded);
+                    }
+                })
+            }
         };
         if found.is_none() {
             speeds.clear();
@@ -267,16 +272,28 @@ impl<'a> EventFunctions<'a> {
         crossings.extend(speeds.into_iter().map(|speed| Crossing { speed, event }));
     }
 
-    /// The root of `event`'s function next to `estimate`, a root of its polynomial. The
-    /// expanded coefficients of a resultant lose more to cancellation than the function
-    /// evaluated from the coefficients of p at one speed (a discriminant's near 2 m/s: ~1e-11
-    /// m/s), so the root is refined on the latter by the secant method from `estimate`,
-    /// which converges in two or three steps from there; a step that leaves the
-    /// neighbourhood of `estimate` (no root of the function there) keeps the estimate.
-    fn refined(&mut self, event: Event, estimate: f64) -> f64 {
+    /// The root of `event`'s function next to `estimate`, a root of its polynomial
+    /// `expanded`. The expanded coefficients of a resultant lose more to cancellation than
+    /// the function evaluated from the coefficients of p at one speed (a discriminant's near
+    /// 2 m/s: ~1e-11 m/s), so the root is refined on the latter: a Newton step with the
+    /// polynomial's slope, which is accurate far beyond the estimate's error, usually settles
+    /// it with one evaluation; secant steps on the function alone follow where it does not. A
+    /// step that leaves the neighbourhood of `estimate` (no root of the function there) keeps
+    /// the estimate.
+    fn refined(&mut self, event: Event, estimate: f64, expanded: &Polynomial) -> f64 {
         let scale = estimate.abs().max(1.0);
         let (mut x0, mut f0) = (estimate, self.value(event, estimate));
-        let mut x1 = estimate + SECANT_START * scale;
+        if f0 == 0.0 {
+            return x0;
+        }
+        let step = f0 / expanded.value_and_slope(estimate).1;
+        if !(step.abs() <= SECANT_REACH * scale) {
+            return estimate;
+        }
+        let mut x1 = estimate - step;
+        if step.abs() <= NEWTON_SETTLED * scale {
+            return x1;
+        }
         let mut f1 = self.value(event, x1);
         for _ in 0..SECANT_STEPS {
             if f0 == 0.0 {
@@ -322,9 +339,9 @@ impl<'a> EventFunctions<'a> {
     /// Hurwitz minors Δ_{2n-1}, Δ_{2n-3}, … positive. Exact zeros, such as the odd
     /// coefficients of an undamped system, count as unstable rather than as rounding noise.
     fn is_stable(&mut self, v: f64) -> bool {
-        self.polynomial.coefficients_at(v, &mut self.coefficients);
-        let c = &self.coefficients;
-        let degree = c.len() - 1;
+        let degree = self.polynomial.degree();
+        let c = &mut self.coefficients[..=degree];
+        self.polynomial.coefficients_at(v, c);
         let sign = c[degree].signum();
         if !c.iter().all(|&a| a * sign > 0.0) {
             return false;
@@ -375,10 +392,10 @@ impl<'a> EventFunctions<'a> {
         let bounds: Vec<f64> =
             iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
         // Sturm's count of the real roots of p, or the eigenvalues' where it is unreliable.
-        let mut coefficients = vec![0.0; self.polynomial.degree() + 1];
         let mut real_eigenvalues = |interval: &[f64]| {
             let speed = 0.5 * (interval[0] + interval[1]);
-            self.polynomial.coefficients_at(speed, &mut coefficients);
+            let coefficients = &mut self.coefficients[..=self.polynomial.degree()];
+            self.polynomial.coefficients_at(speed, coefficients);
             Polynomial::new(coefficients.iter().copied())
                 .real_root_count()
                 .unwrap_or_else(|| self.polynomial.eigenvalues(speed).iter().filter(|e| e.1 == 0.0).count())
@@ -413,30 +430,27 @@ fn resultant_degree(polynomial: &CharacteristicPolynomial, event: Event) -> usiz
 fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> Polynomial {
     let degree = polynomial.degree();
     let c: Vec<Polynomial> = (0..=degree).map(|k| polynomial.speed_polynomial(k)).collect();
-    let zero = Polynomial::default();
-    let (f, g): (Vec<&Polynomial>, Vec<Polynomial>) = match event {
+    // The two polynomials in s as (index into c, factor) per power: f(h) and g(l), g padded
+    // with zeros to the length of f.
+    let (m, f, g): (usize, fn(usize) -> usize, fn(usize, usize) -> Option<(usize, f64)>) = match event {
         Event::RealCrossing => unreachable!("det K is a coefficient of p"),
-        Event::OscillatoryCrossing => {
-            let n = degree / 2;
-            (
-                (0..=n).map(|k| &c[2 * k]).collect(),
-                (0..=n).map(|k| if k < n { c[2 * k + 1].clone() } else { zero.clone() }).collect(),
-            )
-        }
-        Event::Collision => (
-            c.iter().collect(),
-            (0..=degree).map(|k| if k < degree { c[k + 1].scaled((k + 1) as f64) } else { zero.clone() }).collect(),
-        ),
+        Event::OscillatoryCrossing => (degree / 2, |h| 2 * h, |l, m| (l < m).then_some((2 * l + 1, 1.0))),
+        Event::Collision => (degree, |h| h, |l, m| (l < m).then(|| (l + 1, (l + 1) as f64))),
     };
-    let m = f.len() - 1;
-    let longest = |list: &mut dyn Iterator<Item = &Polynomial>| list.map(|p| p.coefficients().len()).max().unwrap_or(0);
-    let stride = (longest(&mut f.iter().copied()) + longest(&mut g.iter())).max(1);
-    let mut matrix = PolynomialMatrix::zeros(m, stride);
+    let length = |index: usize| c[index].coefficients().len();
+    let longest_f = (0..=m).map(|h| length(f(h))).max().unwrap_or(0);
+    let longest_g = (0..=m).filter_map(|l| g(l, m)).map(|(index, _)| length(index)).max().unwrap_or(0);
+    let mut matrix = PolynomialMatrix::zeros(m, (longest_f + longest_g).max(1));
     for i in 0..m {
         for j in 0..m {
             for (h, l) in bezout_terms(m, i, j) {
-                matrix.add_product(i, j, 1.0, f[h], &g[l]);
-                matrix.add_product(i, j, -1.0, f[l], &g[h]);
+                // f_h g_l − f_l g_h
+                if let Some((index, factor)) = g(l, m) {
+                    matrix.add_product(i, j, factor, &c[f(h)], &c[index]);
+                }
+                if let Some((index, factor)) = g(h, m) {
+                    matrix.add_product(i, j, -factor, &c[f(l)], &c[index]);
+                }
             }
         }
     }

@@ -8,10 +8,26 @@
 //! sign change; each isolated root is then polished by Newton's method kept inside its bracket
 //! (a step leaving it bisects instead) to a bracket of a few ulps. Quadratics take the closed
 //! form. Roots of even multiplicity, where the sign does not change, are not reported.
+//!
+//! Every polynomial lives in a fixed array of [`CAPACITY`] coefficients, so that the critical
+//! speeds of a design allocate nothing per polynomial: the degrees are bounded before anything
+//! is expanded (a resultant of degree above [`MAX_DEGREE`] in v, or in v² when it is even, is
+//! sampled instead).
+
+use super::characteristic::MAX_DOF;
 
 /// Highest degree handled: beyond it the Bernstein coefficients on a long speed interval
 /// lose too much to rounding to be trusted, and the callers sample the functions instead.
 pub(super) const MAX_DEGREE: usize = 16;
+
+/// Most coefficients a polynomial holds: an even one of degree [`MAX_DEGREE`] in v² has
+/// degree 2·MAX_DEGREE in v, and a coefficient of p(s, v) or p itself in s at one speed has
+/// degree at most 2·[`MAX_DOF`].
+pub(super) const CAPACITY: usize = max(2 * MAX_DEGREE, 2 * MAX_DOF) + 1;
+
+/// Largest polynomial matrix whose determinant is expanded: the discriminant's Bézout matrix
+/// of order 2n is expanded only while 2n(2n − 1)/2 ≤ [`MAX_DEGREE`], so for n ≤ 3.
+const MAX_MATRIX_SIZE: usize = 6;
 
 /// A piece narrower than this (relative to its position) with several sign changes is a
 /// cluster of roots closer than rounding separates: reported as one root when the sign
@@ -26,43 +42,55 @@ const STURM_TOLERANCE: f64 = 1e-9;
 /// quadratically, so this is never reached for a bracket of doubles.
 const POLISH_STEPS: usize = 128;
 
+const fn max(a: usize, b: usize) -> usize {
+    if a > b { a } else { b }
+}
+
 /// A polynomial `Σ c[k] x^k`, constant term first, with no trailing zero coefficients (the
-/// zero polynomial has none at all).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub(super) struct Polynomial(Vec<f64>);
+/// zero polynomial has none at all); the slots beyond its length are zero.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Polynomial {
+    coefficients: [f64; CAPACITY],
+    length: usize,
+}
+
+impl Default for Polynomial {
+    fn default() -> Self {
+        Self { coefficients: [0.0; CAPACITY], length: 0 }
+    }
+}
 
 impl Polynomial {
-    /// The polynomial with `coefficients` (constant term first).
+    /// The polynomial with `coefficients` (constant term first), at most [`CAPACITY`] of
+    /// them: the callers bound the degrees from the model's size first.
     pub(super) fn new(coefficients: impl IntoIterator<Item = f64>) -> Self {
-        let mut polynomial = Self(coefficients.into_iter().collect());
+        let mut polynomial = Self::default();
+        for (slot, c) in coefficients.into_iter().enumerate() {
+            assert!(slot < CAPACITY, "a polynomial of more than {CAPACITY} coefficients");
+            polynomial.coefficients[slot] = c;
+            polynomial.length = slot + 1;
+        }
         polynomial.trim();
         polynomial
     }
 
     /// The coefficients, constant term first.
     pub(super) fn coefficients(&self) -> &[f64] {
-        &self.0
-    }
-
-    /// `factor · p`.
-    pub(super) fn scaled(&self, factor: f64) -> Self {
-        Self::new(self.0.iter().map(|c| factor * c))
+        &self.coefficients[..self.length]
     }
 
     /// The degree; `None` for the zero polynomial.
     pub(super) fn degree(&self) -> Option<usize> {
-        self.0.len().checked_sub(1)
+        self.length.checked_sub(1)
     }
 
     fn trim(&mut self) {
-        while self.0.last() == Some(&0.0) {
-            self.0.pop();
-        }
+        self.length = trimmed_length(&self.coefficients[..self.length]);
     }
 
     /// `p(x)` and `p'(x)`.
-    fn value_and_slope(&self, x: f64) -> (f64, f64) {
-        self.0.iter().rev().fold((0.0, 0.0), |(value, slope), &c| (value * x + c, slope * x + value))
+    pub(super) fn value_and_slope(&self, x: f64) -> (f64, f64) {
+        self.coefficients().iter().rev().fold((0.0, 0.0), |(value, slope), &c| (value * x + c, slope * x + value))
     }
 
     /// The number of distinct real roots, by Sturm's theorem: the sign changes of the
@@ -72,45 +100,53 @@ impl Polynomial {
     /// cannot be trusted.
     pub(super) fn real_root_count(&self) -> Option<usize> {
         let degree = self.degree()?;
-        let derivative: Vec<f64> = self.0.iter().enumerate().skip(1).map(|(k, &c)| k as f64 * c).collect();
-        let (mut previous, mut current) = (self.0.clone(), derivative);
+        let mut derivative = [0.0; CAPACITY];
+        for (k, slot) in derivative[..degree].iter_mut().enumerate() {
+            *slot = (k + 1) as f64 * self.coefficients[k + 1];
+        }
+        let (mut previous, mut current) = (self.coefficients, derivative);
+        let (mut previous_length, mut current_length) = (self.length, trimmed_length(&derivative[..degree]));
         let (mut at_minus_infinity, mut at_plus_infinity) = (0, 0);
         let signs = |coefficients: &[f64]| {
             let (lead, odd) = (coefficients[coefficients.len() - 1], (coefficients.len() - 1) % 2 == 1);
             (lead.signum(), if odd { -lead.signum() } else { lead.signum() })
         };
-        let (mut plus, mut minus) = signs(&previous);
+        let (mut plus, mut minus) = signs(&previous[..previous_length]);
         for _ in 0..degree {
-            if current.is_empty() {
+            if current_length == 0 {
                 // p shares a root with p': a multiple root.
                 return None;
             }
-            let (next_plus, next_minus) = signs(&current);
+            let current_part = &current[..current_length];
+            let (next_plus, next_minus) = signs(current_part);
             at_plus_infinity += usize::from(plus != next_plus);
             at_minus_infinity += usize::from(minus != next_minus);
             (plus, minus) = (next_plus, next_minus);
-            if current.len() == 1 {
+            if current_length == 1 {
                 return at_minus_infinity.checked_sub(at_plus_infinity);
             }
             // previous := −(previous mod current).
-            let lead = current[current.len() - 1];
-            for shift in (0..previous.len() - current.len() + 1).rev() {
-                let factor = previous[shift + current.len() - 1] / lead;
-                for (k, &c) in current.iter().enumerate() {
+            let lead = current_part[current_length - 1];
+            for shift in (0..previous_length - current_length + 1).rev() {
+                let factor = previous[shift + current_length - 1] / lead;
+                for (k, &c) in current_part.iter().enumerate() {
                     previous[shift + k] -= factor * c;
                 }
             }
-            previous.truncate(current.len() - 1);
-            let size = previous.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-            let scale = current.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-            previous.iter_mut().for_each(|c| *c = -*c);
+            previous_length = current_length - 1;
+            previous[previous_length..].fill(0.0);
+            let remainder = &mut previous[..previous_length];
+            let size = remainder.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+            let scale = current_part.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+            remainder.iter_mut().for_each(|c| *c = -*c);
             if size <= STURM_TOLERANCE * scale {
                 return None;
             }
-            if previous.last().is_some_and(|c| c.abs() <= STURM_TOLERANCE * size) {
+            if remainder.last().is_some_and(|c| c.abs() <= STURM_TOLERANCE * size) {
                 return None;
             }
             std::mem::swap(&mut previous, &mut current);
+            std::mem::swap(&mut previous_length, &mut current_length);
         }
         None
     }
@@ -118,21 +154,22 @@ impl Polynomial {
     /// The roots of odd multiplicity in the open interval `(0, upper)`, ascending, appended
     /// to `roots`; `None` when the degree exceeds [`MAX_DEGREE`].
     pub(super) fn roots_below(&self, upper: f64, roots: &mut Vec<f64>) -> Option<()> {
+        let c = self.coefficients();
         // An even polynomial (det K(v) always, the resultants without speed-independent
         // damping) is one of half the degree in x².
-        if self.0.len() > 2 && self.0.iter().skip(1).step_by(2).all(|&c| c == 0.0) {
+        if c.len() > 2 && c.iter().skip(1).step_by(2).all(|&c| c == 0.0) {
             let start = roots.len();
-            Self(self.0.iter().step_by(2).copied().collect()).roots_below(upper * upper, roots)?;
+            Self::new(c.iter().step_by(2).copied()).roots_below(upper * upper, roots)?;
             roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
             return Some(());
         }
         // Roots at 0 itself are not wanted: divide them out.
-        let zeros_at_origin = self.0.iter().take_while(|&&c| c == 0.0).count();
-        let reduced = Self(self.0[zeros_at_origin..].to_vec());
+        let zeros_at_origin = c.iter().take_while(|&&c| c == 0.0).count();
+        let reduced = Self::new(c[zeros_at_origin..].iter().copied());
         match reduced.degree() {
             None | Some(0) => Some(()),
             Some(1) => {
-                let root = -reduced.0[0] / reduced.0[1];
+                let root = -reduced.coefficients[0] / reduced.coefficients[1];
                 roots.extend(Some(root).filter(|&r| 0.0 < r && r < upper));
                 Some(())
             }
@@ -151,7 +188,7 @@ impl Polynomial {
     /// The closed form for `c0 + c1 x + c2 x²`, with the root of larger modulus taken without
     /// cancellation and the other from the product of the roots.
     fn quadratic_roots(&self, upper: f64, roots: &mut Vec<f64>) {
-        let [c0, c1, c2] = self.0[..] else { unreachable!("a quadratic") };
+        let [c0, c1, c2] = self.coefficients()[..] else { unreachable!("a quadratic") };
         let discriminant = c1 * c1 - 4.0 * c2 * c0;
         // A double root does not change the sign (and NaN has no roots).
         let two_roots = discriminant > 0.0;
@@ -168,17 +205,18 @@ impl Polynomial {
 
     /// Descartes' rule in the Bernstein basis on `[0, upper]`, then Newton in each bracket.
     fn isolate(&self, upper: f64, roots: &mut Vec<f64>) {
-        let degree = self.0.len() - 1;
+        let degree = self.length - 1;
+        let length = degree + 1;
         // p(upper · t) in the Bernstein basis of degree d on t ∈ [0, 1]:
         // b_i = Σ_{j ≤ i} C(i, j) / C(d, j) · c_j upper^j.
-        let mut scaled = self.0.clone();
+        let mut scaled = self.coefficients;
         let mut power = 1.0;
-        for c in &mut scaled {
+        for c in &mut scaled[..length] {
             *c *= power;
             power *= upper;
         }
-        let mut bernstein = vec![0.0; degree + 1];
-        let mut ratio = vec![0.0; degree + 1]; // C(i, j) / C(d, j) for the current i
+        let mut bernstein = [0.0; MAX_DEGREE + 1];
+        let mut ratio = [0.0; MAX_DEGREE + 1]; // C(i, j) / C(d, j) for the current i
         for i in 0..=degree {
             // From row i − 1: C(i, j)/C(d, j) = C(i − 1, j)/C(d, j) · i / (i − j), and
             // C(i, i)/C(d, i) = 1 / C(d, i).
@@ -190,11 +228,14 @@ impl Polynomial {
         }
 
         // Depth first, lower piece first, so the roots come out ascending. The Bernstein
-        // coefficients of the pending intervals are stacked in `stacked`, a piece each.
-        let length = degree + 1;
-        let mut pieces = vec![Piece::Interval { lower: 0.0, width: 1.0 }];
-        let mut stacked = bernstein;
-        let (mut left, mut right) = (vec![0.0; length], vec![0.0; length]);
+        // coefficients of the pending intervals are stacked in `stacked`, a piece each (one
+        // allocation per isolation, sized for the usual depth).
+        let mut pieces = Vec::with_capacity(16);
+        pieces.push(Piece::Interval { lower: 0.0, width: 1.0 });
+        let mut stacked = Vec::with_capacity(16 * length);
+        stacked.extend_from_slice(&bernstein[..length]);
+        let (mut left, mut right) = ([0.0; MAX_DEGREE + 1], [0.0; MAX_DEGREE + 1]);
+        let (left, right) = (&mut left[..length], &mut right[..length]);
         while let Some(piece) = pieces.pop() {
             let (lower, width) = match piece {
                 Piece::Root(at) => {
@@ -212,18 +253,18 @@ impl Polynomial {
                     roots.push(self.polish(upper * lower, upper * (lower + width), rising));
                 }
             } else if changes > 1 {
-                de_casteljau_halves(coefficients, &mut left, &mut right);
+                de_casteljau_halves(coefficients, left, right);
                 let middle = lower + 0.5 * width;
                 let across = first_nonzero(left.iter().rev()) * first_nonzero(right.iter());
                 stacked.truncate(stacked.len() - length);
                 pieces.push(Piece::Interval { lower: middle, width: 0.5 * width });
-                stacked.extend_from_slice(&right);
+                stacked.extend_from_slice(right);
                 // A root exactly at the split is an end value of both halves, found by neither.
                 if left[degree] == 0.0 && across < 0.0 {
                     pieces.push(Piece::Root(upper * middle));
                 }
                 pieces.push(Piece::Interval { lower, width: 0.5 * width });
-                stacked.extend_from_slice(&left);
+                stacked.extend_from_slice(left);
                 continue;
             }
             stacked.truncate(stacked.len() - length);
@@ -326,27 +367,32 @@ pub(super) struct PolynomialMatrix {
 }
 
 impl PolynomialMatrix {
-    /// The `size`×`size` zero matrix whose entries have degree below `stride`.
+    /// The `size`×`size` zero matrix whose entries have degree below `stride`; `size` is at
+    /// most [`MAX_MATRIX_SIZE`].
     pub(super) fn zeros(size: usize, stride: usize) -> Self {
+        assert!(size <= MAX_MATRIX_SIZE, "a polynomial matrix of order {size}");
         Self { size, stride, values: vec![0.0; size * size * stride] }
     }
 
     /// `entry(row, column) += sign · a · b`.
     pub(super) fn add_product(&mut self, row: usize, column: usize, sign: f64, a: &Polynomial, b: &Polynomial) {
         let start = (row * self.size + column) * self.stride;
-        add_product(&mut self.values[start..start + self.stride], sign, &a.0, &b.0);
+        add_product(&mut self.values[start..start + self.stride], sign, a.coefficients(), b.coefficients());
     }
 
     /// The determinant, expanded by minors over column subsets like the characteristic
     /// polynomial itself: products and sums only, so exact zeros (such as a factor `v` in
-    /// every term) stay exact.
+    /// every term) stay exact. Its degree must be below [`CAPACITY`].
     pub(super) fn determinant(&self) -> Polynomial {
         let (size, stride) = (self.size, self.stride);
-        let entry_lengths: Vec<usize> = self.values.chunks_exact(stride).map(trimmed_length).collect();
+        let mut entry_lengths = [0; MAX_MATRIX_SIZE * MAX_MATRIX_SIZE];
+        for (length, entry) in entry_lengths.iter_mut().zip(self.values.chunks_exact(stride)) {
+            *length = trimmed_length(entry);
+        }
         let minor_stride = size * (stride - 1) + 1;
         // minors[mask]: the determinant of rows 0..|mask| on the columns in `mask`.
         let mut minors = vec![0.0; (1 << size) * minor_stride];
-        let mut lengths = vec![0; 1 << size];
+        let mut lengths = [0; 1 << MAX_MATRIX_SIZE];
         minors[0] = 1.0;
         lengths[0] = 1;
         for mask in 0..(1usize << size) - 1 {
