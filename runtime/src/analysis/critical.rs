@@ -19,9 +19,10 @@
 //! (products and sums of the coefficient polynomials, in the private module `polynomial`).
 //! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
 //! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
-//! takes the closed form. A resultant's root is then refined by the secant method on the
-//! function itself, evaluated from p's coefficients at one speed, which loses less to
-//! rounding than the expanded polynomial. Where a polynomial's degree is too high for the
+//! takes the closed form. A resultant's root is then refined on the function itself,
+//! evaluated from p's coefficients at one speed, which loses less to rounding than the
+//! expanded polynomial: one Newton step with the polynomial's slope, secant steps only where
+//! that step is long. Where a polynomial's degree is too high for the
 //! isolation to be accurate (the discriminant from three coordinates on), the function is
 //! sampled instead on a grid of [`BRACKET_STEP`] and each sign change refined by Brent's
 //! method; the tests compare both ways on 10 000 random designs.
