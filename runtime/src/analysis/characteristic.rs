@@ -105,6 +105,12 @@ impl CharacteristicPolynomial {
         Polynomial::new(self.coefficients[k..].iter().step_by(width).copied())
     }
 
+    /// For a speed-symmetric p, where the coefficient of `s^k` is `v^(k mod 2) q(v²)`: `q`.
+    pub(super) fn speed_polynomial_in_square(&self, k: usize) -> Polynomial {
+        let width = self.degree() + 1;
+        Polynomial::new(self.coefficients[k + (k % 2) * width..].iter().step_by(2 * width).copied())
+    }
+
     /// Writes the coefficients of `p(s, v)` in `s` at speed `v` (m/s), constant term first,
     /// into `out` (length 2n + 1).
     pub fn coefficients_at(&self, v: f64, out: &mut [f64]) {

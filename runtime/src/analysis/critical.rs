@@ -281,13 +281,13 @@ impl<'a> EventFunctions<'a> {
     /// it with one evaluation; secant steps on the function alone follow where it does not. A
     /// step that leaves the neighbourhood of `estimate` (no root of the function there) keeps
     /// the estimate.
-    fn refined(&mut self, event: Event, estimate: f64, expanded: &Polynomial) -> f64 {
+    fn refined(&mut self, event: Event, estimate: f64, expanded: &EventPolynomial) -> f64 {
         let scale = estimate.abs().max(1.0);
         let (mut x0, mut f0) = (estimate, self.value(event, estimate));
         if f0 == 0.0 {
             return x0;
         }
-        let step = f0 / expanded.value_and_slope(estimate).1;
+        let step = f0 / expanded.slope(estimate);
         if !(step.abs() <= SECANT_REACH * scale) {
             return estimate;
         }
@@ -425,37 +425,96 @@ fn resultant_degree(polynomial: &CharacteristicPolynomial, event: Event) -> usiz
     if polynomial.is_speed_symmetric() { degree / 2 } else { degree }
 }
 
+/// An event function as a polynomial in the speed: `v^power · q(v²)` when `in_square`, else
+/// `q(v)`.
+struct EventPolynomial {
+    q: Polynomial,
+    in_square: bool,
+    power: usize,
+}
+
+impl EventPolynomial {
+    /// Appends the roots of odd multiplicity in `(0, max_speed)`, ascending; `None` when the
+    /// degree of `q` is too high to isolate them.
+    fn roots_below(&self, max_speed: f64, roots: &mut Vec<f64>) -> Option<()> {
+        if !self.in_square {
+            return self.q.roots_below(max_speed, roots);
+        }
+        let start = roots.len();
+        self.q.roots_below(max_speed * max_speed, roots)?;
+        roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
+        Some(())
+    }
+
+    /// The slope in v at `v`.
+    fn slope(&self, v: f64) -> f64 {
+        if !self.in_square {
+            return self.q.value_and_slope(v).1;
+        }
+        let (q, dq) = self.q.value_and_slope(v * v);
+        let power = self.power as i32;
+        v.powi(power - 1) * (f64::from(power) * q + 2.0 * v * v * dq)
+    }
+}
+
 /// The event function of `event` (not [`Event::RealCrossing`]) as a polynomial in the speed:
 /// the Bézout determinant of the polynomials whose resultant it is, with the coefficients of
 /// p as polynomials in v, exactly as [`EventFunctions::evaluate`] takes it numerically.
-fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> Polynomial {
+///
+/// When p is speed-symmetric, c_k = v^(k mod 2) ĉ_k(v²), so every term f_h g_l of a Bézout
+/// entry (i, j) (h + l = i + j + 1) has one parity in v for the entry: i + j for the
+/// discriminant, odd for the Hurwitz determinant. Entry (i, j) times v^(column(j) − row(i))
+/// is then even in v (for the discriminant, rows and columns of odd index scaled by v and
+/// 1/v; for the Hurwitz determinant every row by 1/v), a polynomial in w = v² with half the
+/// coefficients, and the determinant is v^(Σ row − Σ column) times that of the scaled
+/// matrix: a quarter of the multiplications of the expansion in v.
+fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> EventPolynomial {
     let degree = polynomial.degree();
-    let c: Vec<Polynomial> = (0..=degree).map(|k| polynomial.speed_polynomial(k)).collect();
+    let in_square = polynomial.is_speed_symmetric();
+    let c: Vec<Polynomial> = (0..=degree)
+        .map(|k| if in_square { polynomial.speed_polynomial_in_square(k) } else { polynomial.speed_polynomial(k) })
+        .collect();
     // The two polynomials in s as (index into c, factor) per power: f(h) and g(l), g padded
-    // with zeros to the length of f.
-    let (m, f, g): (usize, fn(usize) -> usize, fn(usize, usize) -> Option<(usize, f64)>) = match event {
-        Event::RealCrossing => unreachable!("det K is a coefficient of p"),
-        Event::OscillatoryCrossing => (degree / 2, |h| 2 * h, |l, m| (l < m).then_some((2 * l + 1, 1.0))),
-        Event::Collision => (degree, |h| h, |l, m| (l < m).then(|| (l + 1, (l + 1) as f64))),
+    // with zeros to the length of f; and the powers of v by which the rows are divided and
+    // the columns multiplied to make the entries even.
+    type Parity = fn(usize) -> usize;
+    let (m, f, g, row, column): (usize, fn(usize) -> usize, fn(usize, usize) -> Option<(usize, f64)>, Parity, Parity) =
+        match event {
+            Event::RealCrossing => unreachable!("det K is a coefficient of p"),
+            Event::OscillatoryCrossing => {
+                (degree / 2, |h| 2 * h, |l, m| (l < m).then_some((2 * l + 1, 1.0)), |_| 1, |_| 0)
+            }
+            Event::Collision => (degree, |h| h, |l, m| (l < m).then(|| (l + 1, (l + 1) as f64)), |i| i % 2, |j| j % 2),
+        };
+    // The power of w = v² by which the term c_a c_b of entry (i, j) is shifted.
+    let shift = |(i, j): (usize, usize), a: usize, b: usize| {
+        if !in_square {
+            return 0;
+        }
+        let power = a % 2 + b % 2 + column(j) - row(i);
+        debug_assert!(power % 2 == 0, "entry ({i}, {j}) of the Bézout matrix is not even after scaling");
+        power / 2
     };
     let length = |index: usize| c[index].coefficients().len();
     let longest_f = (0..=m).map(|h| length(f(h))).max().unwrap_or(0);
     let longest_g = (0..=m).filter_map(|l| g(l, m)).map(|(index, _)| length(index)).max().unwrap_or(0);
+    // A product has at most longest_f + longest_g − 1 coefficients, shifted by at most one.
     let mut matrix = PolynomialMatrix::zeros(m, (longest_f + longest_g).max(1));
     for i in 0..m {
         for j in 0..m {
             for (h, l) in bezout_terms(m, i, j) {
                 // f_h g_l − f_l g_h
                 if let Some((index, factor)) = g(l, m) {
-                    matrix.add_product(i, j, factor, &c[f(h)], &c[index]);
+                    matrix.add_product((i, j), factor, shift((i, j), f(h), index), &c[f(h)], &c[index]);
                 }
                 if let Some((index, factor)) = g(h, m) {
-                    matrix.add_product(i, j, -factor, &c[f(l)], &c[index]);
+                    matrix.add_product((i, j), -factor, shift((i, j), f(l), index), &c[f(l)], &c[index]);
                 }
             }
         }
     }
-    matrix.determinant()
+    let power = if in_square { (0..m).map(row).sum::<usize>() - (0..m).map(column).sum::<usize>() } else { 0 };
+    EventPolynomial { q: matrix.determinant(), in_square, power }
 }
 
 /// Root of `f` in `[a, b]`, given `(a, f(a))` and `(b, f(b))` of opposite signs, by Brent's
@@ -804,6 +863,29 @@ mod tests {
         let benchmark = CharacteristicPolynomial::new(&benchmark_form()).unwrap();
         let got = benchmark.stability(DEFAULT_MAX_SPEED).unwrap();
         compare(&got, &benchmark.stability_by(DEFAULT_MAX_SPEED, Some(BRACKET_STEP)).unwrap()).unwrap();
+    }
+
+    #[test]
+    fn event_polynomials_in_the_square_of_the_speed_equal_the_event_functions() {
+        // Speed-symmetric (no C0) with two and three coordinates, and with C0 for the
+        // expansion in v itself.
+        let mut symmetric_extended = with_extra_coordinate(benchmark_form(), 0.3);
+        symmetric_extended.c0.fill(0.0);
+        let forms = [benchmark_form(), symmetric_extended, with_extra_coordinate(benchmark_form(), 0.3)];
+        for (form, in_square) in forms.iter().zip([true, true, false]) {
+            let polynomial = CharacteristicPolynomial::new(form).unwrap();
+            let mut functions = EventFunctions::new(&polynomial, None);
+            for event in [Event::OscillatoryCrossing, Event::Collision] {
+                let expanded = event_polynomial(&polynomial, event);
+                assert_eq!(expanded.in_square, in_square);
+                for v in [0.3, 1.7, 4.0, 9.5] {
+                    let q = expanded.q.value_and_slope(if in_square { v * v } else { v }).0;
+                    let got = v.powi(expanded.power as i32) * q;
+                    let expected = functions.value(event, v);
+                    assert!((got - expected).abs() <= 1e-9 * expected.abs(), "{event:?} at {v}: {got} vs {expected}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -374,10 +374,17 @@ impl PolynomialMatrix {
         Self { size, stride, values: vec![0.0; size * size * stride] }
     }
 
-    /// `entry(row, column) += sign · a · b`.
-    pub(super) fn add_product(&mut self, row: usize, column: usize, sign: f64, a: &Polynomial, b: &Polynomial) {
+    /// `entry(row, column) += sign · x^shift · a · b`.
+    pub(super) fn add_product(
+        &mut self,
+        (row, column): (usize, usize),
+        sign: f64,
+        shift: usize,
+        a: &Polynomial,
+        b: &Polynomial,
+    ) {
         let start = (row * self.size + column) * self.stride;
-        add_product(&mut self.values[start..start + self.stride], sign, a.coefficients(), b.coefficients());
+        add_product(&mut self.values[start + shift..start + self.stride], sign, a.coefficients(), b.coefficients());
     }
 
     /// The determinant, expanded by minors over column subsets like the characteristic
@@ -509,13 +516,12 @@ mod tests {
     #[test]
     fn determinant_of_a_polynomial_matrix() {
         // [[x, 1], [2, x + 3]]: x² + 3x - 2.
-        let x = Polynomial::new([0.0, 1.0]);
         let one = Polynomial::new([1.0]);
         let mut matrix = PolynomialMatrix::zeros(2, 2);
-        matrix.add_product(0, 0, 1.0, &x, &one);
-        matrix.add_product(0, 1, 1.0, &one, &one);
-        matrix.add_product(1, 0, 2.0, &one, &one);
-        matrix.add_product(1, 1, 1.0, &Polynomial::new([3.0, 1.0]), &one);
+        matrix.add_product((0, 0), 1.0, 1, &one, &one);
+        matrix.add_product((0, 1), 1.0, 0, &one, &one);
+        matrix.add_product((1, 0), 2.0, 0, &one, &one);
+        matrix.add_product((1, 1), 1.0, 0, &Polynomial::new([3.0, 1.0]), &one);
         assert_eq!(matrix.determinant(), Polynomial::new([-2.0, 3.0, 1.0]));
     }
 }
