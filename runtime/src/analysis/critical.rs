@@ -19,9 +19,10 @@
 //! (products and sums of the coefficient polynomials, in the private module `polynomial`).
 //! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
 //! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
-//! takes the closed form. A resultant's root is then refined by the secant method on the
-//! function itself, evaluated from p's coefficients at one speed, which loses less to
-//! rounding than the expanded polynomial. Where a polynomial's degree is too high for the
+//! takes the closed form. A resultant's root is then refined on the function itself,
+//! evaluated from p's coefficients at one speed, which loses less to rounding than the
+//! expanded polynomial: one Newton step with the polynomial's slope, secant steps only where
+//! that step is long. Where a polynomial's degree is too high for the
 //! isolation to be accurate (the discriminant from three coordinates on), the function is
 //! sampled instead on a grid of [`BRACKET_STEP`] and each sign change refined by Brent's
 //! method; the tests compare both ways on 10 000 random designs.
@@ -38,6 +39,7 @@ use serde::Serialize;
 
 use crate::CanonicalForm;
 
+use super::characteristic::MAX_DOF;
 use super::linalg::{bezout_determinant, bezout_terms, determinant};
 use super::polynomial::{MAX_DEGREE, Polynomial, PolynomialMatrix};
 use super::{AnalysisError, CharacteristicPolynomial};
@@ -52,10 +54,12 @@ pub const DEFAULT_MAX_SPEED: f64 = 20.0;
 /// mode whose real part just touches zero, or two collisions in one step.
 pub const BRACKET_STEP: f64 = 0.1;
 
-/// The refinement of a root of an event polynomial on its event function: the second point
-/// of the secant method, the farthest it may move, both relative to the speed (at least
-/// 1 m/s), and the most steps it takes.
-const SECANT_START: f64 = 1e-10;
+/// The refinement of a root of an event polynomial on its event function, all relative to the
+/// speed (at least 1 m/s): a first Newton step (the function's value over the polynomial's
+/// slope) no longer than `NEWTON_SETTLED` is the last, since the root is then off by that
+/// step times the slope's relative error; otherwise secant steps follow, at most
+/// `SECANT_STEPS`, none of which may move farther than `SECANT_REACH` from the estimate.
+const NEWTON_SETTLED: f64 = 1e-10;
 const SECANT_REACH: f64 = 1e-6;
 const SECANT_STEPS: usize = 8;
 
@@ -186,11 +190,12 @@ struct EventFunctions<'a> {
     /// `Some(step)`: roots from sign changes on a grid of this spacing (m/s) rather than from
     /// the event polynomials.
     sampled: Option<f64>,
-    /// Coefficients of p in s at the speed last evaluated, constant term first.
-    coefficients: Vec<f64>,
+    /// Coefficients of p in s at the speed last evaluated, constant term first: the first
+    /// 2n + 1.
+    coefficients: [f64; 2 * MAX_DOF + 1],
     /// The two polynomials whose resultant is being taken: the even and odd parts E, O of
     /// p(s) = E(s²) + s O(s²), or p and p'; the second padded to the length of the first.
-    pair: (Vec<f64>, Vec<f64>),
+    pair: ([f64; 2 * MAX_DOF + 1], [f64; 2 * MAX_DOF + 1]),
     matrix: Vec<f64>,
 }
 
@@ -200,8 +205,8 @@ impl<'a> EventFunctions<'a> {
         Self {
             polynomial,
             sampled,
-            coefficients: vec![0.0; degree + 1],
-            pair: (Vec::with_capacity(degree + 1), Vec::with_capacity(degree + 1)),
+            coefficients: [0.0; 2 * MAX_DOF + 1],
+            pair: ([0.0; 2 * MAX_DOF + 1], [0.0; 2 * MAX_DOF + 1]),
             matrix: vec![0.0; degree * degree],
         }
     }
@@ -210,40 +215,38 @@ impl<'a> EventFunctions<'a> {
         if event == Event::RealCrossing {
             return self.polynomial.coefficient(0, v);
         }
-        self.polynomial.coefficients_at(v, &mut self.coefficients);
+        self.polynomial.coefficients_at(v, &mut self.coefficients[..=self.polynomial.degree()]);
         self.evaluate(event)
     }
 
     /// The event function on the coefficients last computed.
     fn evaluate(&mut self, event: Event) -> f64 {
-        let c = &self.coefficients;
-        let degree = c.len() - 1;
+        let degree = self.polynomial.degree();
+        let c = &self.coefficients[..=degree];
         let (f, g) = &mut self.pair;
-        match event {
+        let length = match event {
             Event::RealCrossing => return c[0],
             // The Bézout determinant of E and O is ± det M times their resultant, which is
             // Δ_{2n-1} up to a constant factor: both vanish exactly when p(s) and p(-s)
             // share a root.
             Event::OscillatoryCrossing => {
                 let n = degree / 2;
-                f.resize(n + 1, 0.0);
-                g.resize(n + 1, 0.0);
                 for k in 0..=n {
                     f[k] = c[2 * k];
                     g[k] = if k < n { c[2 * k + 1] } else { 0.0 };
                 }
+                n + 1
             }
             // The Bézout determinant of p and p' is ± (det M)² times the discriminant of p.
             Event::Collision => {
-                f.resize(degree + 1, 0.0);
-                g.resize(degree + 1, 0.0);
                 for k in 0..=degree {
                     f[k] = c[k];
                     g[k] = if k < degree { (k + 1) as f64 * c[k + 1] } else { 0.0 };
                 }
+                degree + 1
             }
-        }
-        bezout_determinant(f, g, &mut self.matrix)
+        };
+        bezout_determinant(&f[..length], &g[..length], &mut self.matrix)
     }
 
     /// Appends the roots of `event`'s function in `(0, max_speed)`: those of its polynomial
@@ -254,11 +257,14 @@ impl<'a> EventFunctions<'a> {
             (Some(_), _) => None,
             (None, Event::RealCrossing) => self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut speeds),
             (None, _) if resultant_degree(self.polynomial, event) > MAX_DEGREE => None,
-            (None, _) => event_polynomial(self.polynomial, event).roots_below(max_speed, &mut speeds).map(|()| {
-                for speed in &mut speeds {
-                    *speed = self.refined(event, *speed);
-                }
-            }),
+            (None, _) => {
+                let expanded = event_polynomial(self.polynomial, event);
+                expanded.roots_below(max_speed, &mut speeds).map(|()| {
+                    for speed in &mut speeds {
+                        *speed = self.refined(event, *speed, &expanded);
+                    }
+                })
+            }
         };
         if found.is_none() {
             speeds.clear();
@@ -267,16 +273,28 @@ impl<'a> EventFunctions<'a> {
         crossings.extend(speeds.into_iter().map(|speed| Crossing { speed, event }));
     }
 
-    /// The root of `event`'s function next to `estimate`, a root of its polynomial. The
-    /// expanded coefficients of a resultant lose more to cancellation than the function
-    /// evaluated from the coefficients of p at one speed (a discriminant's near 2 m/s: ~1e-11
-    /// m/s), so the root is refined on the latter by the secant method from `estimate`,
-    /// which converges in two or three steps from there; a step that leaves the
-    /// neighbourhood of `estimate` (no root of the function there) keeps the estimate.
-    fn refined(&mut self, event: Event, estimate: f64) -> f64 {
+    /// The root of `event`'s function next to `estimate`, a root of its polynomial
+    /// `expanded`. The expanded coefficients of a resultant lose more to cancellation than
+    /// the function evaluated from the coefficients of p at one speed (a discriminant's near
+    /// 2 m/s: ~1e-11 m/s), so the root is refined on the latter: a Newton step with the
+    /// polynomial's slope, which is accurate far beyond the estimate's error, usually settles
+    /// it with one evaluation; secant steps on the function alone follow where it does not. A
+    /// step that leaves the neighbourhood of `estimate` (no root of the function there) keeps
+    /// the estimate.
+    fn refined(&mut self, event: Event, estimate: f64, expanded: &EventPolynomial) -> f64 {
         let scale = estimate.abs().max(1.0);
         let (mut x0, mut f0) = (estimate, self.value(event, estimate));
-        let mut x1 = estimate + SECANT_START * scale;
+        if f0 == 0.0 {
+            return x0;
+        }
+        let step = f0 / expanded.slope(estimate);
+        if !(step.abs() <= SECANT_REACH * scale) {
+            return estimate;
+        }
+        let mut x1 = estimate - step;
+        if step.abs() <= NEWTON_SETTLED * scale {
+            return x1;
+        }
         let mut f1 = self.value(event, x1);
         for _ in 0..SECANT_STEPS {
             if f0 == 0.0 {
@@ -322,9 +340,9 @@ impl<'a> EventFunctions<'a> {
     /// Hurwitz minors Δ_{2n-1}, Δ_{2n-3}, … positive. Exact zeros, such as the odd
     /// coefficients of an undamped system, count as unstable rather than as rounding noise.
     fn is_stable(&mut self, v: f64) -> bool {
-        self.polynomial.coefficients_at(v, &mut self.coefficients);
-        let c = &self.coefficients;
-        let degree = c.len() - 1;
+        let degree = self.polynomial.degree();
+        let c = &mut self.coefficients[..=degree];
+        self.polynomial.coefficients_at(v, c);
         let sign = c[degree].signum();
         if !c.iter().all(|&a| a * sign > 0.0) {
             return false;
@@ -375,10 +393,10 @@ impl<'a> EventFunctions<'a> {
         let bounds: Vec<f64> =
             iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
         // Sturm's count of the real roots of p, or the eigenvalues' where it is unreliable.
-        let mut coefficients = vec![0.0; self.polynomial.degree() + 1];
         let mut real_eigenvalues = |interval: &[f64]| {
             let speed = 0.5 * (interval[0] + interval[1]);
-            self.polynomial.coefficients_at(speed, &mut coefficients);
+            let coefficients = &mut self.coefficients[..=self.polynomial.degree()];
+            self.polynomial.coefficients_at(speed, coefficients);
             Polynomial::new(coefficients.iter().copied())
                 .real_root_count()
                 .unwrap_or_else(|| self.polynomial.eigenvalues(speed).iter().filter(|e| e.1 == 0.0).count())
@@ -407,40 +425,96 @@ fn resultant_degree(polynomial: &CharacteristicPolynomial, event: Event) -> usiz
     if polynomial.is_speed_symmetric() { degree / 2 } else { degree }
 }
 
+/// An event function as a polynomial in the speed: `v^power · q(v²)` when `in_square`, else
+/// `q(v)`.
+struct EventPolynomial {
+    q: Polynomial,
+    in_square: bool,
+    power: usize,
+}
+
+impl EventPolynomial {
+    /// Appends the roots of odd multiplicity in `(0, max_speed)`, ascending; `None` when the
+    /// degree of `q` is too high to isolate them.
+    fn roots_below(&self, max_speed: f64, roots: &mut Vec<f64>) -> Option<()> {
+        if !self.in_square {
+            return self.q.roots_below(max_speed, roots);
+        }
+        let start = roots.len();
+        self.q.roots_below(max_speed * max_speed, roots)?;
+        roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
+        Some(())
+    }
+
+    /// The slope in v at `v`.
+    fn slope(&self, v: f64) -> f64 {
+        if !self.in_square {
+            return self.q.value_and_slope(v).1;
+        }
+        let (q, dq) = self.q.value_and_slope(v * v);
+        let power = self.power as i32;
+        v.powi(power - 1) * (f64::from(power) * q + 2.0 * v * v * dq)
+    }
+}
+
 /// The event function of `event` (not [`Event::RealCrossing`]) as a polynomial in the speed:
 /// the Bézout determinant of the polynomials whose resultant it is, with the coefficients of
 /// p as polynomials in v, exactly as [`EventFunctions::evaluate`] takes it numerically.
-fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> Polynomial {
+///
+/// When p is speed-symmetric, c_k = v^(k mod 2) ĉ_k(v²), so every term f_h g_l of a Bézout
+/// entry (i, j) (h + l = i + j + 1) has one parity in v for the entry: i + j for the
+/// discriminant, odd for the Hurwitz determinant. Entry (i, j) times v^(column(j) − row(i))
+/// is then even in v (for the discriminant, rows and columns of odd index scaled by v and
+/// 1/v; for the Hurwitz determinant every row by 1/v), a polynomial in w = v² with half the
+/// coefficients, and the determinant is v^(Σ row − Σ column) times that of the scaled
+/// matrix: a quarter of the multiplications of the expansion in v.
+fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> EventPolynomial {
     let degree = polynomial.degree();
-    let c: Vec<Polynomial> = (0..=degree).map(|k| polynomial.speed_polynomial(k)).collect();
-    let zero = Polynomial::default();
-    let (f, g): (Vec<&Polynomial>, Vec<Polynomial>) = match event {
-        Event::RealCrossing => unreachable!("det K is a coefficient of p"),
-        Event::OscillatoryCrossing => {
-            let n = degree / 2;
-            (
-                (0..=n).map(|k| &c[2 * k]).collect(),
-                (0..=n).map(|k| if k < n { c[2 * k + 1].clone() } else { zero.clone() }).collect(),
-            )
+    let in_square = polynomial.is_speed_symmetric();
+    let c: Vec<Polynomial> = (0..=degree)
+        .map(|k| if in_square { polynomial.speed_polynomial_in_square(k) } else { polynomial.speed_polynomial(k) })
+        .collect();
+    // The two polynomials in s as (index into c, factor) per power: f(h) and g(l), g padded
+    // with zeros to the length of f; and the powers of v by which the rows are divided and
+    // the columns multiplied to make the entries even.
+    type Parity = fn(usize) -> usize;
+    let (m, f, g, row, column): (usize, fn(usize) -> usize, fn(usize, usize) -> Option<(usize, f64)>, Parity, Parity) =
+        match event {
+            Event::RealCrossing => unreachable!("det K is a coefficient of p"),
+            Event::OscillatoryCrossing => {
+                (degree / 2, |h| 2 * h, |l, m| (l < m).then_some((2 * l + 1, 1.0)), |_| 1, |_| 0)
+            }
+            Event::Collision => (degree, |h| h, |l, m| (l < m).then(|| (l + 1, (l + 1) as f64)), |i| i % 2, |j| j % 2),
+        };
+    // The power of w = v² by which the term c_a c_b of entry (i, j) is shifted.
+    let shift = |(i, j): (usize, usize), a: usize, b: usize| {
+        if !in_square {
+            return 0;
         }
-        Event::Collision => (
-            c.iter().collect(),
-            (0..=degree).map(|k| if k < degree { c[k + 1].scaled((k + 1) as f64) } else { zero.clone() }).collect(),
-        ),
+        let power = a % 2 + b % 2 + column(j) - row(i);
+        debug_assert!(power % 2 == 0, "entry ({i}, {j}) of the Bézout matrix is not even after scaling");
+        power / 2
     };
-    let m = f.len() - 1;
-    let longest = |list: &mut dyn Iterator<Item = &Polynomial>| list.map(|p| p.coefficients().len()).max().unwrap_or(0);
-    let stride = (longest(&mut f.iter().copied()) + longest(&mut g.iter())).max(1);
-    let mut matrix = PolynomialMatrix::zeros(m, stride);
+    let length = |index: usize| c[index].coefficients().len();
+    let longest_f = (0..=m).map(|h| length(f(h))).max().unwrap_or(0);
+    let longest_g = (0..=m).filter_map(|l| g(l, m)).map(|(index, _)| length(index)).max().unwrap_or(0);
+    // A product has at most longest_f + longest_g − 1 coefficients, shifted by at most one.
+    let mut matrix = PolynomialMatrix::zeros(m, (longest_f + longest_g).max(1));
     for i in 0..m {
         for j in 0..m {
             for (h, l) in bezout_terms(m, i, j) {
-                matrix.add_product(i, j, 1.0, f[h], &g[l]);
-                matrix.add_product(i, j, -1.0, f[l], &g[h]);
+                // f_h g_l − f_l g_h
+                if let Some((index, factor)) = g(l, m) {
+                    matrix.add_product((i, j), factor, shift((i, j), f(h), index), &c[f(h)], &c[index]);
+                }
+                if let Some((index, factor)) = g(h, m) {
+                    matrix.add_product((i, j), -factor, shift((i, j), f(l), index), &c[f(l)], &c[index]);
+                }
             }
         }
     }
-    matrix.determinant()
+    let power = if in_square { (0..m).map(row).sum::<usize>() - (0..m).map(column).sum::<usize>() } else { 0 };
+    EventPolynomial { q: matrix.determinant(), in_square, power }
 }
 
 /// Root of `f` in `[a, b]`, given `(a, f(a))` and `(b, f(b))` of opposite signs, by Brent's
@@ -789,6 +863,29 @@ mod tests {
         let benchmark = CharacteristicPolynomial::new(&benchmark_form()).unwrap();
         let got = benchmark.stability(DEFAULT_MAX_SPEED).unwrap();
         compare(&got, &benchmark.stability_by(DEFAULT_MAX_SPEED, Some(BRACKET_STEP)).unwrap()).unwrap();
+    }
+
+    #[test]
+    fn event_polynomials_in_the_square_of_the_speed_equal_the_event_functions() {
+        // Speed-symmetric (no C0) with two and three coordinates, and with C0 for the
+        // expansion in v itself.
+        let mut symmetric_extended = with_extra_coordinate(benchmark_form(), 0.3);
+        symmetric_extended.c0.fill(0.0);
+        let forms = [benchmark_form(), symmetric_extended, with_extra_coordinate(benchmark_form(), 0.3)];
+        for (form, in_square) in forms.iter().zip([true, true, false]) {
+            let polynomial = CharacteristicPolynomial::new(form).unwrap();
+            let mut functions = EventFunctions::new(&polynomial, None);
+            for event in [Event::OscillatoryCrossing, Event::Collision] {
+                let expanded = event_polynomial(&polynomial, event);
+                assert_eq!(expanded.in_square, in_square);
+                for v in [0.3, 1.7, 4.0, 9.5] {
+                    let q = expanded.q.value_and_slope(if in_square { v * v } else { v }).0;
+                    let got = v.powi(expanded.power as i32) * q;
+                    let expected = functions.value(event, v);
+                    assert!((got - expected).abs() <= 1e-9 * expected.abs(), "{event:?} at {v}: {got} vs {expected}");
+                }
+            }
+        }
     }
 
     #[test]
