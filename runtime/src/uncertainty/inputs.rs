@@ -26,7 +26,7 @@ enum Origin {
     /// Parameters themselves, independent.
     Parameters,
     /// Raw measurements, with the parameters' derivatives in them.
-    Measurements { measurements: Box<Measurements>, sensitivities: Vec<(String, Vec<f64>)> },
+    Measurements { measurements: Box<Measurements>, sensitivities: Vec<(&'static str, Vec<f64>)> },
 }
 
 impl UncertainInputs {
@@ -130,18 +130,18 @@ impl Covariance {
     /// uncertainty), with `sensitivities` ∂parameter/∂input: (parameter, one entry per input).
     pub fn from_sensitivities(
         inputs: &[(String, f64)],
-        sensitivities: &[(String, Vec<f64>)],
+        sensitivities: &[(&str, Vec<f64>)],
     ) -> Result<Self, UncertaintyError> {
         if let Some((name, row)) = sensitivities.iter().find(|(_, row)| row.len() != inputs.len()) {
             return Err(UncertaintyError::Shape {
-                parameter: name.clone(),
+                parameter: name.to_string(),
                 derivatives: row.len(),
                 inputs: inputs.len(),
             });
         }
         let jacobian = DMatrix::from_fn(sensitivities.len(), inputs.len(), |i, k| sensitivities[i].1[k]);
         Ok(Covariance {
-            parameters: sensitivities.iter().map(|(name, _)| name.clone()).collect(),
+            parameters: sensitivities.iter().map(|(name, _)| name.to_string()).collect(),
             inputs: inputs.iter().map(|(name, _)| name.clone()).collect(),
             input_std: inputs.iter().map(|&(_, std)| std).collect(),
             jacobian,

@@ -1,9 +1,8 @@
 //! First-order uncertainty arithmetic: a value with its gradient over the independent
-//! measured inputs (forward mode, dense), so that quantities derived from shared
+//! measured inputs (forward mode, dense, a block of inputs at a time), so that quantities derived from shared
 //! measurements stay correlated. [`Real`] lets Moore's method run on it and on plain `f64`
 //! (for Monte Carlo samples) from one source.
 
-use std::cell::RefCell;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// The arithmetic Moore's method needs, on `f64` and on [`FirstOrder`].
@@ -25,6 +24,8 @@ pub(crate) trait Real:
 {
     /// A quantity that depends on no measurement.
     fn constant(value: f64) -> Self;
+    /// An input at `value`, its derivative carried in `lane` (a constant without one).
+    fn input(value: f64, lane: Option<usize>) -> Self;
     /// The value, without its derivatives.
     fn value(&self) -> f64;
     /// The sine.
@@ -47,6 +48,9 @@ impl Real for f64 {
     fn constant(value: f64) -> Self {
         value
     }
+    fn input(value: f64, _lane: Option<usize>) -> Self {
+        value
+    }
     fn value(&self) -> f64 {
         *self
     }
@@ -67,109 +71,40 @@ impl Real for f64 {
     }
 }
 
-/// A value and its derivatives with respect to every independent input. An empty gradient
-/// stands for zeros, so constants allocate nothing.
-#[derive(Debug, PartialEq)]
+/// Derivatives carried at once. An estimate seeds the inputs Moore's method reads this many
+/// at a time, one evaluation a block: a file whose method reads up to 48 readings (Browser
+/// reads 42 of its 50) is one evaluation, and the gradients live on the stack, so the
+/// arithmetic allocates nothing.
+pub(crate) const LANES: usize = 48;
+
+/// A value and its derivatives with respect to one block of the independent inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FirstOrder {
     pub value: f64,
-    pub gradient: Vec<f64>,
-}
-
-/// Most spare gradient buffers kept per thread.
-const MOST_SPARE_BUFFERS: usize = 256;
-
-thread_local! {
-    /// Gradient buffers of dropped quantities, for the next ones: an estimate makes about a
-    /// thousand short-lived gradients of one length, and taking them from the allocator was
-    /// most of its time.
-    static SPARE_BUFFERS: RefCell<Vec<Vec<f64>>> = const { RefCell::new(Vec::new()) };
-}
-
-/// An empty buffer, a spare one when there is one.
-fn buffer() -> Vec<f64> {
-    SPARE_BUFFERS.with_borrow_mut(Vec::pop).unwrap_or_default()
-}
-
-impl Drop for FirstOrder {
-    fn drop(&mut self) {
-        if self.gradient.capacity() > 0 {
-            let mut gradient = std::mem::take(&mut self.gradient);
-            gradient.clear();
-            SPARE_BUFFERS.with_borrow_mut(|spare| {
-                if spare.len() < MOST_SPARE_BUFFERS {
-                    spare.push(gradient);
-                }
-            });
-        }
-    }
-}
-
-impl Clone for FirstOrder {
-    fn clone(&self) -> Self {
-        let mut gradient = buffer();
-        gradient.extend_from_slice(&self.gradient);
-        Self { value: self.value, gradient }
-    }
+    /// ∂value/∂input for the block's inputs, one lane each (zeros past the block's end).
+    pub gradient: [f64; LANES],
 }
 
 impl FirstOrder {
-    /// Input `index` of `count`, at `value`: its derivative is 1 with respect to itself.
-    pub fn input(value: f64, index: usize, count: usize) -> Self {
-        let mut gradient = buffer();
-        gradient.resize(count, 0.0);
-        gradient[index] = 1.0;
-        Self { value, gradient }
-    }
-
-    /// ∂self/∂input `index`.
-    #[cfg(test)]
-    pub fn derivative(&self, index: usize) -> f64 {
-        self.gradient.get(index).copied().unwrap_or(0.0)
-    }
-
-    /// The standard uncertainty of the value when the inputs are independent with
-    /// standard uncertainties `stds`: √Σ (∂/∂xᵢ · σᵢ)².
-    pub fn std(&self, stds: &[f64]) -> f64 {
-        self.gradient.iter().zip(stds).map(|(d, s)| (d * s) * (d * s)).sum::<f64>().sqrt()
-    }
-
     /// f(self) where f′(self) = `slope`.
     fn chain(&self, value: f64, slope: f64) -> Self {
-        let mut gradient = buffer();
-        gradient.extend(self.gradient.iter().map(|d| d * slope));
+        let mut gradient = self.gradient;
+        gradient.iter_mut().for_each(|d| *d *= slope);
         Self { value, gradient }
     }
 
-    /// The quantity of `value` whose gradient is `da`·∇a + `db`·∇b, on the buffer of an
-    /// operand (the dense gradients have one length, the inputs' count).
-    fn combine(mut a: Self, b: &Self, value: f64, da: f64, db: f64) -> Self {
-        let gradient = match (a.gradient.is_empty(), b.gradient.is_empty()) {
-            (_, true) => scaled(std::mem::take(&mut a.gradient), da),
-            (true, false) => {
-                let mut gradient = buffer();
-                gradient.extend(b.gradient.iter().map(|y| db * y));
-                gradient
-            }
-            (false, false) => {
-                let mut gradient = std::mem::take(&mut a.gradient);
-                gradient.iter_mut().zip(&b.gradient).for_each(|(x, y)| *x = da * *x + db * y);
-                gradient
-            }
-        };
+    /// The quantity of `value` whose gradient is `da`·∇a + `db`·∇b.
+    fn combine(a: &Self, b: &Self, value: f64, da: f64, db: f64) -> Self {
+        let mut gradient = a.gradient;
+        gradient.iter_mut().zip(&b.gradient).for_each(|(x, y)| *x = da * *x + db * y);
         Self { value, gradient }
-    }
-
-    /// The gradient, moved out (`self` is left a constant).
-    pub fn take_gradient(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.gradient)
     }
 }
 
-fn scaled(mut gradient: Vec<f64>, factor: f64) -> Vec<f64> {
-    if factor != 1.0 {
-        gradient.iter_mut().for_each(|x| *x *= factor);
-    }
-    gradient
+/// The standard uncertainty of a quantity with `gradient` over independent inputs of
+/// standard uncertainties `stds`: √Σ (∂/∂xᵢ · σᵢ)².
+pub(crate) fn standard_uncertainty(gradient: &[f64], stds: &[f64]) -> f64 {
+    gradient.iter().zip(stds).map(|(d, s)| (d * s) * (d * s)).sum::<f64>().sqrt()
 }
 
 /// `impl $trait for FirstOrder` with a borrowed and an owned right-hand side: the value and
@@ -180,7 +115,7 @@ macro_rules! binary_operation {
             type Output = FirstOrder;
             fn $method(self, rhs: &'r FirstOrder) -> FirstOrder {
                 let ($a, $b) = (self.value, rhs.value);
-                FirstOrder::combine(self, rhs, $value, $da, $db)
+                FirstOrder::combine(&self, rhs, $value, $da, $db)
             }
         }
 
@@ -200,42 +135,49 @@ binary_operation!(Div, div, |a, b| a / b, 1.0 / b, -a / (b * b));
 
 impl Neg for FirstOrder {
     type Output = Self;
-    fn neg(mut self) -> Self {
-        Self { value: -self.value, gradient: scaled(self.take_gradient(), -1.0) }
+    fn neg(self) -> Self {
+        self.chain(-self.value, -1.0)
     }
 }
 
 impl Add<f64> for FirstOrder {
     type Output = Self;
-    fn add(mut self, rhs: f64) -> Self {
-        Self { value: self.value + rhs, gradient: self.take_gradient() }
+    fn add(self, rhs: f64) -> Self {
+        Self { value: self.value + rhs, ..self }
     }
 }
 
 impl Sub<f64> for FirstOrder {
     type Output = Self;
-    fn sub(mut self, rhs: f64) -> Self {
-        Self { value: self.value - rhs, gradient: self.take_gradient() }
+    fn sub(self, rhs: f64) -> Self {
+        Self { value: self.value - rhs, ..self }
     }
 }
 
 impl Mul<f64> for FirstOrder {
     type Output = Self;
-    fn mul(mut self, rhs: f64) -> Self {
-        Self { value: self.value * rhs, gradient: scaled(self.take_gradient(), rhs) }
+    fn mul(self, rhs: f64) -> Self {
+        self.chain(self.value * rhs, rhs)
     }
 }
 
 impl Div<f64> for FirstOrder {
     type Output = Self;
-    fn div(mut self, rhs: f64) -> Self {
-        Self { value: self.value / rhs, gradient: scaled(self.take_gradient(), 1.0 / rhs) }
+    fn div(self, rhs: f64) -> Self {
+        self.chain(self.value / rhs, 1.0 / rhs)
     }
 }
 
 impl Real for FirstOrder {
     fn constant(value: f64) -> Self {
-        Self { value, gradient: Vec::new() }
+        Self { value, gradient: [0.0; LANES] }
+    }
+    fn input(value: f64, lane: Option<usize>) -> Self {
+        let mut input = Self::constant(value);
+        if let Some(lane) = lane {
+            input.gradient[lane] = 1.0;
+        }
+        input
     }
     fn value(&self) -> f64 {
         self.value
@@ -274,23 +216,25 @@ mod tests {
     #[test]
     fn derivatives_agree_with_central_differences() {
         let (x, y) = (0.7, 1.3);
-        let exact = f(FirstOrder::input(x, 0, 2), FirstOrder::input(y, 1, 2));
+        let exact = f(FirstOrder::input(x, Some(0)), FirstOrder::input(y, Some(1)));
         assert_eq!(exact.value, f(x, y));
+        assert!(exact.gradient[2..].iter().all(|&d| d == 0.0));
         let h = 1e-6;
         let dx = (f(x + h, y) - f(x - h, y)) / (2.0 * h);
         let dy = (f(x, y + h) - f(x, y - h)) / (2.0 * h);
-        assert!((exact.derivative(0) - dx).abs() < 1e-8 * dx.abs(), "{} {dx}", exact.derivative(0));
-        assert!((exact.derivative(1) - dy).abs() < 1e-8 * dy.abs(), "{} {dy}", exact.derivative(1));
+        assert!((exact.gradient[0] - dx).abs() < 1e-8 * dx.abs(), "{} {dx}", exact.gradient[0]);
+        assert!((exact.gradient[1] - dy).abs() < 1e-8 * dy.abs(), "{} {dy}", exact.gradient[1]);
     }
 
     #[test]
     fn shared_inputs_stay_correlated() {
         // x − x is exactly 0, with no uncertainty, whatever x's.
-        let x = FirstOrder::input(2.0, 0, 1);
-        let zero = x.clone() - x;
-        assert_eq!(zero.std(&[0.3]), 0.0);
-        let constant = FirstOrder::constant(1.0) * FirstOrder::constant(3.0);
-        assert!(constant.gradient.is_empty());
-        assert_eq!(constant.derivative(0), 0.0);
+        let x = FirstOrder::input(2.0, Some(0));
+        let zero = x - x;
+        assert_eq!(standard_uncertainty(&zero.gradient, &[0.3]), 0.0);
+        assert_eq!(standard_uncertainty(&(x * 2.0).gradient, &[0.3]), 0.6);
+        // An input outside the block is a constant of this evaluation.
+        let outside = FirstOrder::input(2.0, None) * x;
+        assert_eq!(outside.gradient[0], 2.0);
     }
 }

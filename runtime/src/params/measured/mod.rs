@@ -4,8 +4,9 @@
 //!
 //! Every reading of the file is an independent input with its standard uncertainty (a
 //! repeated measurement `dF = a+/-s, b+/-s` gives two, averaged). Each derived quantity
-//! carries its gradient over all inputs (forward mode, in the private `first_order` module), so quantities computed from
-//! shared measurements stay correlated, and the steer axis tilt solved from the
+//! carries its gradient over the inputs (forward mode, on the stack, a block of inputs an
+//! evaluation, in the private `first_order` module), so quantities computed from shared
+//! measurements stay correlated, and the steer axis tilt solved from the
 //! table-height geometry is a function of the measurements (implicit-function theorem).
 //! BicycleParameters instead makes that tilt a new independent variable with the
 //! uncertainty of its initial guess atan(c / (a + b)) (`bicycle.lambda_from_abc`): for the
@@ -17,9 +18,10 @@ mod moore;
 mod reader;
 
 use std::path::Path;
+use std::sync::OnceLock;
 
-use first_order::FirstOrder;
-use moore::{Plan, Quantities};
+use first_order::{FirstOrder, LANES, standard_uncertainty};
+use moore::{Derived, Plan, Quantities};
 use reader::Readings;
 
 use super::{BENCHMARK_PARAMETERS, ParamError, ParameterSet};
@@ -42,6 +44,8 @@ pub struct MeasuredInput {
 pub struct Measurements {
     readings: Readings,
     plan: Plan,
+    /// The readings with their names, built when first asked for: the estimate needs no names.
+    inputs: OnceLock<Vec<MeasuredInput>>,
 }
 
 /// The benchmark parameters derived from raw measurements, with their first-order
@@ -51,7 +55,7 @@ pub struct Estimate {
     /// Values, each with its standard uncertainty set (`ParameterSet::set_uncertainty`).
     pub parameters: ParameterSet,
     /// ∂parameter/∂input for every benchmark parameter: (parameter name, one entry per input).
-    pub sensitivities: Vec<(String, Vec<f64>)>,
+    pub sensitivities: Vec<(&'static str, Vec<f64>)>,
     /// Quantities of parts that are not bodies of the Whipple model (JSON `"extra"`).
     pub extra: Vec<(String, f64, f64)>, // name, value, std
 }
@@ -62,12 +66,10 @@ impl Measurements {
     pub fn parse(text: &str, source: &str) -> Result<Self, ParamError> {
         let readings = Readings::parse(text, source)?;
         let plan = Plan::new(&readings)?;
-        let measurements = Self { readings, plan };
         // What the values cannot give (no steer axis, parallel hanging lines) is found here,
         // once, rather than in every later evaluation.
-        let values = measurements.values();
-        moore::derive(&measurements.plan, &Quantities { readings: &measurements.readings, inputs: &values })?;
-        Ok(measurements)
+        moore::derive::<f64>(&plan, &Quantities::values(&readings, &readings.values))?;
+        Ok(Self { readings, plan, inputs: OnceLock::new() })
     }
 
     /// Reads a `Measured.txt` file (at most 1 MiB).
@@ -79,25 +81,39 @@ impl Measurements {
 
     /// The independent inputs, in a fixed order.
     pub fn inputs(&self) -> &[MeasuredInput] {
-        &self.readings.inputs
+        self.inputs.get_or_init(|| {
+            let Readings { values, stds, .. } = &self.readings;
+            let names = self.readings.names().into_iter();
+            names.zip(values).zip(stds).map(|((name, &value), &std)| MeasuredInput { name, value, std }).collect()
+        })
     }
 
     /// The benchmark parameters at the measured values, with their first-order uncertainties.
     pub fn estimate(&self) -> Result<Estimate, ParamError> {
-        let count = self.readings.inputs.len();
-        let seeds: Vec<FirstOrder> = self
-            .readings
-            .inputs
-            .iter()
-            .enumerate()
-            .map(|(i, input)| FirstOrder::input(input.value, i, count))
-            .collect();
-        let derived = moore::derive(&self.plan, &Quantities { readings: &self.readings, inputs: &seeds })?;
-        let stds: Vec<f64> = self.readings.inputs.iter().map(|input| input.std).collect();
-        let mut parameters = ParameterSet::new(&self.readings.source);
-        let mut sensitivities = Vec::with_capacity(BENCHMARK_PARAMETERS.len());
-        let std = |name: &str, quantity: &FirstOrder| {
-            let std = quantity.std(&stds);
+        let Readings { values, stds, .. } = &self.readings;
+        let count = values.len();
+        let mut benchmark = vec![vec![0.0; count]; BENCHMARK_PARAMETERS.len()];
+        let mut extra: Vec<Vec<f64>> = Vec::new();
+        let mut evaluated = None;
+        // Derivatives only for the inputs the method reads, LANES of them an evaluation; every
+        // evaluation gives the same values.
+        let read_inputs: Vec<usize> = (0..count).filter(|&i| self.plan.ranks[i].is_some()).collect();
+        for block in (0..read_inputs.len()).step_by(LANES) {
+            let lanes = block..read_inputs.len().min(block + LANES);
+            let quantities = Quantities::with_derivatives(&self.readings, &self.plan, lanes.clone());
+            let derived: Derived<FirstOrder> = moore::derive(&self.plan, &quantities)?;
+            extra.resize_with(derived.extra.len(), || vec![0.0; count]);
+            let quantities = derived.benchmark.iter().chain(derived.extra.iter().map(|(_, quantity)| quantity));
+            for (gradient, quantity) in benchmark.iter_mut().chain(extra.iter_mut()).zip(quantities) {
+                for (&input, &derivative) in read_inputs[lanes.clone()].iter().zip(&quantity.gradient) {
+                    gradient[input] = derivative;
+                }
+            }
+            evaluated.get_or_insert(derived);
+        }
+        let derived = evaluated.expect("a file has readings");
+        let std = |name: &str, value: f64, gradient: &[f64]| {
+            let std = standard_uncertainty(gradient, stds);
             if std.is_finite() {
                 Ok(std)
             } else {
@@ -105,24 +121,25 @@ impl Measurements {
                     source: self.readings.source.clone(),
                     line: None,
                     message: format!(
-                        "{name} = {} has no finite first-order uncertainty: the measurements are at a singular configuration",
-                        quantity.value
+                        "{name} = {value} has no finite first-order uncertainty: the measurements are at a singular configuration"
                     ),
                 })
             }
         };
-        for (name, mut quantity) in BENCHMARK_PARAMETERS.iter().zip(derived.benchmark) {
+        let mut parameters = ParameterSet::new(&self.readings.source);
+        let mut sensitivities = Vec::with_capacity(BENCHMARK_PARAMETERS.len());
+        for ((name, quantity), gradient) in BENCHMARK_PARAMETERS.iter().zip(&derived.benchmark).zip(benchmark) {
             parameters.set_static(name, quantity.value);
-            parameters.set_uncertainty_static(name, std(name, &quantity)?);
-            // A constant's gradient is empty: its derivatives are zeros.
-            let mut gradient = quantity.take_gradient();
-            gradient.resize(count, 0.0);
-            sensitivities.push((name.to_string(), gradient));
+            parameters.set_uncertainty_static(name, std(name, quantity.value, &gradient)?);
+            sensitivities.push((*name, gradient));
         }
         let extra = derived
             .extra
             .iter()
-            .map(|(name, quantity)| Ok((name.to_string(), quantity.value, std(name, quantity)?)))
+            .zip(&extra)
+            .map(|((name, quantity), gradient)| {
+                Ok((name.to_string(), quantity.value, std(name, quantity.value, gradient)?))
+            })
             .collect::<Result<_, ParamError>>()?;
         Ok(Estimate { parameters, sensitivities, extra })
     }
@@ -130,28 +147,23 @@ impl Measurements {
     /// The benchmark parameters at other input values (in `inputs()` order), without
     /// derivatives: what a Monte Carlo sample needs, fast.
     pub fn parameters_at(&self, values: &[f64]) -> Result<ParameterSet, ParamError> {
-        if values.len() != self.readings.inputs.len() {
+        if values.len() != self.readings.values.len() {
             return Err(ParamError::Measurements {
                 source: self.readings.source.clone(),
                 line: None,
                 message: format!(
                     "{} input values given for the {} readings of the file",
                     values.len(),
-                    self.readings.inputs.len()
+                    self.readings.values.len()
                 ),
             });
         }
-        let derived = moore::derive(&self.plan, &Quantities { readings: &self.readings, inputs: values })?;
+        let derived = moore::derive::<f64>(&self.plan, &Quantities::values(&self.readings, values))?;
         let mut parameters = ParameterSet::new(&self.readings.source);
         for (name, value) in BENCHMARK_PARAMETERS.iter().zip(derived.benchmark) {
             parameters.set_static(name, value);
         }
         Ok(parameters)
-    }
-
-    /// The measured values of the inputs.
-    fn values(&self) -> Vec<f64> {
-        self.readings.inputs.iter().map(|input| input.value).collect()
     }
 }
 

@@ -12,6 +12,8 @@
 
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
+use std::marker::PhantomData;
+use std::ops::Range;
 
 use super::first_order::Real;
 use super::reader::Readings;
@@ -53,6 +55,9 @@ pub(super) struct Plan {
     flywheel: bool,
     clamp: bool,
     parts: Vec<Part>,
+    /// By input: its rank among the inputs the method reads, whose derivatives an estimate
+    /// carries; `None` for readings it does not use (their derivatives are exact zeros).
+    pub ranks: Vec<Option<usize>>,
 }
 
 /// The benchmark parameters (in [`BENCHMARK_PARAMETERS`] order) and the quantities of parts
@@ -228,7 +233,19 @@ impl Plan {
             }
             planned.push(part);
         }
-        Ok(Self { geometry, split_fork, flywheel, clamp, parts: planned })
+        let orientation_keys = planned.iter().flat_map(|part| &part.orientations).flat_map(|orientation| {
+            [orientation.alpha.as_str(), orientation.distance.as_str(), orientation.period.as_str()]
+        });
+        let flywheel_mass = flywheel.then_some("mD");
+        let mut ranks = vec![None; readings.values.len()];
+        for key in required.iter().map(|(key, _)| *key).chain(orientation_keys).chain(flywheel_mass) {
+            let entry = readings.keys[key];
+            ranks[entry.first..entry.first + entry.count].fill(Some(0));
+        }
+        for (read, rank) in ranks.iter_mut().flatten().enumerate() {
+            *rank = read;
+        }
+        Ok(Self { geometry, split_fork, flywheel, clamp, parts: planned, ranks })
     }
 }
 
@@ -259,22 +276,51 @@ fn orientations(readings: &Readings) -> Result<BTreeMap<char, Vec<(usize, String
 }
 
 /// The readings of a file as values of one arithmetic: a key's quantity is the mean of its
-/// readings.
+/// readings, each an input whose derivative is carried in a lane when its rank among the
+/// inputs the plan reads is one of `lanes`.
 pub(super) struct Quantities<'a, R> {
-    pub readings: &'a Readings,
-    pub inputs: &'a [R],
+    readings: &'a Readings,
+    values: &'a [f64],
+    ranks: &'a [Option<usize>],
+    lanes: Range<usize>,
+    arithmetic: PhantomData<R>,
 }
 
-impl<R: Real> Quantities<'_, R> {
+impl<'a, R: Real> Quantities<'a, R> {
+    /// The readings at `values` (in file order), without derivatives.
+    pub fn values(readings: &'a Readings, values: &'a [f64]) -> Self {
+        Self { readings, values, ranks: &[], lanes: 0..0, arithmetic: PhantomData }
+    }
+
+    /// The readings at their measured values, with the derivatives of the inputs of `plan`'s
+    /// ranks `lanes`.
+    pub fn with_derivatives(readings: &'a Readings, plan: &'a Plan, lanes: Range<usize>) -> Self {
+        Self { readings, values: &readings.values, ranks: &plan.ranks, lanes, arithmetic: PhantomData }
+    }
+
     fn get(&self, key: &str) -> Result<R, ParamError> {
         let entry = self
             .readings
             .keys
             .get(key)
             .ok_or_else(|| measurement_error(self.readings, None, format!("missing `{key}`")))?;
-        let readings = &self.inputs[entry.first..entry.first + entry.count];
-        let sum = readings[1..].iter().fold(readings[0].clone(), |sum, x| sum + x);
-        Ok(if entry.count == 1 { sum } else { sum / entry.count as f64 })
+        let input = |i: usize| {
+            let lane = match self.ranks.get(i) {
+                Some(Some(rank)) => self.lanes.contains(rank).then(|| rank - self.lanes.start),
+                // Carrying derivatives, every input read must have a rank.
+                Some(None) => return Err(self.error(format!("`{key}` is read but was not planned"))),
+                None => None,
+            };
+            Ok(R::input(self.values[i], lane))
+        };
+        if entry.count == 1 {
+            return input(entry.first);
+        }
+        let mut sum = input(entry.first)?;
+        for i in entry.first + 1..entry.first + entry.count {
+            sum = sum + input(i)?;
+        }
+        Ok(sum / entry.count as f64)
     }
 
     fn error(&self, message: String) -> ParamError {
@@ -344,14 +390,16 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     };
 
     let g = q.get("g")?;
-    let mut centres: BTreeMap<char, (R, R)> = BTreeMap::new();
-    let mut lines_of: BTreeMap<char, Lines<R>> = BTreeMap::new();
+    // By part, in the plan's order.
+    let mut centres: Vec<(R, R)> = Vec::with_capacity(plan.parts.len());
+    let mut betas: Vec<Vec<R>> = Vec::with_capacity(plan.parts.len());
     for part in &plan.parts {
         let lines = pendulum_lines(q, part, &frame, handlebar_reference.as_ref())?;
-        centres.insert(part.letter, mass_centre(q, part, &lines)?);
-        lines_of.insert(part.letter, lines);
+        centres.push(mass_centre(q, part, &lines)?);
+        betas.push(lines.betas);
     }
-    let centre = |letter: char| centres[&letter].clone();
+    let index = |letter: char| plan.parts.iter().position(|part| part.letter == letter).expect("a planned part");
+    let centre = |letter: char| centres[index(letter)].clone();
 
     // The torsional stiffness from the calibration rod, a solid cylinder about a diameter.
     let (m_p, l_p, radius_p) = (q.get("mP")?, q.get("lP")?, q.get("dP")? / 2.0);
@@ -364,8 +412,8 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let i_fxx = torsional_pendulum_inertia(&stiffness, &q.get("TtF1")?);
     let i_rxx = torsional_pendulum_inertia(&stiffness, &q.get("TtR1")?);
 
-    let mut inertias: BTreeMap<char, [R; 4]> = BTreeMap::new(); // xx, yy, zz, xz
-    for part in &plan.parts {
+    let mut inertias: Vec<[R; 4]> = Vec::with_capacity(plan.parts.len()); // xx, yy, zz, xz, by part
+    for (part, betas) in plan.parts.iter().zip(&betas) {
         let (x, z) = centre(part.letter);
         // The pivot, on the wheel axle (or, for the handlebar, its reference point), to the
         // mass centre.
@@ -381,8 +429,8 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
             .iter()
             .map(|orientation| Ok(torsional_pendulum_inertia(&stiffness, &q.get(&orientation.period)?)))
             .collect::<Result<_, ParamError>>()?;
-        let [i_xx, i_xz, i_zz] = in_plane_inertia(q, part, &moments, &lines_of[&part.letter].betas)?;
-        inertias.insert(part.letter, [i_xx, i_yy, i_zz, i_xz]);
+        let [i_xx, i_xz, i_zz] = in_plane_inertia(q, part, &moments, betas)?;
+        inertias.push([i_xx, i_yy, i_zz, i_xz]);
     }
 
     let mut extra: Vec<(&'static str, R)> = Vec::new();
@@ -393,7 +441,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
         let x_h = (m_s.clone() * &x_s + m_g.clone() * &x_g) / &m_h;
         let z_h = (m_s.clone() * &z_s + m_g.clone() * &z_g) / &m_h;
         let shifted = |letter: char, m: &R, x: &R, z: &R| {
-            let [xx, yy, zz, xz] = inertias[&letter].clone();
+            let [xx, yy, zz, xz] = inertias[index(letter)].clone();
             let (dx, dz) = (x.clone() - &x_h, z.clone() - &z_h);
             [xx + dz.squared() * m, yy + (dx.squared() + dz.squared()) * m, zz + dx.squared() * m, xz - dx * &dz * m]
         };
@@ -401,7 +449,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
         let [gxx, gyy, gzz, gxz] = shifted('G', &m_g, &x_g, &z_g);
         let i_h = [sxx + gxx, syy + gyy, szz + gzz, sxz + gxz];
         for (letter, m, x, z) in [('S', m_s, x_s, z_s), ('G', m_g, x_g, z_g)] {
-            let [xx, yy, zz, xz] = inertias[&letter].clone();
+            let [xx, yy, zz, xz] = inertias[index(letter)].clone();
             let names: [&'static str; 7] = if letter == 'S' {
                 ["mS", "xS", "zS", "ISxx", "ISyy", "ISzz", "ISxz"]
             } else {
@@ -411,7 +459,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
         }
         (m_h, (x_h, z_h), i_h)
     } else {
-        (q.get("mH")?, centre('H'), inertias[&'H'].clone())
+        (q.get("mH")?, centre('H'), inertias[index('H')].clone())
     };
     if plan.flywheel {
         // The flywheel was measured inside the front wheel: the wheel's share is removed.
@@ -428,7 +476,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     }
 
     let (x_b, z_b) = centre('B');
-    let [i_bxx, i_byy, i_bzz, i_bxz] = inertias[&'B'].clone();
+    let [i_bxx, i_byy, i_bzz, i_bxz] = inertias[index('B')].clone();
     let [i_hxx, i_hyy, i_hzz, i_hxz] = i_h;
     let Frame { r_f, r_r, lam, w } = frame;
     let benchmark = vec![

@@ -6,13 +6,9 @@ use std::collections::HashMap;
 use std::collections::hash_map::Entry;
 use std::hash::BuildHasherDefault;
 
-use super::MeasuredInput;
 use crate::params::{NameHasher, ParamError};
 
-/// Separates a reading from its standard uncertainty.
-const UNCERTAINTY_SEPARATOR: &[u8] = b"+/-";
-
-/// A key of the file: its line and its readings, `inputs[first..first + count]`.
+/// A key of the file: its line and its readings, `values[first..first + count]`.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Key {
     pub line: usize,
@@ -20,11 +16,13 @@ pub(super) struct Key {
     pub count: usize,
 }
 
-/// The readings of one file, in file order, and its keys.
+/// The readings of one file, in file order (their values and standard uncertainties), and its
+/// keys.
 #[derive(Debug, Clone)]
 pub(super) struct Readings {
     pub source: String,
-    pub inputs: Vec<MeasuredInput>,
+    pub values: Vec<f64>,
+    pub stds: Vec<f64>,
     pub keys: HashMap<String, Key, BuildHasherDefault<NameHasher>>,
 }
 
@@ -50,66 +48,79 @@ fn positive_quantity(key: &str) -> Option<&'static str> {
 
 impl Readings {
     pub fn parse(text: &str, source: &str) -> Result<Self, ParamError> {
-        // About one key a line: a line is rarely shorter than 16 bytes.
-        let expected_keys = text.len() / 16;
+        // About one reading a line: a line is rarely shorter than 16 bytes.
+        let expected = text.len() / 16;
         let mut readings = Self {
             source: source.to_string(),
-            inputs: Vec::with_capacity(expected_keys),
-            keys: HashMap::with_capacity_and_hasher(expected_keys, BuildHasherDefault::default()),
+            values: Vec::with_capacity(expected),
+            stds: Vec::with_capacity(expected),
+            keys: HashMap::with_capacity_and_hasher(expected, BuildHasherDefault::default()),
         };
-        let mut rest = text;
-        let mut line = 0;
-        while !rest.is_empty() {
+        // One scan of the text finds each line's end, comment and first `=`.
+        let bytes = text.as_bytes();
+        let (mut start, mut line) = (0, 0);
+        while start < bytes.len() {
             line += 1;
-            let raw;
-            (raw, rest) = split_at_byte(rest, b'\n').unwrap_or((rest, ""));
-            let content = split_at_byte(raw, b'#').map_or(raw, |(content, _)| content).trim();
-            if !content.is_empty() {
-                readings.add_line(line, content)?;
+            let (mut end, mut comment, mut equals) = (start, None, None);
+            while let Some(&byte) = bytes.get(end).filter(|&&byte| byte != b'\n') {
+                match byte {
+                    b'#' if comment.is_none() => comment = Some(end),
+                    b'=' if equals.is_none() && comment.is_none() => equals = Some(end - start),
+                    _ => {}
+                }
+                end += 1;
             }
+            let content = &text[start..comment.unwrap_or(end)];
+            if !content.trim_ascii().is_empty() {
+                readings.add_line(line, content, equals)?;
+            }
+            start = end + 1;
         }
         Ok(readings)
     }
 
-    fn add_line(&mut self, line: usize, content: &str) -> Result<(), ParamError> {
+    /// A line without its comment, `equals` the position of its first `=`.
+    fn add_line(&mut self, line: usize, content: &str, equals: Option<usize>) -> Result<(), ParamError> {
         let malformed = || ParamError::Syntax {
             source: self.source.clone(),
             line,
             message: format!(
-                "malformed line `{content}`: expected `name = value`, `name = value+/-sigma` or a comma list of them"
+                "malformed line `{}`: expected `name = value`, `name = value+/-sigma` or a comma list of them",
+                content.trim_ascii()
             ),
         };
-        let (key, list) = split_at_byte(content, b'=').ok_or_else(malformed)?;
-        let key = key.trim_end();
+        let equals = equals.ok_or_else(malformed)?;
+        let (key, list) = (content[..equals].trim_ascii(), &content[equals + 1..]);
         if !key.starts_with(|c: char| c.is_ascii_alphabetic())
             || !key.bytes().all(|c| c.is_ascii_alphanumeric() || c == b'_')
         {
             return Err(malformed());
         }
-        let first = self.inputs.len();
-        let count = list.bytes().filter(|&byte| byte == b',').count() + 1;
+        let first = self.values.len();
+        let mut rest = Some(list);
+        while let Some(items) = rest {
+            let item;
+            (item, rest) = match items.bytes().position(|byte| byte == b',') {
+                Some(at) => (&items[..at], Some(&items[at + 1..])),
+                None => (items, None),
+            };
+            let (value, std) = self.reading(line, key, item)?;
+            self.values.push(value);
+            self.stds.push(std);
+        }
+        let count = self.values.len() - first;
         match self.keys.entry(key.to_string()) {
-            Entry::Occupied(entry) => {
-                return Err(ParamError::DuplicateKey {
-                    source: self.source.clone(),
-                    line,
-                    key: key.to_string(),
-                    first_line: entry.get().line,
-                });
-            }
+            Entry::Occupied(entry) => Err(ParamError::DuplicateKey {
+                source: self.source.clone(),
+                line,
+                key: key.to_string(),
+                first_line: entry.get().line,
+            }),
             Entry::Vacant(entry) => {
                 entry.insert(Key { line, first, count });
+                Ok(())
             }
         }
-        let mut items = list;
-        for index in 0..count {
-            let item;
-            (item, items) = split_at_byte(items, b',').unwrap_or((items, ""));
-            let (value, std) = self.reading(line, key, item)?;
-            let name = if count == 1 { key.to_string() } else { format!("{key}[{index}]") };
-            self.inputs.push(MeasuredInput { name, value, std });
-        }
-        Ok(())
     }
 
     /// One `value[+/-sigma]` of `key`'s list.
@@ -121,10 +132,13 @@ impl Readings {
             found: found.trim().to_string(),
             expected,
         };
-        // A byte search: the general substring search costs more to set up than this scan.
-        let separator = item.as_bytes().windows(UNCERTAINTY_SEPARATOR.len()).position(|w| w == UNCERTAINTY_SEPARATOR);
+        // `/` appears only in the separator `+/-`: one byte to look for.
+        let separator = item.bytes().position(|byte| byte == b'/').filter(|&at| {
+            let bytes = item.as_bytes();
+            at > 0 && bytes[at - 1] == b'+' && bytes.get(at + 1) == Some(&b'-')
+        });
         let (value, std) = match separator {
-            Some(at) => (&item[..at], Some(&item[at + UNCERTAINTY_SEPARATOR.len()..])),
+            Some(at) => (&item[..at - 1], Some(&item[at + 2..])),
             None => (item, None),
         };
         let value =
@@ -140,33 +154,123 @@ impl Readings {
             _ => Ok((value, std)),
         }
     }
-}
 
-/// `text` before and after the first `byte` (ASCII), if it has one. A plain scan: the lines
-/// and fields of these files are a few dozen bytes, shorter than a vectorised search pays for.
-fn split_at_byte(text: &str, byte: u8) -> Option<(&str, &str)> {
-    let at = text.bytes().position(|b| b == byte)?;
-    Some((&text[..at], &text[at + 1..]))
+    /// The name of every reading, in file order: its key, with its index in a list (`dF[1]`).
+    pub fn names(&self) -> Vec<String> {
+        let mut names = vec![String::new(); self.values.len()];
+        for (key, entry) in &self.keys {
+            for (index, name) in names[entry.first..entry.first + entry.count].iter_mut().enumerate() {
+                *name = if entry.count == 1 { key.clone() } else { format!("{key}[{index}]") };
+            }
+        }
+        names
+    }
 }
 
 fn finite(text: &str) -> Option<f64> {
-    text.trim().parse::<f64>().ok().filter(|x| x.is_finite())
+    let text = text.trim_ascii();
+    exact_decimal(text).or_else(|| text.parse::<f64>().ok()).filter(|x| x.is_finite())
+}
+
+/// The value of a plain decimal `[-]digits[.digits][e[±]digits]` whose digits, read as an
+/// integer m, are below 2⁵³ and whose power of ten 10^k has |k| ≤ 22: then m and 10^|k| are
+/// exact doubles and one multiplication or division rounds correctly (Clinger's fast path).
+/// Every other text is left to the general parser.
+fn exact_decimal(text: &str) -> Option<f64> {
+    const POWERS: [f64; 23] = [
+        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
+        1e20, 1e21, 1e22,
+    ];
+    let (negative, text) = match text.as_bytes().first()? {
+        b'-' => (true, &text[1..]),
+        _ => (false, text),
+    };
+    let (mut mantissa, mut digits, mut exponent) = (0_u64, 0_usize, 0_i64);
+    let mut bytes = text.bytes().peekable();
+    let mut fraction = false;
+    while let Some(&byte) = bytes.peek() {
+        match byte {
+            b'0'..=b'9' if digits < 16 => {
+                mantissa = mantissa * 10 + u64::from(byte - b'0');
+                digits += 1;
+                exponent -= i64::from(fraction);
+            }
+            b'.' if !fraction => fraction = true,
+            _ => break,
+        }
+        bytes.next();
+    }
+    if digits == 0 || mantissa >= 1 << 53 {
+        return None;
+    }
+    if let Some(b'e' | b'E') = bytes.peek() {
+        bytes.next();
+        let sign = match bytes.peek() {
+            Some(b'-') => -1,
+            Some(b'+') => 1,
+            _ => 0,
+        };
+        if sign != 0 {
+            bytes.next();
+        }
+        let (mut written, mut exponent_digits) = (0_i64, 0);
+        for byte in bytes.by_ref() {
+            // Beyond three digits the power is out of the fast path's range anyway.
+            if !byte.is_ascii_digit() || exponent_digits == 3 {
+                return None;
+            }
+            written = written * 10 + i64::from(byte - b'0');
+            exponent_digits += 1;
+        }
+        if exponent_digits == 0 {
+            return None;
+        }
+        exponent += if sign < 0 { -written } else { written };
+    }
+    if bytes.next().is_some() {
+        return None;
+    }
+    let power = *POWERS.get(usize::try_from(exponent.unsigned_abs()).ok()?)?;
+    let magnitude = if exponent < 0 { mantissa as f64 / power } else { mantissa as f64 * power };
+    Some(if negative { -magnitude } else { magnitude })
 }
 
 #[cfg(test)]
 mod tests {
+    use proptest::strategy::Strategy;
+
     use super::*;
 
     #[test]
     fn lists_comments_and_exact_values() {
         let text = "# a comment\nnF = 4, 4\n\ndF = 8.825+/-0.005, 8.884+/-0.005  # rolled twice\ng = 9.81 +/- 0.01\n";
         let readings = Readings::parse(text, "Bike.txt").unwrap();
-        let names: Vec<&str> = readings.inputs.iter().map(|input| input.name.as_str()).collect();
-        assert_eq!(names, ["nF[0]", "nF[1]", "dF[0]", "dF[1]", "g"]);
-        assert_eq!(readings.inputs[3], MeasuredInput { name: "dF[1]".into(), value: 8.884, std: 0.005 });
-        assert_eq!(readings.inputs[0].std, 0.0);
+        assert_eq!(readings.names(), ["nF[0]", "nF[1]", "dF[0]", "dF[1]", "g"]);
+        assert_eq!((readings.values[3], readings.stds[3]), (8.884, 0.005));
+        assert_eq!(readings.stds[0], 0.0);
         let key = readings.keys["dF"];
         assert_eq!((key.line, key.first, key.count), (4, 2, 2));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config { cases: 5_000, failure_persistence: None, ..Default::default() })]
+
+        /// The fast path and the general parser agree bit for bit on every text, decimal or
+        /// not: written doubles in both notations and with few digits, and random text.
+        #[test]
+        fn numbers_read_as_the_general_parser_reads_them(
+            text in proptest::prop_oneof![
+                proptest::num::f64::ANY.prop_map(|x| format!("{x}")),
+                proptest::num::f64::ANY.prop_map(|x| format!("{x:e}")),
+                (proptest::num::f64::NORMAL, 0_usize..18).prop_map(|(x, digits)| format!("{x:.digits$}")),
+                (-1e6_f64..1e6, 0_usize..12).prop_map(|(x, digits)| format!("{x:.digits$e}")),
+                "[-+]?[0-9]{0,18}[.]?[0-9]{0,18}([eE][-+]?[0-9]{0,4})?",
+                "[-+0-9.eE /a-z]{0,12}",
+            ]
+        ) {
+            let general = text.trim_ascii().parse::<f64>().ok().filter(|x| x.is_finite());
+            proptest::prop_assert_eq!(finite(&text).map(f64::to_bits), general.map(f64::to_bits), "{}", text);
+        }
     }
 
     #[test]

@@ -73,7 +73,7 @@ fn quantities(estimate: &Estimate) -> BTreeMap<String, (f64, f64)> {
 /// computed from λ (all but the wheels' radii and inertias, the masses, g and the clamp
 /// position), found here as those that depend on a table-height reading.
 fn depends_on_solved_tilt(measurements: &Measurements, estimate: &Estimate, name: &str) -> bool {
-    let Some((_, gradient)) = estimate.sensitivities.iter().find(|(parameter, _)| parameter == name) else {
+    let Some((_, gradient)) = estimate.sensitivities.iter().find(|(parameter, _)| *parameter == name) else {
         // An extra quantity: of the split fork's parts all but the masses depend on λ.
         return measurements.readings.keys.contains_key("h1") && !name.starts_with('m') && !name.ends_with("cl");
     };
@@ -229,7 +229,7 @@ fn repeated_measurements_are_averaged_as_independent_inputs() {
     let names: Vec<&str> = measurements.inputs().iter().map(|input| input.name.as_str()).collect();
     assert_eq!(names[..4], ["dF[0]", "dF[1]", "dF[2]", "dR[0]"]);
     let estimate = measurements.estimate().unwrap();
-    let (_, gradient) = estimate.sensitivities.iter().find(|(name, _)| name == "rF").unwrap();
+    let (_, gradient) = estimate.sensitivities.iter().find(|(name, _)| *name == "rF").unwrap();
     // rF = mean(dF) / (2π mean(nF)): each of the three rolled distances weighs a third.
     let n_f = 10.0;
     for derivative in &gradient[..3] {
