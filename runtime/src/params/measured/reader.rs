@@ -97,6 +97,7 @@ impl Readings {
             return Err(malformed());
         }
         let first = self.values.len();
+        let positive = positive_quantity(key);
         let mut rest = Some(list);
         while let Some(items) = rest {
             let item;
@@ -104,7 +105,7 @@ impl Readings {
                 Some(at) => (&items[..at], Some(&items[at + 1..])),
                 None => (items, None),
             };
-            let (value, std) = self.reading(line, key, item)?;
+            let (value, std) = self.reading(line, key, positive, item)?;
             self.values.push(value);
             self.stds.push(std);
         }
@@ -123,8 +124,15 @@ impl Readings {
         }
     }
 
-    /// One `value[+/-sigma]` of `key`'s list.
-    fn reading(&self, line: usize, key: &str, item: &str) -> Result<(f64, f64), ParamError> {
+    /// One `value[+/-sigma]` of `key`'s list; `positive` says what the value must be when
+    /// only positive values are physical.
+    fn reading(
+        &self,
+        line: usize,
+        key: &str,
+        positive: Option<&'static str>,
+        item: &str,
+    ) -> Result<(f64, f64), ParamError> {
         let bad_value = |found: &str, expected| ParamError::BadValue {
             source: self.source.clone(),
             line,
@@ -149,7 +157,7 @@ impl Readings {
             }
             None => 0.0,
         };
-        match positive_quantity(key) {
+        match positive {
             Some(expected) if value <= 0.0 => Err(bad_value(item, expected)),
             _ => Ok((value, std)),
         }
@@ -181,54 +189,33 @@ fn exact_decimal(text: &str) -> Option<f64> {
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
         1e20, 1e21, 1e22,
     ];
-    let (negative, text) = match text.as_bytes().first()? {
-        b'-' => (true, &text[1..]),
-        _ => (false, text),
-    };
-    let (mut mantissa, mut digits, mut exponent) = (0_u64, 0_usize, 0_i64);
-    let mut bytes = text.bytes().peekable();
-    let mut fraction = false;
-    while let Some(&byte) = bytes.peek() {
-        match byte {
-            b'0'..=b'9' if digits < 16 => {
-                mantissa = mantissa * 10 + u64::from(byte - b'0');
-                digits += 1;
-                exponent -= i64::from(fraction);
+    let bytes = text.as_bytes();
+    let negative = bytes.first() == Some(&b'-');
+    let mut at = usize::from(negative);
+    let (mut mantissa, mut digits, mut exponent, mut fraction) = (0_u64, 0, 0_i32, false);
+    while let Some(&byte) = bytes.get(at) {
+        if byte.is_ascii_digit() {
+            if digits == 16 {
+                return None;
             }
-            b'.' if !fraction => fraction = true,
-            _ => break,
+            mantissa = mantissa * 10 + u64::from(byte - b'0');
+            digits += 1;
+            exponent -= i32::from(fraction);
+        } else if byte == b'.' && !fraction {
+            fraction = true;
+        } else {
+            break;
         }
-        bytes.next();
+        at += 1;
     }
     if digits == 0 || mantissa >= 1 << 53 {
         return None;
     }
-    if let Some(b'e' | b'E') = bytes.peek() {
-        bytes.next();
-        let sign = match bytes.peek() {
-            Some(b'-') => -1,
-            Some(b'+') => 1,
-            _ => 0,
-        };
-        if sign != 0 {
-            bytes.next();
-        }
-        let (mut written, mut exponent_digits) = (0_i64, 0);
-        for byte in bytes.by_ref() {
-            // Beyond three digits the power is out of the fast path's range anyway.
-            if !byte.is_ascii_digit() || exponent_digits == 3 {
-                return None;
-            }
-            written = written * 10 + i64::from(byte - b'0');
-            exponent_digits += 1;
-        }
-        if exponent_digits == 0 {
-            return None;
-        }
-        exponent += if sign < 0 { -written } else { written };
-    }
-    if bytes.next().is_some() {
-        return None;
+    match bytes.get(at) {
+        // A written exponent of at most three digits and a sign; longer ones are out of range.
+        Some(b'e' | b'E') if bytes.len() - at <= 5 => exponent += text[at + 1..].parse::<i32>().ok()?,
+        None => {}
+        Some(_) => return None,
     }
     let power = *POWERS.get(usize::try_from(exponent.unsigned_abs()).ok()?)?;
     let magnitude = if exponent < 0 { mantissa as f64 / power } else { mantissa as f64 * power };
