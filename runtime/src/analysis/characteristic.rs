@@ -105,10 +105,17 @@ impl CharacteristicPolynomial {
         Polynomial::new(self.coefficients[k..].iter().step_by(width).copied())
     }
 
-    /// For a speed-symmetric p, where the coefficient of `s^k` is `v^(k mod 2) q(v²)`: `q`.
-    pub(super) fn speed_polynomial_in_square(&self, k: usize) -> Polynomial {
-        let width = self.degree() + 1;
-        Polynomial::new(self.coefficients[k + (k % 2) * width..].iter().step_by(2 * width).copied())
+    /// For a speed-symmetric p, where the coefficient of `s^k` is `c_k = v^(k mod 2) ĉ_k(v²)`:
+    /// writes `ĉ_k(w)` into `out` (length 2n + 1).
+    pub(super) fn reduced_coefficients_at(&self, w: f64, out: &mut [f64]) {
+        let width = out.len();
+        for (k, slot) in out.iter_mut().enumerate() {
+            *slot = self.coefficients[k + (k % 2) * width..]
+                .iter()
+                .step_by(2 * width)
+                .rev()
+                .fold(0.0, |sum, &a| sum * w + a);
+        }
     }
 
     /// Writes the coefficients of `p(s, v)` in `s` at speed `v` (m/s), constant term first,

@@ -39,9 +39,11 @@ use serde::Serialize;
 
 use crate::CanonicalForm;
 
+use super::bernstein::Scratch;
 use super::characteristic::MAX_DOF;
-use super::linalg::{bezout_determinant, bezout_terms, determinant};
-use super::polynomial::{MAX_DEGREE, Polynomial, PolynomialMatrix};
+use super::interpolation::{self, Interpolant};
+use super::linalg::{bezout_determinant, determinant};
+use super::polynomial::Polynomial;
 use super::{AnalysisError, CharacteristicPolynomial};
 
 /// Upper end (m/s) of the speed range analysed by default.
@@ -62,6 +64,17 @@ pub const BRACKET_STEP: f64 = 0.1;
 const NEWTON_SETTLED: f64 = 1e-10;
 const SECANT_REACH: f64 = 1e-6;
 const SECANT_STEPS: usize = 8;
+/// How far (relative to the speed, at least 1 m/s) a root of the function is looked for
+/// along the Newton step when the secant steps leave `SECANT_REACH`.
+const BRACKET_REACH: f64 = 1e-2;
+
+/// The first piece on which an event polynomial is interpolated ends at this speed (m/s),
+/// where the critical speeds of bicycles lie; above it, each piece spans a ratio r of the
+/// interpolation variable with r^d = `PIECE_GROWTH` for degree d, so that the polynomial's
+/// largest value on a piece, whose rounding every interpolated value carries, stays within
+/// about that factor of its values near the piece's lower end wherever its roots lie below.
+const FIRST_PIECE: f64 = DEFAULT_MAX_SPEED;
+const PIECE_GROWTH: f64 = 1e3;
 
 /// Highest speed (m/s) the analysis accepts, 36 000 km/h, far beyond any bicycle. It bounds
 /// the bracketing grid to 10⁵ intervals of [`BRACKET_STEP`]; a coarser grid would let the
@@ -197,6 +210,7 @@ struct EventFunctions<'a> {
     /// p(s) = E(s²) + s O(s²), or p and p'; the second padded to the length of the first.
     pair: ([f64; 2 * MAX_DOF + 1], [f64; 2 * MAX_DOF + 1]),
     matrix: Vec<f64>,
+    isolation: Scratch,
 }
 
 impl<'a> EventFunctions<'a> {
@@ -208,6 +222,7 @@ impl<'a> EventFunctions<'a> {
             coefficients: [0.0; 2 * MAX_DOF + 1],
             pair: ([0.0; 2 * MAX_DOF + 1], [0.0; 2 * MAX_DOF + 1]),
             matrix: vec![0.0; degree * degree],
+            isolation: Scratch::default(),
         }
     }
 
@@ -255,16 +270,10 @@ impl<'a> EventFunctions<'a> {
         let mut speeds = Vec::new();
         let found = match (self.sampled, event) {
             (Some(_), _) => None,
-            (None, Event::RealCrossing) => self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut speeds),
-            (None, _) if resultant_degree(self.polynomial, event) > MAX_DEGREE => None,
-            (None, _) => {
-                let expanded = event_polynomial(self.polynomial, event);
-                expanded.roots_below(max_speed, &mut speeds).map(|()| {
-                    for speed in &mut speeds {
-                        *speed = self.refined(event, *speed, &expanded);
-                    }
-                })
+            (None, Event::RealCrossing) => {
+                self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut self.isolation, &mut speeds)
             }
+            (None, _) => self.interpolated_roots(event, max_speed, &mut speeds),
         };
         if found.is_none() {
             speeds.clear();
@@ -273,23 +282,79 @@ impl<'a> EventFunctions<'a> {
         crossings.extend(speeds.into_iter().map(|speed| Crossing { speed, event }));
     }
 
-    /// The root of `event`'s function next to `estimate`, a root of its polynomial
-    /// `expanded`. The expanded coefficients of a resultant lose more to cancellation than
-    /// the function evaluated from the coefficients of p at one speed (a discriminant's near
-    /// 2 m/s: ~1e-11 m/s), so the root is refined on the latter: a Newton step with the
-    /// polynomial's slope, which is accurate far beyond the estimate's error, usually settles
-    /// it with one evaluation; secant steps on the function alone follow where it does not. A
-    /// step that leaves the neighbourhood of `estimate` (no root of the function there) keeps
-    /// the estimate.
-    fn refined(&mut self, event: Event, estimate: f64, expanded: &EventPolynomial) -> f64 {
+    /// Appends the roots of `event`'s function (a resultant) in `(0, max_speed)`, ascending:
+    /// those of its polynomial interpolated piece by piece, each refined on the function;
+    /// `None` when the degree is too high to interpolate.
+    fn interpolated_roots(&mut self, event: Event, max_speed: f64, speeds: &mut Vec<f64>) -> Option<()> {
+        let shape = EventShape::of(self.polynomial, event);
+        let degree = shape.degree;
+        if degree > interpolation::MAX_DEGREE {
+            return None;
+        }
+        let growth = PIECE_GROWTH.powf(1.0 / degree.max(1) as f64);
+        let upper = shape.variable(max_speed);
+        let (mut lower, mut end) = (0.0, shape.variable(FIRST_PIECE.min(max_speed)));
+        let mut values = [0.0; interpolation::MAX_DEGREE + 1];
+        values[0] = self.reduced_value(event, &shape, 0.0);
+        loop {
+            // The first node is the previous piece's last.
+            for (value, u) in values[..=degree].iter_mut().zip(interpolation::nodes(degree, lower, end)).skip(1) {
+                *value = self.reduced_value(event, &shape, u);
+            }
+            let interpolant = Interpolant::new(lower, end, &values[..=degree]);
+            let start = speeds.len();
+            interpolant.roots(&mut self.isolation, speeds);
+            for speed in &mut speeds[start..] {
+                let estimate = shape.speed(*speed);
+                *speed = self.refined(event, estimate, shape.slope(&interpolant, estimate));
+            }
+            if end >= upper {
+                return Some(());
+            }
+            if values[degree] == 0.0 {
+                speeds.push(shape.speed(end));
+            }
+            values[0] = values[degree];
+            (lower, end) = (end, (end * growth).min(upper));
+        }
+    }
+
+    /// The value of `event`'s reduced polynomial q at `u` (see [`EventShape`]).
+    fn reduced_value(&mut self, event: Event, shape: &EventShape, u: f64) -> f64 {
+        match (shape.in_square, event) {
+            (false, _) => self.value(event, u),
+            // E and O built from ĉ_k (c_k = v^(k mod 2) ĉ_k(v²)): O is divided by v, so the
+            // Bézout determinant, linear in each of its n rows of O terms, by v^n.
+            (true, Event::OscillatoryCrossing) => {
+                let degree = self.polynomial.degree();
+                self.polynomial.reduced_coefficients_at(u, &mut self.coefficients[..=degree]);
+                self.evaluate(event)
+            }
+            (true, _) => self.value(event, u.sqrt()),
+        }
+    }
+
+    /// The root of `event`'s function next to `estimate`, a root of its interpolated
+    /// polynomial whose slope there is `slope`. The interpolant's values carry the rounding
+    /// of the largest values on its interval, so the root is refined on the function itself,
+    /// evaluated from the coefficients of p at one speed: a Newton step with the
+    /// interpolant's slope, which is accurate far beyond the estimate's error, usually settles
+    /// it with one evaluation; secant steps on the function alone follow where it does not,
+    /// and where those leave the neighbourhood of `estimate` (near the lower end of a long
+    /// interval, where the function is small against its largest values, the interpolant's
+    /// root can be off by more), a bracket on the function along the Newton step.
+    fn refined(&mut self, event: Event, estimate: f64, slope: f64) -> f64 {
         let scale = estimate.abs().max(1.0);
-        let (mut x0, mut f0) = (estimate, self.value(event, estimate));
+        let value = self.value(event, estimate);
+        let (mut x0, mut f0) = (estimate, value);
         if f0 == 0.0 {
             return x0;
         }
-        let step = f0 / expanded.slope(estimate);
-        if !(step.abs() <= SECANT_REACH * scale) {
-            return estimate;
+        let step = f0 / slope;
+        // Written so that a NaN step (a zero slope) brackets too.
+        let near = step.abs() <= SECANT_REACH * scale;
+        if !near {
+            return self.bracketed(event, (estimate, value), step);
         }
         let mut x1 = estimate - step;
         if step.abs() <= NEWTON_SETTLED * scale {
@@ -306,7 +371,7 @@ impl<'a> EventFunctions<'a> {
             let next = x1 - f1 * (x1 - x0) / (f1 - f0);
             let within = (next - estimate).abs() <= SECANT_REACH * scale;
             if !within {
-                return estimate;
+                return self.bracketed(event, (estimate, value), step);
             }
             (x0, f0) = (x1, f1);
             x1 = next;
@@ -316,6 +381,28 @@ impl<'a> EventFunctions<'a> {
             f1 = self.value(event, x1);
         }
         if f1.abs() < f0.abs() { x1 } else { x0 }
+    }
+
+    /// The first sign change of `event`'s function from `estimate` (where it is `value`) in
+    /// the direction of the Newton step `step`, at distances doubling from the step's up to
+    /// `BRACKET_REACH` (relative to the speed, at least 1 m/s), refined by Brent's method;
+    /// `estimate` itself where there is none (no root of the function near it).
+    fn bracketed(&mut self, event: Event, (estimate, value): (f64, f64), step: f64) -> f64 {
+        let reach = BRACKET_REACH * estimate.abs().max(1.0);
+        let (mut near, mut distance) = ((estimate, value), step);
+        while distance.abs() <= reach && estimate - distance >= 0.0 {
+            let x = estimate - distance;
+            let at = self.value(event, x);
+            if at == 0.0 {
+                return x;
+            }
+            if (at < 0.0) != (value < 0.0) {
+                return brent(|v| self.value(event, v), near, (x, at));
+            }
+            near = (x, at);
+            distance *= 2.0;
+        }
+        estimate
     }
 
     /// The roots of `event`'s function in `(0, max_speed)`, ascending, from its sign changes on
@@ -416,105 +503,51 @@ impl<'a> EventFunctions<'a> {
     }
 }
 
-/// A bound on the degree of `event`'s resultant as a polynomial in v, or in v² when it is
-/// even, known before it is expanded: c_k has degree at most 2n − k in v, which makes the
-/// Hurwitz determinant of degree at most n(2n − 1) and the discriminant 2n(2n − 1).
-fn resultant_degree(polynomial: &CharacteristicPolynomial, event: Event) -> usize {
-    let n = polynomial.dof();
-    let degree = if event == Event::Collision { 2 * n * (2 * n - 1) } else { n * (2 * n - 1) };
-    if polynomial.is_speed_symmetric() { degree / 2 } else { degree }
-}
-
-/// An event function as a polynomial in the speed: `v^power · q(v²)` when `in_square`, else
-/// `q(v)`.
-struct EventPolynomial {
-    q: Polynomial,
+/// How an event function F(v) (a resultant) is interpolated: as F(v) = v^power · q(u) with
+/// u = v² when p is speed-symmetric (every coefficient of s^k v^j with j + k odd zero), else
+/// as q(u) = F(u) with u = v, and `degree` the degree of q known from the structure: c_k has
+/// degree at most 2n − k in v, which bounds the Hurwitz determinant by n(2n − 1) and the
+/// discriminant by 2n(2n − 1). With c_k = v^(k mod 2) ĉ_k(v²), the Hurwitz determinant is
+/// v^n times that of ĉ's even and odd parts, and the discriminant, the determinant of a
+/// Bézout matrix whose entry (i, j) has the parity of i + j in v, is even.
+#[derive(Debug, Clone, Copy)]
+struct EventShape {
     in_square: bool,
     power: usize,
+    degree: usize,
 }
 
-impl EventPolynomial {
-    /// Appends the roots of odd multiplicity in `(0, max_speed)`, ascending; `None` when the
-    /// degree of `q` is too high to isolate them.
-    fn roots_below(&self, max_speed: f64, roots: &mut Vec<f64>) -> Option<()> {
-        if !self.in_square {
-            return self.q.roots_below(max_speed, roots);
-        }
-        let start = roots.len();
-        self.q.roots_below(max_speed * max_speed, roots)?;
-        roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
-        Some(())
-    }
-
-    /// The slope in v at `v`.
-    fn slope(&self, v: f64) -> f64 {
-        if !self.in_square {
-            return self.q.value_and_slope(v).1;
-        }
-        let (q, dq) = self.q.value_and_slope(v * v);
-        let power = self.power as i32;
-        v.powi(power - 1) * (f64::from(power) * q + 2.0 * v * v * dq)
-    }
-}
-
-/// The event function of `event` (not [`Event::RealCrossing`]) as a polynomial in the speed:
-/// the Bézout determinant of the polynomials whose resultant it is, with the coefficients of
-/// p as polynomials in v, exactly as [`EventFunctions::evaluate`] takes it numerically.
-///
-/// When p is speed-symmetric, c_k = v^(k mod 2) ĉ_k(v²), so every term f_h g_l of a Bézout
-/// entry (i, j) (h + l = i + j + 1) has one parity in v for the entry: i + j for the
-/// discriminant, odd for the Hurwitz determinant. Entry (i, j) times v^(column(j) − row(i))
-/// is then even in v (for the discriminant, rows and columns of odd index scaled by v and
-/// 1/v; for the Hurwitz determinant every row by 1/v), a polynomial in w = v² with half the
-/// coefficients, and the determinant is v^(Σ row − Σ column) times that of the scaled
-/// matrix: a quarter of the multiplications of the expansion in v.
-fn event_polynomial(polynomial: &CharacteristicPolynomial, event: Event) -> EventPolynomial {
-    let degree = polynomial.degree();
-    let in_square = polynomial.is_speed_symmetric();
-    let c: Vec<Polynomial> = (0..=degree)
-        .map(|k| if in_square { polynomial.speed_polynomial_in_square(k) } else { polynomial.speed_polynomial(k) })
-        .collect();
-    // The two polynomials in s as (index into c, factor) per power: f(h) and g(l), g padded
-    // with zeros to the length of f; and the powers of v by which the rows are divided and
-    // the columns multiplied to make the entries even.
-    type Parity = fn(usize) -> usize;
-    let (m, f, g, row, column): (usize, fn(usize) -> usize, fn(usize, usize) -> Option<(usize, f64)>, Parity, Parity) =
-        match event {
+impl EventShape {
+    fn of(polynomial: &CharacteristicPolynomial, event: Event) -> Self {
+        let n = polynomial.dof();
+        let in_square = polynomial.is_speed_symmetric();
+        let (degree, power) = match event {
             Event::RealCrossing => unreachable!("det K is a coefficient of p"),
-            Event::OscillatoryCrossing => {
-                (degree / 2, |h| 2 * h, |l, m| (l < m).then_some((2 * l + 1, 1.0)), |_| 1, |_| 0)
-            }
-            Event::Collision => (degree, |h| h, |l, m| (l < m).then(|| (l + 1, (l + 1) as f64)), |i| i % 2, |j| j % 2),
+            Event::OscillatoryCrossing => (n * (2 * n - 1), if in_square { n } else { 0 }),
+            Event::Collision => (2 * n * (2 * n - 1), 0),
         };
-    // The power of w = v² by which the term c_a c_b of entry (i, j) is shifted.
-    let shift = |(i, j): (usize, usize), a: usize, b: usize| {
-        if !in_square {
-            return 0;
-        }
-        let power = a % 2 + b % 2 + column(j) - row(i);
-        debug_assert!(power % 2 == 0, "entry ({i}, {j}) of the Bézout matrix is not even after scaling");
-        power / 2
-    };
-    let length = |index: usize| c[index].coefficients().len();
-    let longest_f = (0..=m).map(|h| length(f(h))).max().unwrap_or(0);
-    let longest_g = (0..=m).filter_map(|l| g(l, m)).map(|(index, _)| length(index)).max().unwrap_or(0);
-    // A product has at most longest_f + longest_g − 1 coefficients, shifted by at most one.
-    let mut matrix = PolynomialMatrix::zeros(m, (longest_f + longest_g).max(1));
-    for i in 0..m {
-        for j in 0..m {
-            for (h, l) in bezout_terms(m, i, j) {
-                // f_h g_l − f_l g_h
-                if let Some((index, factor)) = g(l, m) {
-                    matrix.add_product((i, j), factor, shift((i, j), f(h), index), &c[f(h)], &c[index]);
-                }
-                if let Some((index, factor)) = g(h, m) {
-                    matrix.add_product((i, j), -factor, shift((i, j), f(l), index), &c[f(l)], &c[index]);
-                }
-            }
-        }
+        Self { in_square, power, degree: if in_square { (degree - power) / 2 } else { degree } }
     }
-    let power = if in_square { (0..m).map(row).sum::<usize>() - (0..m).map(column).sum::<usize>() } else { 0 };
-    EventPolynomial { q: matrix.determinant(), in_square, power }
+
+    /// The interpolation variable u at speed `v`.
+    fn variable(&self, v: f64) -> f64 {
+        if self.in_square { v * v } else { v }
+    }
+
+    /// The speed at `u`.
+    fn speed(&self, u: f64) -> f64 {
+        if self.in_square { u.sqrt() } else { u }
+    }
+
+    /// dF/dv at `v` from the interpolant of q.
+    fn slope(&self, q: &Interpolant, v: f64) -> f64 {
+        if !self.in_square {
+            return q.value_and_slope(v).1;
+        }
+        let (value, slope) = q.value_and_slope(v * v);
+        let power = self.power as i32;
+        v.powi(power - 1) * (f64::from(power) * value + 2.0 * v * v * slope)
+    }
 }
 
 /// Root of `f` in `[a, b]`, given `(a, f(a))` and `(b, f(b))` of opposite signs, by Brent's
@@ -866,26 +899,38 @@ mod tests {
     }
 
     #[test]
-    fn event_polynomials_in_the_square_of_the_speed_equal_the_event_functions() {
-        // Speed-symmetric (no C0) with two and three coordinates, and with C0 for the
-        // expansion in v itself.
-        let mut symmetric_extended = with_extra_coordinate(benchmark_form(), 0.3);
-        symmetric_extended.c0.fill(0.0);
-        let forms = [benchmark_form(), symmetric_extended, with_extra_coordinate(benchmark_form(), 0.3)];
-        for (form, in_square) in forms.iter().zip([true, true, false]) {
-            let polynomial = CharacteristicPolynomial::new(form).unwrap();
+    fn interpolated_event_polynomials_equal_the_event_functions() {
+        // Random designs of every kind (in v², and in v with C0 or three coordinates), each
+        // event's interpolant on the first piece against the function between the nodes,
+        // relative to the largest value at the nodes, whose rounding every value carries.
+        let mut worst: f64 = 0.0;
+        for index in 0..600 {
+            let mut random = Uniform(5 + 104_729 * index as u64);
+            let form = random_form(&mut random, index);
+            let polynomial = CharacteristicPolynomial::new(&form).unwrap();
             let mut functions = EventFunctions::new(&polynomial, None);
             for event in [Event::OscillatoryCrossing, Event::Collision] {
-                let expanded = event_polynomial(&polynomial, event);
-                assert_eq!(expanded.in_square, in_square);
-                for v in [0.3, 1.7, 4.0, 9.5] {
-                    let q = expanded.q.value_and_slope(if in_square { v * v } else { v }).0;
-                    let got = v.powi(expanded.power as i32) * q;
-                    let expected = functions.value(event, v);
-                    assert!((got - expected).abs() <= 1e-9 * expected.abs(), "{event:?} at {v}: {got} vs {expected}");
+                let shape = EventShape::of(&polynomial, event);
+                let upper = shape.variable(FIRST_PIECE);
+                let values: Vec<f64> = interpolation::nodes(shape.degree, 0.0, upper)
+                    .map(|u| functions.reduced_value(event, &shape, u))
+                    .collect();
+                let largest = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+                let interpolant = Interpolant::new(0.0, upper, &values);
+                for _ in 0..8 {
+                    let u = random.between(0.0, upper);
+                    let expected = functions.reduced_value(event, &shape, u);
+                    let by_chebyshev = interpolant.value_and_slope(u).0;
+                    let by_bernstein = interpolant.bernstein_value(u);
+                    for got in [by_chebyshev, by_bernstein] {
+                        let error = (got - expected).abs() / largest;
+                        worst = worst.max(error);
+                        assert!(error <= 1e-9, "design {index}, {event:?} at {u}: {got} vs {expected} ({largest})");
+                    }
                 }
             }
         }
+        eprintln!("largest interpolation error relative to the largest node value: {worst:e}");
     }
 
     #[test]

@@ -131,7 +131,7 @@ pub(crate) fn bezout_determinant<S: Real>(f: &[S], g: &[S], scratch: &mut [S]) -
 /// The terms of entry `(i, j)` of the order-`m` Bézout matrix of `f` and `g`, defined by
 /// (f(x) g(y) - f(y) g(x)) / (x - y) = Σ B[i][j] x^i y^j: the entry is the sum over the
 /// pairs `(h, l)` given of f_h g_l - f_l g_h.
-pub(super) fn bezout_terms(m: usize, i: usize, j: usize) -> impl Iterator<Item = (usize, usize)> {
+fn bezout_terms(m: usize, i: usize, j: usize) -> impl Iterator<Item = (usize, usize)> {
     (0..=i.min(m - 1 - j)).map(move |k| (j + k + 1, i - k))
 }
 

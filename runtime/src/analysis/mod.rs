@@ -21,6 +21,8 @@ pub mod grid;
 pub mod modes;
 pub mod shapes;
 
+mod bernstein;
+mod interpolation;
 pub(crate) mod linalg;
 mod polynomial;
 #[cfg(test)]

@@ -1,38 +1,24 @@
 //! Real polynomials in one variable (the forward speed) and their real roots on an interval.
 //!
-//! The critical speeds are roots of polynomials in `v` whose coefficients follow from the
-//! canonical matrices once per design. Their real roots on `(0, b)` are isolated by Descartes'
-//! rule of signs in the Bernstein basis (the number of sign changes of the Bernstein
-//! coefficients on an interval bounds the number of roots there, and equals it when it is 0
-//! or 1), halving the interval by de Casteljau's algorithm until each piece holds at most one
-//! sign change; each isolated root is then polished by Newton's method kept inside its bracket
-//! (a step leaving it bisects instead) to a bracket of a few ulps. Quadratics take the closed
-//! form. Roots of even multiplicity, where the sign does not change, are not reported.
+//! The coefficients of the characteristic polynomial, in `s` at one speed or in `v`, and
+//! det K(v) among them, are such polynomials. Real roots on `(0, b)` are isolated in the
+//! Bernstein basis (module `bernstein`) and each polished by Newton's method kept inside its
+//! bracket (a step leaving it bisects instead) to a bracket of a few ulps. Quadratics take the
+//! closed form. Roots of even multiplicity, where the sign does not change, are not reported.
 //!
-//! Every polynomial lives in a fixed array of [`CAPACITY`] coefficients, so that the critical
-//! speeds of a design allocate nothing per polynomial: the degrees are bounded before anything
-//! is expanded (a resultant of degree above [`MAX_DEGREE`] in v, or in v² when it is even, is
-//! sampled instead).
+//! Every polynomial lives in a fixed array of [`CAPACITY`] coefficients, so that none is
+//! allocated.
 
+use super::bernstein::{self, Isolated, Scratch};
 use super::characteristic::MAX_DOF;
 
-/// Highest degree handled: beyond it the Bernstein coefficients on a long speed interval
-/// lose too much to rounding to be trusted, and the callers sample the functions instead.
+/// Highest degree whose roots are isolated: beyond it the Bernstein coefficients on a long
+/// speed interval from the monomial ones lose too much to rounding to be trusted.
 pub(super) const MAX_DEGREE: usize = 16;
 
-/// Most coefficients a polynomial holds: an even one of degree [`MAX_DEGREE`] in v² has
-/// degree 2·MAX_DEGREE in v, and a coefficient of p(s, v) or p itself in s at one speed has
-/// degree at most 2·[`MAX_DOF`].
-pub(super) const CAPACITY: usize = max(2 * MAX_DEGREE, 2 * MAX_DOF) + 1;
-
-/// Largest polynomial matrix whose determinant is expanded: the discriminant's Bézout matrix
-/// of order 2n is expanded only while 2n(2n − 1)/2 ≤ [`MAX_DEGREE`], so for n ≤ 3.
-const MAX_MATRIX_SIZE: usize = 6;
-
-/// A piece narrower than this (relative to its position) with several sign changes is a
-/// cluster of roots closer than rounding separates: reported as one root when the sign
-/// changes across it, as none otherwise.
-const CLUSTER_WIDTH: f64 = 16.0 * f64::EPSILON;
+/// Most coefficients a polynomial holds: a coefficient of p(s, v) in v or p itself in s at
+/// one speed has degree at most 2·[`MAX_DOF`].
+pub(super) const CAPACITY: usize = 2 * MAX_DOF + 1;
 
 /// A Sturm remainder whose leading coefficient is below this fraction of its largest one
 /// (or that is this small against the divisor) is too close to degenerate to count on.
@@ -41,10 +27,6 @@ const STURM_TOLERANCE: f64 = 1e-9;
 /// Newton steps allowed in one bracket; each step at least halves the bracket or converges
 /// quadratically, so this is never reached for a bracket of doubles.
 const POLISH_STEPS: usize = 128;
-
-const fn max(a: usize, b: usize) -> usize {
-    if a > b { a } else { b }
-}
 
 /// A polynomial `Σ c[k] x^k`, constant term first, with no trailing zero coefficients (the
 /// zero polynomial has none at all); the slots beyond its length are zero.
@@ -153,13 +135,13 @@ impl Polynomial {
 
     /// The roots of odd multiplicity in the open interval `(0, upper)`, ascending, appended
     /// to `roots`; `None` when the degree exceeds [`MAX_DEGREE`].
-    pub(super) fn roots_below(&self, upper: f64, roots: &mut Vec<f64>) -> Option<()> {
+    pub(super) fn roots_below(&self, upper: f64, scratch: &mut Scratch, roots: &mut Vec<f64>) -> Option<()> {
         let c = self.coefficients();
         // An even polynomial (det K(v) always, the resultants without speed-independent
         // damping) is one of half the degree in x².
         if c.len() > 2 && c.iter().skip(1).step_by(2).all(|&c| c == 0.0) {
             let start = roots.len();
-            Self::new(c.iter().step_by(2).copied()).roots_below(upper * upper, roots)?;
+            Self::new(c.iter().step_by(2).copied()).roots_below(upper * upper, scratch, roots)?;
             roots[start..].iter_mut().for_each(|square| *square = square.sqrt());
             return Some(());
         }
@@ -178,7 +160,7 @@ impl Polynomial {
                 Some(())
             }
             Some(degree) if degree <= MAX_DEGREE => {
-                reduced.isolate(upper, roots);
+                reduced.isolate(upper, scratch, roots);
                 Some(())
             }
             Some(_) => None,
@@ -204,7 +186,7 @@ impl Polynomial {
     }
 
     /// Descartes' rule in the Bernstein basis on `[0, upper]`, then Newton in each bracket.
-    fn isolate(&self, upper: f64, roots: &mut Vec<f64>) {
+    fn isolate(&self, upper: f64, scratch: &mut Scratch, roots: &mut Vec<f64>) {
         let degree = self.length - 1;
         let length = degree + 1;
         // p(upper · t) in the Bernstein basis of degree d on t ∈ [0, 1]:
@@ -226,49 +208,12 @@ impl Polynomial {
             ratio[i] = binomial_reciprocal(degree, i);
             bernstein[i] = (0..=i).map(|j| ratio[j] * scaled[j]).sum();
         }
-
-        // Depth first, lower piece first, so the roots come out ascending. The Bernstein
-        // coefficients of the pending intervals are stacked in `stacked`, a piece each (one
-        // allocation per isolation, sized for the usual depth).
-        let mut pieces = Vec::with_capacity(16);
-        pieces.push(Piece::Interval { lower: 0.0, width: 1.0 });
-        let mut stacked = Vec::with_capacity(16 * length);
-        stacked.extend_from_slice(&bernstein[..length]);
-        let (mut left, mut right) = ([0.0; MAX_DEGREE + 1], [0.0; MAX_DEGREE + 1]);
-        let (left, right) = (&mut left[..length], &mut right[..length]);
-        while let Some(piece) = pieces.pop() {
-            let (lower, width) = match piece {
-                Piece::Root(at) => {
-                    roots.push(at);
-                    continue;
-                }
-                Piece::Interval { lower, width } => (lower, width),
-            };
-            let coefficients = &stacked[stacked.len() - length..];
-            let changes = sign_changes(coefficients);
-            if changes == 1 || (changes > 1 && width <= CLUSTER_WIDTH * (lower + width)) {
-                // An odd number of changes: the sign differs between the two ends.
-                if changes % 2 == 1 {
-                    let rising = first_nonzero(coefficients.iter()) < 0.0;
-                    roots.push(self.polish(upper * lower, upper * (lower + width), rising));
-                }
-            } else if changes > 1 {
-                de_casteljau_halves(coefficients, left, right);
-                let middle = lower + 0.5 * width;
-                let across = first_nonzero(left.iter().rev()) * first_nonzero(right.iter());
-                stacked.truncate(stacked.len() - length);
-                pieces.push(Piece::Interval { lower: middle, width: 0.5 * width });
-                stacked.extend_from_slice(right);
-                // A root exactly at the split is an end value of both halves, found by neither.
-                if left[degree] == 0.0 && across < 0.0 {
-                    pieces.push(Piece::Root(upper * middle));
-                }
-                pieces.push(Piece::Interval { lower, width: 0.5 * width });
-                stacked.extend_from_slice(left);
-                continue;
-            }
-            stacked.truncate(stacked.len() - length);
-        }
+        bernstein::isolate(&bernstein[..length], scratch, |root| {
+            roots.push(match root {
+                Isolated::Bracket { lower, upper: end, rising } => self.polish(upper * lower, upper * end, rising),
+                Isolated::At(t) => upper * t,
+            })
+        });
     }
 
     /// The root in `(a, b)`, where `p` changes sign (negative at `a` when `rising`), by Newton's
@@ -297,135 +242,15 @@ impl Polynomial {
     }
 }
 
-/// A piece of `[0, 1]` still to examine, or a root found exactly at a split point.
-enum Piece {
-    Interval { lower: f64, width: f64 },
-    Root(f64),
-}
-
-/// The first non-zero value (0 when all are zero): the sign of the polynomial just inside
-/// the end of a piece where the coefficients start.
-fn first_nonzero<'a>(mut coefficients: impl Iterator<Item = &'a f64>) -> f64 {
-    coefficients.find(|&&c| c != 0.0).copied().unwrap_or(0.0)
-}
-
 /// 1 / C(n, k).
 fn binomial_reciprocal(n: usize, k: usize) -> f64 {
     let k = k.min(n - k);
     (0..k).fold(1.0, |product, i| product * (i + 1) as f64 / (n - i) as f64)
 }
 
-/// Sign changes along `coefficients`, zeros skipped.
-fn sign_changes(coefficients: &[f64]) -> usize {
-    let mut previous = 0.0;
-    let mut changes = 0;
-    for &c in coefficients.iter().filter(|&&c| c != 0.0) {
-        if previous * c < 0.0 {
-            changes += 1;
-        }
-        previous = c;
-    }
-    changes
-}
-
-/// The Bernstein coefficients of the same polynomial on the two halves of the interval.
-fn de_casteljau_halves(coefficients: &[f64], left: &mut [f64], right: &mut [f64]) {
-    let degree = coefficients.len() - 1;
-    right.copy_from_slice(coefficients);
-    left[0] = right[0];
-    for (level, first) in left.iter_mut().enumerate().skip(1) {
-        for i in 0..=degree - level {
-            right[i] = 0.5 * (right[i] + right[i + 1]);
-        }
-        *first = right[0];
-    }
-}
-
-/// `target += sign · a · b` on coefficient slices (constant term first); `target` holds at
-/// least `a.len() + b.len() - 1` values.
-fn add_product(target: &mut [f64], sign: f64, a: &[f64], b: &[f64]) {
-    // Polynomials in the speed without speed-independent damping are even or odd: half
-    // their coefficients are exact zeros.
-    for (i, &x) in a.iter().enumerate().filter(|(_, x)| **x != 0.0) {
-        let x = sign * x;
-        for (slot, &y) in target[i..].iter_mut().zip(b) {
-            *slot += x * y;
-        }
-    }
-}
-
 /// Length of `coefficients` without its trailing zeros.
 fn trimmed_length(coefficients: &[f64]) -> usize {
     coefficients.iter().rposition(|&c| c != 0.0).map_or(0, |last| last + 1)
-}
-
-/// A square matrix of polynomials, each entry in a slot of `stride` coefficients.
-pub(super) struct PolynomialMatrix {
-    size: usize,
-    stride: usize,
-    values: Vec<f64>,
-}
-
-impl PolynomialMatrix {
-    /// The `size`×`size` zero matrix whose entries have degree below `stride`; `size` is at
-    /// most [`MAX_MATRIX_SIZE`].
-    pub(super) fn zeros(size: usize, stride: usize) -> Self {
-        assert!(size <= MAX_MATRIX_SIZE, "a polynomial matrix of order {size}");
-        Self { size, stride, values: vec![0.0; size * size * stride] }
-    }
-
-    /// `entry(row, column) += sign · x^shift · a · b`.
-    pub(super) fn add_product(
-        &mut self,
-        (row, column): (usize, usize),
-        sign: f64,
-        shift: usize,
-        a: &Polynomial,
-        b: &Polynomial,
-    ) {
-        let start = (row * self.size + column) * self.stride;
-        add_product(&mut self.values[start + shift..start + self.stride], sign, a.coefficients(), b.coefficients());
-    }
-
-    /// The determinant, expanded by minors over column subsets like the characteristic
-    /// polynomial itself: products and sums only, so exact zeros (such as a factor `v` in
-    /// every term) stay exact. Its degree must be below [`CAPACITY`].
-    pub(super) fn determinant(&self) -> Polynomial {
-        let (size, stride) = (self.size, self.stride);
-        let mut entry_lengths = [0; MAX_MATRIX_SIZE * MAX_MATRIX_SIZE];
-        for (length, entry) in entry_lengths.iter_mut().zip(self.values.chunks_exact(stride)) {
-            *length = trimmed_length(entry);
-        }
-        let minor_stride = size * (stride - 1) + 1;
-        // minors[mask]: the determinant of rows 0..|mask| on the columns in `mask`.
-        let mut minors = vec![0.0; (1 << size) * minor_stride];
-        let mut lengths = [0; 1 << MAX_MATRIX_SIZE];
-        minors[0] = 1.0;
-        lengths[0] = 1;
-        for mask in 0..(1usize << size) - 1 {
-            let row = mask.count_ones() as usize;
-            let length = lengths[mask];
-            if length == 0 {
-                continue;
-            }
-            let (done, rest) = minors.split_at_mut((mask + 1) * minor_stride);
-            let minor = &done[mask * minor_stride..][..length];
-            for column in (0..size).filter(|c| mask & (1 << c) == 0) {
-                let index = row * size + column;
-                let entry = &self.values[index * stride..][..entry_lengths[index]];
-                if entry.is_empty() {
-                    continue;
-                }
-                let sign = if (mask >> column).count_ones() % 2 == 0 { 1.0 } else { -1.0 };
-                let extended = mask | (1 << column);
-                let target = &mut rest[(extended - mask - 1) * minor_stride..][..minor_stride];
-                add_product(target, sign, minor, entry);
-                lengths[extended] = lengths[extended].max(length + entry.len() - 1);
-            }
-        }
-        let full = (1 << size) - 1;
-        Polynomial::new(minors[full * minor_stride..][..lengths[full]].iter().copied())
-    }
 }
 
 #[cfg(test)]
@@ -448,7 +273,7 @@ mod tests {
 
     fn roots_below(polynomial: &Polynomial, upper: f64) -> Vec<f64> {
         let mut roots = Vec::new();
-        polynomial.roots_below(upper, &mut roots).expect("a degree the isolation handles");
+        polynomial.roots_below(upper, &mut Scratch::default(), &mut roots).expect("a degree the isolation handles");
         roots
     }
 
@@ -510,18 +335,6 @@ mod tests {
     #[test]
     fn refuses_degrees_above_the_limit() {
         let roots: Vec<f64> = (1..=MAX_DEGREE + 1).map(|k| k as f64 / 2.0).collect();
-        assert_eq!(with_roots(1.0, &roots).roots_below(20.0, &mut Vec::new()), None);
-    }
-
-    #[test]
-    fn determinant_of_a_polynomial_matrix() {
-        // [[x, 1], [2, x + 3]]: x² + 3x - 2.
-        let one = Polynomial::new([1.0]);
-        let mut matrix = PolynomialMatrix::zeros(2, 2);
-        matrix.add_product((0, 0), 1.0, 1, &one, &one);
-        matrix.add_product((0, 1), 1.0, 0, &one, &one);
-        matrix.add_product((1, 0), 2.0, 0, &one, &one);
-        matrix.add_product((1, 1), 1.0, 0, &Polynomial::new([3.0, 1.0]), &one);
-        assert_eq!(matrix.determinant(), Polynomial::new([-2.0, 3.0, 1.0]));
+        assert_eq!(with_roots(1.0, &roots).roots_below(20.0, &mut Scratch::default(), &mut Vec::new()), None);
     }
 }
