@@ -3,7 +3,7 @@
 //! Descartes' rule of signs in the Bernstein basis: the number of sign changes of the
 //! coefficients on an interval bounds the number of roots there, and equals it when it is 0
 //! or 1. The interval is halved by de Casteljau's algorithm until each piece holds at most one
-//! sign change; the caller polishes each isolated root in its bracket. Roots of even
+//! sign change; [`polish`] takes each isolated root to a few ulps in its bracket. Roots of even
 //! multiplicity, where the sign does not change, are not reported.
 
 /// Highest degree isolated: the discriminant of a sextic (three coordinates) in the speed.
@@ -14,12 +14,16 @@ pub(super) const MAX_DEGREE: usize = 30;
 /// changes across it, as none otherwise.
 const CLUSTER_WIDTH: f64 = 16.0 * f64::EPSILON;
 
+/// Newton steps allowed in one bracket; each step at least halves the bracket or converges
+/// quadratically, so this is never reached for a bracket of doubles.
+const POLISH_STEPS: usize = 128;
+
 /// An isolated root of the polynomial, in `t ∈ [0, 1]`.
 #[derive(Debug, Clone, Copy)]
 pub(super) enum Isolated {
-    /// The only root in `(lower, upper)`, where the polynomial is negative at `lower` when
-    /// `rising`.
-    Bracket { lower: f64, upper: f64, rising: bool },
+    /// The only root in `(lower, upper)`, where the polynomial is negative just above
+    /// `lower` when `rising`, and its values at the two ends are `ends`.
+    Bracket { lower: f64, upper: f64, rising: bool, ends: (f64, f64) },
     /// A root exactly at a point where the interval was halved.
     At(f64),
 }
@@ -66,7 +70,8 @@ pub(super) fn isolate(b: &[f64], scratch: &mut Scratch, mut found: impl FnMut(Is
             // An odd number of changes: the sign differs between the two ends.
             if changes % 2 == 1 {
                 let rising = first_nonzero(coefficients.iter()) < 0.0;
-                found(Isolated::Bracket { lower, upper: lower + width, rising });
+                let ends = (coefficients[0], coefficients[degree]);
+                found(Isolated::Bracket { lower, upper: lower + width, rising, ends });
             }
         } else if changes > 1 {
             de_casteljau_halves(coefficients, left, right);
@@ -85,6 +90,42 @@ pub(super) fn isolate(b: &[f64], scratch: &mut Scratch, mut found: impl FnMut(Is
         }
         stacked.truncate(stacked.len() - length);
     }
+}
+
+/// The root in `(a, b)` of a function whose value and slope `value_and_slope` gives, which
+/// changes sign there (negative just above `a` when `rising`, `ends` its values at a and b),
+/// by Newton's method from the secant's root, falling back to bisection whenever a step would
+/// leave the bracket, to a bracket of a few ulps (of `b`'s at least).
+pub(super) fn polish(
+    value_and_slope: impl Fn(f64) -> (f64, f64),
+    (mut a, mut b): (f64, f64),
+    rising: bool,
+    (at_a, at_b): (f64, f64),
+) -> f64 {
+    // Ulps of the bracket's upper end at least, so that a root at 0 ends the halving too.
+    let resolution = 2.0 * f64::EPSILON * b.abs();
+    let secant = a + (b - a) * at_a / (at_a - at_b);
+    let mut x = if a < secant && secant < b { secant } else { 0.5 * (a + b) };
+    for _ in 0..POLISH_STEPS {
+        let (value, slope) = value_and_slope(x);
+        if value == 0.0 {
+            return x;
+        }
+        if (value < 0.0) == rising {
+            a = x;
+        } else {
+            b = x;
+        }
+        let newton = x - value / slope;
+        let next = if a < newton && newton < b { newton } else { 0.5 * (a + b) };
+        let settled =
+            (next - x).abs() <= f64::EPSILON * next.abs() || b - a <= resolution.max(2.0 * f64::EPSILON * b.abs());
+        x = next;
+        if settled {
+            break;
+        }
+    }
+    x
 }
 
 /// The first non-zero value (0 when all are zero): the sign of the polynomial just inside

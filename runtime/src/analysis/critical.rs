@@ -385,22 +385,26 @@ impl<'a> EventFunctions<'a> {
 
     /// The first sign change of `event`'s function from `estimate` (where it is `value`) in
     /// the direction of the Newton step `step`, at distances doubling from the step's up to
-    /// `BRACKET_REACH` (relative to the speed, at least 1 m/s), refined by Brent's method;
-    /// `estimate` itself where there is none (no root of the function near it).
+    /// `BRACKET_REACH` (relative to the speed, at least 1 m/s), then the other way (the
+    /// interpolant's slope can be wrong where it is as small as its rounding), refined by
+    /// Brent's method; `estimate` itself where there is none (no root of the function near
+    /// it).
     fn bracketed(&mut self, event: Event, (estimate, value): (f64, f64), step: f64) -> f64 {
         let reach = BRACKET_REACH * estimate.abs().max(1.0);
-        let (mut near, mut distance) = ((estimate, value), step);
-        while distance.abs() <= reach && estimate - distance >= 0.0 {
-            let x = estimate - distance;
-            let at = self.value(event, x);
-            if at == 0.0 {
-                return x;
+        for direction in [1.0, -1.0] {
+            let (mut near, mut distance) = ((estimate, value), direction * step.abs().min(reach).copysign(step));
+            while distance.abs() <= reach && estimate - distance >= 0.0 {
+                let x = estimate - distance;
+                let at = self.value(event, x);
+                if at == 0.0 {
+                    return x;
+                }
+                if (at < 0.0) != (value < 0.0) {
+                    return brent(|v| self.value(event, v), near, (x, at));
+                }
+                near = (x, at);
+                distance *= 2.0;
             }
-            if (at < 0.0) != (value < 0.0) {
-                return brent(|v| self.value(event, v), near, (x, at));
-            }
-            near = (x, at);
-            distance *= 2.0;
         }
         estimate
     }

@@ -19,10 +19,6 @@ use super::bernstein::{self, Isolated, Scratch};
 /// Highest degree interpolated.
 pub(super) const MAX_DEGREE: usize = bernstein::MAX_DEGREE;
 
-/// Newton steps allowed in one bracket; each step at least halves the bracket or converges
-/// quadratically, so this is never reached for a bracket of doubles.
-const POLISH_STEPS: usize = 128;
-
 /// The maps of one degree d, row-major (d + 1)×(d + 1).
 struct Table {
     /// The node positions in `[0, 1]`, ascending.
@@ -154,36 +150,12 @@ impl Interpolant {
         let to_u = |t: f64| self.lower + self.width * t;
         bernstein::isolate(&self.bernstein[..self.length], scratch, |root| {
             roots.push(match root {
-                Isolated::Bracket { lower, upper, rising } => self.polish(to_u(lower), to_u(upper), rising),
+                Isolated::Bracket { lower, upper, rising, ends } => {
+                    bernstein::polish(|u| self.value_and_slope(u), (to_u(lower), to_u(upper)), rising, ends)
+                }
                 Isolated::At(t) => to_u(t),
             })
         });
-    }
-
-    /// The root in `(a, b)`, where the interpolant changes sign (negative at `a` when
-    /// `rising`), by Newton's method that falls back to bisection whenever a step would leave
-    /// the bracket.
-    fn polish(&self, mut a: f64, mut b: f64, rising: bool) -> f64 {
-        let mut x = 0.5 * (a + b);
-        for _ in 0..POLISH_STEPS {
-            let (value, slope) = self.value_and_slope(x);
-            if value == 0.0 {
-                return x;
-            }
-            if (value < 0.0) == rising {
-                a = x;
-            } else {
-                b = x;
-            }
-            let newton = x - value / slope;
-            let next = if a < newton && newton < b { newton } else { 0.5 * (a + b) };
-            let settled = (next - x).abs() <= f64::EPSILON * next.abs() || b - a <= 2.0 * f64::EPSILON * b.abs();
-            x = next;
-            if settled {
-                break;
-            }
-        }
-        x
     }
 }
 

@@ -27,6 +27,12 @@ impl Real for Dual {
 /// Determinant of the `n`×`n` row-major matrix in `a` by Gaussian elimination with partial
 /// pivoting; `a` is overwritten.
 pub(crate) fn determinant<S: Real>(a: &mut [S], n: usize) -> S {
+    eliminate(a, n)
+}
+
+/// [`determinant`], inlined where the order is a constant.
+#[inline(always)]
+fn eliminate<S: Real>(a: &mut [S], n: usize) -> S {
     let zero = S::constant(0.0);
     let mut det = S::constant(1.0);
     for pivot in 0..n {
@@ -117,22 +123,41 @@ pub(crate) fn lu_solve(a: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
 /// root: it is ±f_m^(m - deg g) times their resultant, with m = deg f (Sylvester's matrix
 /// for the same resultant has order m + deg g). `scratch` holds m² values.
 pub(crate) fn bezout_determinant<S: Real>(f: &[S], g: &[S], scratch: &mut [S]) -> S {
-    let m = f.len() - 1;
-    let matrix = &mut scratch[..m * m];
-    for i in 0..m {
-        for j in 0..m {
-            matrix[i * m + j] =
-                bezout_terms(m, i, j).fold(S::constant(0.0), |sum, (h, l)| sum + (f[h] * g[l] - f[l] * g[h]));
+    // The orders of the critical speeds of one to three coordinates on stack matrices of
+    // their size, so that the loops are unrolled for it.
+    match f.len() - 1 {
+        1 => fixed_bezout_determinant::<S, 1>(f, g),
+        2 => fixed_bezout_determinant::<S, 2>(f, g),
+        3 => fixed_bezout_determinant::<S, 3>(f, g),
+        4 => fixed_bezout_determinant::<S, 4>(f, g),
+        6 => fixed_bezout_determinant::<S, 6>(f, g),
+        m => {
+            let matrix = &mut scratch[..m * m];
+            bezout_matrix(f, g, matrix, m);
+            determinant(matrix, m)
         }
     }
-    determinant(matrix, m)
 }
 
-/// The terms of entry `(i, j)` of the order-`m` Bézout matrix of `f` and `g`, defined by
-/// (f(x) g(y) - f(y) g(x)) / (x - y) = Σ B[i][j] x^i y^j: the entry is the sum over the
-/// pairs `(h, l)` given of f_h g_l - f_l g_h.
-fn bezout_terms(m: usize, i: usize, j: usize) -> impl Iterator<Item = (usize, usize)> {
-    (0..=i.min(m - 1 - j)).map(move |k| (j + k + 1, i - k))
+fn fixed_bezout_determinant<S: Real, const M: usize>(f: &[S], g: &[S]) -> S {
+    let mut matrix = [[S::constant(0.0); M]; M];
+    let matrix = matrix.as_flattened_mut();
+    bezout_matrix(f, g, matrix, M);
+    eliminate(matrix, M)
+}
+
+/// The order-`m` Bézout matrix of `f` and `g`, row-major into `matrix`, defined by
+/// (f(x) g(y) - f(y) g(x)) / (x - y) = Σ B[i][j] x^i y^j: entry (i, j) is the sum of
+/// f_h g_l - f_l g_h over (h, l) = (j + k + 1, i − k), k = 0 ..= min(i, m − 1 − j), of which
+/// all but the first (k = 0) make entry (i − 1, j + 1).
+#[inline(always)]
+fn bezout_matrix<S: Real>(f: &[S], g: &[S], matrix: &mut [S], m: usize) {
+    for i in 0..m {
+        for j in 0..m {
+            let first = f[j + 1] * g[i] - f[i] * g[j + 1];
+            matrix[i * m + j] = if i > 0 && j + 1 < m { matrix[(i - 1) * m + j + 1] + first } else { first };
+        }
+    }
 }
 
 #[cfg(test)]

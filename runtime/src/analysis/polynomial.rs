@@ -24,10 +24,6 @@ pub(super) const CAPACITY: usize = 2 * MAX_DOF + 1;
 /// (or that is this small against the divisor) is too close to degenerate to count on.
 const STURM_TOLERANCE: f64 = 1e-9;
 
-/// Newton steps allowed in one bracket; each step at least halves the bracket or converges
-/// quadratically, so this is never reached for a bracket of doubles.
-const POLISH_STEPS: usize = 128;
-
 /// A polynomial `Σ c[k] x^k`, constant term first, with no trailing zero coefficients (the
 /// zero polynomial has none at all); the slots beyond its length are zero.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -210,35 +206,12 @@ impl Polynomial {
         }
         bernstein::isolate(&bernstein[..length], scratch, |root| {
             roots.push(match root {
-                Isolated::Bracket { lower, upper: end, rising } => self.polish(upper * lower, upper * end, rising),
+                Isolated::Bracket { lower, upper: end, rising, ends } => {
+                    bernstein::polish(|x| self.value_and_slope(x), (upper * lower, upper * end), rising, ends)
+                }
                 Isolated::At(t) => upper * t,
             })
         });
-    }
-
-    /// The root in `(a, b)`, where `p` changes sign (negative at `a` when `rising`), by Newton's
-    /// method that falls back to bisection whenever a step would leave the bracket.
-    fn polish(&self, mut a: f64, mut b: f64, rising: bool) -> f64 {
-        let mut x = 0.5 * (a + b);
-        for _ in 0..POLISH_STEPS {
-            let (value, slope) = self.value_and_slope(x);
-            if value == 0.0 {
-                return x;
-            }
-            if (value < 0.0) == rising {
-                a = x;
-            } else {
-                b = x;
-            }
-            let newton = x - value / slope;
-            let next = if a < newton && newton < b { newton } else { 0.5 * (a + b) };
-            let settled = (next - x).abs() <= f64::EPSILON * next.abs() || b - a <= 2.0 * f64::EPSILON * b.abs();
-            x = next;
-            if settled {
-                break;
-            }
-        }
-        x
     }
 }
 
