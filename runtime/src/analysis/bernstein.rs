@@ -22,8 +22,9 @@ const POLISH_STEPS: usize = 128;
 #[derive(Debug, Clone, Copy)]
 pub(super) enum Isolated {
     /// The only root in `(lower, upper)`, where the polynomial is negative just above
-    /// `lower` when `rising`, and its values at the two ends are `ends`.
-    Bracket { lower: f64, upper: f64, rising: bool, ends: (f64, f64) },
+    /// `lower` when `rising`; `start` is where its control polygon (the Bernstein
+    /// coefficients at t = i/d) crosses zero, close to the root.
+    Bracket { lower: f64, upper: f64, rising: bool, start: f64 },
     /// A root exactly at a point where the interval was halved.
     At(f64),
 }
@@ -70,8 +71,8 @@ pub(super) fn isolate(b: &[f64], scratch: &mut Scratch, mut found: impl FnMut(Is
             // An odd number of changes: the sign differs between the two ends.
             if changes % 2 == 1 {
                 let rising = first_nonzero(coefficients.iter()) < 0.0;
-                let ends = (coefficients[0], coefficients[degree]);
-                found(Isolated::Bracket { lower, upper: lower + width, rising, ends });
+                let start = lower + width * control_polygon_root(coefficients);
+                found(Isolated::Bracket { lower, upper: lower + width, rising, start });
             }
         } else if changes > 1 {
             de_casteljau_halves(coefficients, left, right);
@@ -93,19 +94,19 @@ pub(super) fn isolate(b: &[f64], scratch: &mut Scratch, mut found: impl FnMut(Is
 }
 
 /// The root in `(a, b)` of a function whose value and slope `value_and_slope` gives, which
-/// changes sign there (negative just above `a` when `rising`, `ends` its values at a and b),
-/// by Newton's method from the secant's root, falling back to bisection whenever a step would
-/// leave the bracket, to a bracket of a few ulps (of `b`'s at least).
+/// changes sign there (negative just above `a` when `rising`), by Newton's method from
+/// `start`, falling back to bisection whenever a step would leave the bracket, until a step
+/// or the bracket is below `tolerance` relative to the root (and to `b`, so that a root at 0
+/// ends the halving too).
 pub(super) fn polish(
     value_and_slope: impl Fn(f64) -> (f64, f64),
     (mut a, mut b): (f64, f64),
     rising: bool,
-    (at_a, at_b): (f64, f64),
+    start: f64,
+    tolerance: f64,
 ) -> f64 {
-    // Ulps of the bracket's upper end at least, so that a root at 0 ends the halving too.
-    let resolution = 2.0 * f64::EPSILON * b.abs();
-    let secant = a + (b - a) * at_a / (at_a - at_b);
-    let mut x = if a < secant && secant < b { secant } else { 0.5 * (a + b) };
+    let resolution = 2.0 * tolerance * b.abs();
+    let mut x = if a < start && start < b { start } else { 0.5 * (a + b) };
     for _ in 0..POLISH_STEPS {
         let (value, slope) = value_and_slope(x);
         if value == 0.0 {
@@ -126,6 +127,17 @@ pub(super) fn polish(
         }
     }
     x
+}
+
+/// Where the control polygon of `coefficients` (the points (i/d, b_i)) first crosses zero,
+/// in `[0, 1]`.
+fn control_polygon_root(coefficients: &[f64]) -> f64 {
+    let degree = (coefficients.len() - 1) as f64;
+    coefficients
+        .windows(2)
+        .enumerate()
+        .find(|(_, pair)| pair[0] * pair[1] <= 0.0 && pair[0] != pair[1])
+        .map_or(0.5, |(i, pair)| (i as f64 + pair[0] / (pair[0] - pair[1])) / degree)
 }
 
 /// The first non-zero value (0 when all are zero): the sign of the polynomial just inside

@@ -206,9 +206,13 @@ impl Polynomial {
         }
         bernstein::isolate(&bernstein[..length], scratch, |root| {
             roots.push(match root {
-                Isolated::Bracket { lower, upper: end, rising, ends } => {
-                    bernstein::polish(|x| self.value_and_slope(x), (upper * lower, upper * end), rising, ends)
-                }
+                Isolated::Bracket { lower, upper: end, rising, start } => bernstein::polish(
+                    |x| self.value_and_slope(x),
+                    (upper * lower, upper * end),
+                    rising,
+                    upper * start,
+                    f64::EPSILON,
+                ),
                 Isolated::At(t) => upper * t,
             })
         });
