@@ -150,9 +150,12 @@ impl CharacteristicPolynomial {
             return Err(AnalysisError::SpeedAboveLimit { what: "maximum speed", value: max_speed });
         }
         let mut functions = EventFunctions::new(self, sampled);
+        // One buffer for the roots of each function in turn.
+        let mut speeds = Vec::new();
         let mut crossings = Vec::new();
         for event in [Event::RealCrossing, Event::OscillatoryCrossing] {
-            functions.roots(event, max_speed, &mut crossings);
+            functions.roots(event, max_speed, &mut speeds);
+            crossings.extend(speeds.iter().map(|&speed| Crossing { speed, event }));
         }
         crossings.sort_by(|a, b| a.speed.total_cmp(&b.speed).then(a.event.cmp(&b.event)));
         let intervals = functions.stable_intervals(&crossings, max_speed);
@@ -163,7 +166,7 @@ impl CharacteristicPolynomial {
             capsize_speed: weave
                 .filter(|interval| interval.left_by == Some(Event::RealCrossing))
                 .map(|interval| interval.upper),
-            weave_birth_speed: weave_speed.and_then(|speed| functions.weave_birth(speed)),
+            weave_birth_speed: weave_speed.and_then(|speed| functions.weave_birth(speed, &mut speeds)),
             stable_range: weave.map(|interval| (interval.lower, interval.left_by.map(|_| interval.upper))),
             stable_intervals: intervals.iter().map(|interval| (interval.lower, interval.upper)).collect(),
         })
@@ -264,22 +267,22 @@ impl<'a> EventFunctions<'a> {
         bezout_determinant(&f[..length], &g[..length], &mut self.matrix)
     }
 
-    /// Appends the roots of `event`'s function in `(0, max_speed)`: those of its polynomial
-    /// in the speed, or where its degree is too high, the sign changes on the grid.
-    fn roots(&mut self, event: Event, max_speed: f64, crossings: &mut Vec<Crossing>) {
-        let mut speeds = Vec::new();
+    /// The roots of `event`'s function in `(0, max_speed)`, ascending, into `speeds` (cleared
+    /// first): those of its polynomial in the speed, or where its degree is too high, the sign
+    /// changes on the grid.
+    fn roots(&mut self, event: Event, max_speed: f64, speeds: &mut Vec<f64>) {
+        speeds.clear();
         let found = match (self.sampled, event) {
             (Some(_), _) => None,
             (None, Event::RealCrossing) => {
-                self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut self.isolation, &mut speeds)
+                self.polynomial.speed_polynomial(0).roots_below(max_speed, &mut self.isolation, speeds)
             }
-            (None, _) => self.interpolated_roots(event, max_speed, &mut speeds),
+            (None, _) => self.interpolated_roots(event, max_speed, speeds),
         };
         if found.is_none() {
             speeds.clear();
-            self.sampled_roots(event, max_speed, self.sampled.unwrap_or(BRACKET_STEP), &mut speeds);
+            self.sampled_roots(event, max_speed, self.sampled.unwrap_or(BRACKET_STEP), speeds);
         }
-        crossings.extend(speeds.into_iter().map(|speed| Crossing { speed, event }));
     }
 
     /// Appends the roots of `event`'s function (a resultant) in `(0, max_speed)`, ascending:
@@ -454,13 +457,12 @@ impl<'a> EventFunctions<'a> {
 
     /// Maximal stable intervals between consecutive crossings (sorted by speed).
     fn stable_intervals(&mut self, crossings: &[Crossing], max_speed: f64) -> Vec<StableInterval> {
-        let boundaries = iter::once((0.0, None))
-            .chain(crossings.iter().map(|crossing| (crossing.speed, Some(crossing.event))))
-            .chain(iter::once((max_speed, None)))
-            .collect::<Vec<_>>();
         let mut intervals: Vec<StableInterval> = Vec::new();
-        for pair in boundaries.windows(2) {
-            let ((lower, entered_by), (upper, left_by)) = (pair[0], pair[1]);
+        let mut from = (0.0, None);
+        let boundaries = crossings.iter().map(|crossing| (crossing.speed, Some(crossing.event)));
+        for to in boundaries.chain(iter::once((max_speed, None))) {
+            let ((lower, entered_by), (upper, left_by)) = (from, to);
+            from = to;
             // Crossings a few ulps apart (two events at one speed) bound no interval.
             if upper - lower <= 8.0 * f64::EPSILON * upper || !self.is_stable(0.5 * (lower + upper)) {
                 continue;
@@ -477,15 +479,13 @@ impl<'a> EventFunctions<'a> {
     }
 
     /// The highest collision of two real eigenvalues below `weave_speed` after which fewer
-    /// eigenvalues are real, judged at the midpoints between consecutive collisions.
-    fn weave_birth(&mut self, weave_speed: f64) -> Option<f64> {
-        let mut collisions = Vec::new();
-        self.roots(Event::Collision, weave_speed, &mut collisions);
-        let bounds: Vec<f64> =
-            iter::once(0.0).chain(collisions.iter().map(|c| c.speed)).chain(iter::once(weave_speed)).collect();
+    /// eigenvalues are real, judged at the midpoints between consecutive collisions;
+    /// `collisions` is a buffer for them.
+    fn weave_birth(&mut self, weave_speed: f64, collisions: &mut Vec<f64>) -> Option<f64> {
+        self.roots(Event::Collision, weave_speed, collisions);
         // Sturm's count of the real roots of p, or the eigenvalues' where it is unreliable.
-        let mut real_eigenvalues = |interval: &[f64]| {
-            let speed = 0.5 * (interval[0] + interval[1]);
+        let mut real_eigenvalues = |lower: f64, upper: f64| {
+            let speed = 0.5 * (lower + upper);
             let coefficients = &mut self.coefficients[..=self.polynomial.degree()];
             self.polynomial.coefficients_at(speed, coefficients);
             Polynomial::new(coefficients.iter().copied())
@@ -494,14 +494,16 @@ impl<'a> EventFunctions<'a> {
         };
         // From the top down, each interval's count computed once: usually only the two about
         // the highest collision are needed.
-        let mut intervals = bounds.windows(2).rev();
-        let mut above = intervals.next().map(&mut real_eigenvalues)?;
-        for (collision, interval) in collisions.iter().rev().zip(intervals) {
-            let below = real_eigenvalues(interval);
-            if above < below {
-                return Some(collision.speed);
+        let mut upper = weave_speed;
+        let mut above = None;
+        for (index, &collision) in collisions.iter().enumerate().rev() {
+            let above_count = *above.get_or_insert_with(|| real_eigenvalues(collision, upper));
+            let lower = if index == 0 { 0.0 } else { collisions[index - 1] };
+            let below = real_eigenvalues(lower, collision);
+            if above_count < below {
+                return Some(collision);
             }
-            above = below;
+            (upper, above) = (collision, Some(below));
         }
         None
     }

@@ -82,8 +82,11 @@ impl Polynomial {
         for (k, slot) in derivative[..degree].iter_mut().enumerate() {
             *slot = (k + 1) as f64 * self.coefficients[k + 1];
         }
-        let (mut previous, mut current) = (self.coefficients, derivative);
+        // Every read below is within the current lengths, so the slots beyond them may hold
+        // anything; the two buffers swap roles by reference.
         let (mut previous_length, mut current_length) = (self.length, trimmed_length(&derivative[..degree]));
+        let mut first = self.coefficients;
+        let (mut previous, mut current) = (&mut first, &mut derivative);
         let (mut at_minus_infinity, mut at_plus_infinity) = (0, 0);
         let signs = |coefficients: &[f64]| {
             let (lead, odd) = (coefficients[coefficients.len() - 1], (coefficients.len() - 1) % 2 == 1);
@@ -112,7 +115,6 @@ impl Polynomial {
                 }
             }
             previous_length = current_length - 1;
-            previous[previous_length..].fill(0.0);
             let remainder = &mut previous[..previous_length];
             let size = remainder.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
             let scale = current_part.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
