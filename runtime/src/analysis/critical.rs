@@ -15,17 +15,21 @@
 //! resultants are determinants of Bézout matrices (order n and 2n).
 //!
 //! The coefficients of `p` are polynomials in `v`, so both functions and the discriminant are
-//! too: det K(v) a polynomial in v², the resultants polynomials in v expanded once per design
-//! (products and sums of the coefficient polynomials, in the private module `polynomial`).
-//! Their roots on the speed range are isolated by Descartes' rule of signs and polished by
-//! Newton's method in their brackets; a quadratic in v², as det K(v) is for two coordinates,
-//! takes the closed form. A resultant's root is then refined on the function itself,
-//! evaluated from p's coefficients at one speed, which loses less to rounding than the
-//! expanded polynomial: one Newton step with the polynomial's slope, secant steps only where
-//! that step is long. Where a polynomial's degree is too high for the
-//! isolation to be accurate (the discriminant from three coordinates on), the function is
-//! sampled instead on a grid of [`BRACKET_STEP`] and each sign change refined by Brent's
-//! method; the tests compare both ways on 10 000 random designs.
+//! too, of degrees known from the structure of `p` (n(2n − 1) and 2n(2n − 1) in v, or about
+//! half that in v² when `p` is speed-symmetric). det K(v), a coefficient of p, is taken as it
+//! is, a polynomial in v² (closed form when quadratic, as for two coordinates). The
+//! resultants are never expanded: each is evaluated at degree + 1 Chebyshev points of the
+//! speed range (a small numeric Bézout determinant each; private module `interpolation`),
+//! which gives the polynomial exactly up to rounding, piece by piece above
+//! [`DEFAULT_MAX_SPEED`]; its Bernstein coefficients isolate the roots by Descartes' rule of
+//! signs (module `bernstein`) and Newton's method polishes them on the interpolant. Each root
+//! is then refined on the function itself, evaluated from p's coefficients at one speed, since
+//! the interpolant carries the rounding of the largest values on its interval: one Newton step
+//! with the interpolant's slope, secant steps where that step is long, and a bracket with
+//! Brent's method where those leave its neighbourhood. Where a degree exceeds what the
+//! interpolation handles (the discriminant from four coordinates on), the function is sampled
+//! instead on a grid of [`BRACKET_STEP`] and each sign change refined by Brent's method; the
+//! tests compare both ways on 10 000 random designs.
 //!
 //! The intervals between consecutive crossings are classified at their midpoints by the
 //! Liénard–Chipart criterion, the collisions below the weave speed by the number of real
