@@ -298,7 +298,6 @@ impl<'a> EventFunctions<'a> {
         if degree > interpolation::MAX_DEGREE {
             return None;
         }
-        let growth = PIECE_GROWTH.powf(1.0 / degree.max(1) as f64);
         let upper = shape.variable(max_speed);
         let (mut lower, mut end) = (0.0, shape.variable(FIRST_PIECE.min(max_speed)));
         let mut values = [0.0; interpolation::MAX_DEGREE + 1];
@@ -322,6 +321,7 @@ impl<'a> EventFunctions<'a> {
                 speeds.push(shape.speed(end));
             }
             values[0] = values[degree];
+            let growth = PIECE_GROWTH.powf(1.0 / degree.max(1) as f64);
             (lower, end) = (end, (end * growth).min(upper));
         }
     }
