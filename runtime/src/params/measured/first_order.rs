@@ -1,7 +1,7 @@
 //! First-order uncertainty arithmetic: a value with its gradient over the independent
-//! measured inputs (forward mode, dense, a block of inputs at a time), so that quantities derived from shared
-//! measurements stay correlated. [`Real`] lets Moore's method run on it and on plain `f64`
-//! (for Monte Carlo samples) from one source.
+//! measured inputs (forward mode, dense over a block of inputs), so that quantities derived
+//! from shared measurements stay correlated. [`Real`] lets Moore's method run on it and on
+//! plain `f64` (for Monte Carlo samples) from one source.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
