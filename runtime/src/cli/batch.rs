@@ -237,10 +237,10 @@ impl Batch<'_> {
             });
             let pieces = pieces?;
             for piece in &pieces {
-                if let Some((number, first)) = &piece.first_warning {
-                    if warned == 0 {
-                        warnings::warn(format!("{name} line {number}: {}", first.trim_start_matches(ROW_PREFIX)));
-                    }
+                if let Some((number, first)) = &piece.first_warning
+                    && warned == 0
+                {
+                    warnings::warn(format!("{name} line {number}: {}", first.trim_start_matches(ROW_PREFIX)));
                 }
                 warned += piece.warned;
             }
@@ -519,10 +519,10 @@ impl Analyser {
     /// The first warning of a row that [`Analyser::analyse`] found warned, written out: the
     /// geometry's, else the design's. Its parameter vector is the one last analysed.
     fn first_warning(&self, values: &[f64]) -> String {
-        if let RowDesign::Geometry { overrides, .. } = &self.rows {
-            if let Some(first) = overrides.benchmark_parameters(values).ok().and_then(|(_, w)| w.into_iter().next()) {
-                return format!("{ROW_PREFIX}{first}");
-            }
+        if let RowDesign::Geometry { overrides, .. } = &self.rows
+            && let Some(first) = overrides.benchmark_parameters(values).ok().and_then(|(_, w)| w.into_iter().next())
+        {
+            return format!("{ROW_PREFIX}{first}");
         }
         let warnings = self.designs.warnings(&self.parameters, ROW);
         warnings.ok().and_then(|w| w.into_iter().next()).map_or_else(String::new, |first| first.to_string())

@@ -26,7 +26,7 @@ pub(crate) use benchmark_bodies::Body;
 pub use library::BENCHMARK_PARAMETERS;
 
 use std::borrow::Cow;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::path::Path;
 
@@ -41,13 +41,20 @@ pub struct ParameterSet {
     // Hashed, because validation and evaluation look every parameter up by name; a model's
     // names are kept borrowed, so a set built from them allocates no key.
     values: HashMap<Cow<'static, str>, f64, BuildHasherDefault<NameHasher>>,
-    uncertainties: BTreeMap<Cow<'static, str>, f64>,
+    uncertainties: HashMap<Cow<'static, str>, f64, BuildHasherDefault<NameHasher>>,
 }
 
 impl ParameterSet {
     /// An empty set; `source` names where its values come from.
     pub fn new(source: impl Into<String>) -> Self {
         Self { source: source.into(), ..Self::default() }
+    }
+
+    /// Room for `additional` more parameters and uncertainties: a set filled at once
+    /// allocates once.
+    pub(crate) fn reserve(&mut self, additional: usize) {
+        self.values.reserve(additional);
+        self.uncertainties.reserve(additional);
     }
 
     /// The value of the parameter `name` (SI units), if the set has it.
@@ -90,15 +97,20 @@ impl ParameterSet {
 
     /// Names and values in name order.
     pub fn iter(&self) -> impl Iterator<Item = (&str, f64)> {
-        let mut entries: Vec<(&str, f64)> = self.values.iter().map(|(k, v)| (k.as_ref(), *v)).collect();
-        entries.sort_unstable_by(|a, b| a.0.cmp(b.0));
-        entries.into_iter()
+        in_name_order(&self.values)
     }
 
     /// Names and standard uncertainties, in name order, of the values that have one.
     pub fn uncertainties(&self) -> impl Iterator<Item = (&str, f64)> {
-        self.uncertainties.iter().map(|(k, v)| (k.as_ref(), *v))
+        in_name_order(&self.uncertainties)
     }
+}
+
+/// A table's entries sorted by name.
+fn in_name_order<'a, S>(table: &'a HashMap<Cow<'static, str>, f64, S>) -> impl Iterator<Item = (&'a str, f64)> {
+    let mut entries: Vec<(&str, f64)> = table.iter().map(|(k, v)| (k.as_ref(), *v)).collect();
+    entries.sort_unstable_by(|a, b| a.0.cmp(b.0));
+    entries.into_iter()
 }
 
 /// FNV-1a: parameter names (and the keys of raw measurement files) are a few bytes, for which it is several times quicker than the
@@ -118,6 +130,11 @@ impl Hasher for NameHasher {
         for &byte in bytes {
             self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
         }
+    }
+
+    /// A length prefix (of a hashed slice) in one step rather than byte by byte.
+    fn write_usize(&mut self, n: usize) {
+        self.0 = (self.0 ^ n as u64).wrapping_mul(0x0100_0000_01b3);
     }
 
     fn finish(&self) -> u64 {

@@ -112,6 +112,7 @@ fn streamed_json_carries_the_warnings_of_the_command() {
 
 /// Peak resident memory (bytes) of one run of the binary with standard output discarded.
 #[cfg(target_os = "linux")]
+#[allow(clippy::zombie_processes, reason = "reaped by wait4, which also reports its peak memory")]
 fn peak_memory(args: &[&str]) -> u64 {
     let child = Command::new(BIN).args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
     let pid = child.id() as libc::pid_t;

@@ -127,6 +127,7 @@ impl Measurements {
             }
         };
         let mut parameters = ParameterSet::new(&self.readings.source);
+        parameters.reserve(BENCHMARK_PARAMETERS.len());
         let mut sensitivities = Vec::with_capacity(BENCHMARK_PARAMETERS.len());
         for ((name, quantity), gradient) in BENCHMARK_PARAMETERS.iter().zip(&derived.benchmark).zip(benchmark) {
             parameters.set_static(name, quantity.value);
@@ -160,6 +161,7 @@ impl Measurements {
         }
         let derived = moore::derive::<f64>(&self.plan, &Quantities::values(&self.readings, values))?;
         let mut parameters = ParameterSet::new(&self.readings.source);
+        parameters.reserve(BENCHMARK_PARAMETERS.len());
         for (name, value) in BENCHMARK_PARAMETERS.iter().zip(derived.benchmark) {
             parameters.set_static(name, value);
         }

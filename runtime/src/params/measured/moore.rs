@@ -10,13 +10,13 @@
 //! and torsional periods, the torsional stiffness from the calibration rod; the in-plane
 //! inertias by least squares over the orientations.
 
-use std::collections::BTreeMap;
 use std::f64::consts::PI;
+use std::fmt;
 use std::marker::PhantomData;
 use std::ops::Range;
 
 use super::first_order::Real;
-use super::reader::Readings;
+use super::reader::{KeyName, Readings};
 use crate::params::{BENCHMARK_PARAMETERS, ParamError};
 
 /// How the frame's fundamental geometry was measured.
@@ -31,9 +31,9 @@ enum GeometryStyle {
 /// One hanging orientation of a part: the keys of its angle, distance and period.
 #[derive(Debug, Clone)]
 struct Orientation {
-    alpha: String,
-    distance: String,
-    period: String,
+    alpha: KeyName,
+    distance: KeyName,
+    period: KeyName,
 }
 
 /// A part hung as a pendulum: `B` (rear frame), `H` (fork and handlebar), or, for a split
@@ -42,8 +42,8 @@ struct Orientation {
 struct Part {
     letter: char,
     /// The keys of its mass and compound pendulum period.
-    mass: String,
-    compound_period: String,
+    mass: KeyName,
+    compound_period: KeyName,
     orientations: Vec<Orientation>,
 }
 
@@ -139,7 +139,7 @@ fn measurement_error(readings: &Readings, line: Option<usize>, message: String) 
 
 impl Plan {
     pub fn new(readings: &Readings) -> Result<Self, ParamError> {
-        if !readings.keys.keys().any(|key| key.starts_with("Tc") || key.starts_with("Tt")) {
+        if !readings.keys.keys().any(|key| key.as_bytes().starts_with(b"Tc") || key.as_bytes().starts_with(b"Tt")) {
             return Err(measurement_error(
                 readings,
                 None,
@@ -150,12 +150,12 @@ impl Plan {
             ));
         }
         let parts = orientations(readings)?;
-        let split_fork = parts.keys().any(|letter| matches!(letter, 'S' | 'G'))
-            || readings.keys.contains_key("mS")
-            || readings.keys.contains_key("mG");
+        let split_fork = parts.iter().any(|(letter, _)| matches!(letter, 'S' | 'G'))
+            || readings.key("mS").is_some()
+            || readings.key("mG").is_some();
         let letters: &[char] = if split_fork { &['B', 'S', 'G'] } else { &['B', 'H'] };
-        for (&letter, orientations) in &parts {
-            if !letters.contains(&letter) {
+        for (letter, orientations) in &parts {
+            if !letters.contains(letter) {
                 let (line, key) = &orientations[0];
                 let expected = if split_fork {
                     "the fork is measured split (mS, mG): the parts are B, S (fork) and G (handlebar)"
@@ -171,24 +171,23 @@ impl Plan {
         }
         let mut required: Vec<(&str, &str)> = ALWAYS.to_vec();
         required.push(ROD_PERIOD);
-        let geometry =
-            if readings.keys.contains_key("w") { GeometryStyle::HeadTube } else { GeometryStyle::TableHeights };
+        let geometry = if readings.key("w").is_some() { GeometryStyle::HeadTube } else { GeometryStyle::TableHeights };
         required.extend(if geometry == GeometryStyle::HeadTube { &HEAD_TUBE[..] } else { &TABLE_HEIGHTS[..] });
         required.extend(if split_fork { &SPLIT_FORK[..] } else { &WHOLE_FORK[..] });
-        let flywheel = readings.keys.contains_key("mD");
+        let flywheel = readings.key("mD").is_some();
         if flywheel {
             required.extend(FLYWHEEL);
         }
-        let clamp = CLAMP.iter().any(|(key, _)| readings.keys.contains_key(*key));
+        let clamp = CLAMP.iter().any(|(key, _)| readings.key(*key).is_some());
         if clamp {
             required.extend(CLAMP);
         }
-        if let Some((key, what)) = required.iter().find(|(key, _)| !readings.keys.contains_key(*key)) {
+        if let Some((key, what)) = required.iter().find(|(key, _)| readings.key(*key).is_none()) {
             return Err(measurement_error(readings, None, format!("missing `{key}`, {what}")));
         }
         let mut planned = Vec::new();
         for &letter in letters {
-            let hung = parts.get(&letter).map_or(&[][..], Vec::as_slice);
+            let hung = parts.iter().find(|(hung, _)| *hung == letter).map_or(&[][..], |(_, keys)| keys);
             if hung.len() < LEAST_ORIENTATIONS {
                 let keys: Vec<&str> = hung.iter().map(|(_, key)| key.as_str()).collect();
                 return Err(measurement_error(
@@ -204,16 +203,21 @@ impl Plan {
                     ),
                 ));
             }
+            let mut buffer = [0; 4];
+            let letter_text: &str = letter.encode_utf8(&mut buffer);
             let mut part = Part {
                 letter,
-                mass: format!("m{letter}"),
-                compound_period: format!("Tc{letter}1"),
-                orientations: Vec::new(),
+                mass: KeyName::joined(&["m", letter_text]),
+                compound_period: KeyName::joined(&["Tc", letter_text, "1"]),
+                orientations: Vec::with_capacity(hung.len()),
             };
             for (line, alpha) in hung {
                 let suffix = &alpha["alpha".len()..];
-                let orientation =
-                    Orientation { alpha: alpha.clone(), distance: format!("a{suffix}"), period: format!("Tt{suffix}") };
+                let orientation = Orientation {
+                    alpha: alpha.clone(),
+                    distance: KeyName::joined(&["a", suffix]),
+                    period: KeyName::joined(&["Tt", suffix]),
+                };
                 for (key, what) in [
                     (
                         &orientation.distance,
@@ -221,7 +225,7 @@ impl Plan {
                     ),
                     (&orientation.period, "the torsional pendulum period in that orientation (s)"),
                 ] {
-                    if !readings.keys.contains_key(key.as_str()) {
+                    if readings.key(key).is_none() {
                         return Err(measurement_error(
                             readings,
                             Some(*line),
@@ -239,7 +243,7 @@ impl Plan {
         let flywheel_mass = flywheel.then_some("mD");
         let mut ranks = vec![None; readings.values.len()];
         for key in required.iter().map(|(key, _)| *key).chain(orientation_keys).chain(flywheel_mass) {
-            let entry = readings.keys[key];
+            let entry = readings.key(key).expect("a required key");
             ranks[entry.first..entry.first + entry.count].fill(Some(0));
         }
         for (read, rank) in ranks.iter_mut().flatten().enumerate() {
@@ -249,10 +253,14 @@ impl Plan {
     }
 }
 
-/// The `alphaXn` keys by part letter, in the order of n, with their lines.
-fn orientations(readings: &Readings) -> Result<BTreeMap<char, Vec<(usize, String)>>, ParamError> {
-    let mut parts: BTreeMap<char, Vec<(usize, u32, String)>> = BTreeMap::new();
-    for (key, entry) in readings.keys.iter().filter(|(key, _)| key.starts_with("alpha")) {
+/// The orientation angles of a part: their lines and keys.
+type HungKeys = Vec<(usize, KeyName)>;
+
+/// The `alphaXn` keys by part letter (in letter order), each part's in the order of n, with
+/// their lines.
+fn orientations(readings: &Readings) -> Result<Vec<(char, HungKeys)>, ParamError> {
+    let mut angles: Vec<(char, u32, usize, &KeyName)> = Vec::new();
+    for (key, entry) in readings.keys.iter().filter(|(key, _)| key.as_bytes().starts_with(b"alpha")) {
         let rest = &key["alpha".len()..];
         let mut chars = rest.chars();
         let letter = chars.next().filter(char::is_ascii_uppercase);
@@ -264,15 +272,17 @@ fn orientations(readings: &Readings) -> Result<BTreeMap<char, Vec<(usize, String
                 format!("`{key}`: an orientation angle is named `alpha` + part letter + number, e.g. `alphaB1`"),
             ));
         };
-        parts.entry(letter).or_default().push((entry.line, number, key.clone()));
+        angles.push((letter, number, entry.line, key));
     }
-    Ok(parts
-        .into_iter()
-        .map(|(letter, mut keys)| {
-            keys.sort_by_key(|(_, number, _)| *number);
-            (letter, keys.into_iter().map(|(line, _, key)| (line, key)).collect())
-        })
-        .collect())
+    angles.sort_unstable_by_key(|&(letter, number, ..)| (letter, number));
+    let mut parts: Vec<(char, HungKeys)> = Vec::new();
+    for (letter, _, line, key) in angles {
+        match parts.last_mut() {
+            Some((last, keys)) if *last == letter => keys.push((line, key.clone())),
+            _ => parts.push((letter, vec![(line, key.clone())])),
+        }
+    }
+    Ok(parts)
 }
 
 /// The readings of a file as values of one arithmetic: a key's quantity is the mean of its
@@ -298,12 +308,9 @@ impl<'a, R: Real> Quantities<'a, R> {
         Self { readings, values: &readings.values, ranks: &plan.ranks, lanes, arithmetic: PhantomData }
     }
 
-    fn get(&self, key: &str) -> Result<R, ParamError> {
-        let entry = self
-            .readings
-            .keys
-            .get(key)
-            .ok_or_else(|| measurement_error(self.readings, None, format!("missing `{key}`")))?;
+    fn get(&self, key: &(impl AsRef<[u8]> + fmt::Display + ?Sized)) -> Result<R, ParamError> {
+        let entry =
+            self.readings.key(key).ok_or_else(|| measurement_error(self.readings, None, format!("missing `{key}`")))?;
         let input = |i: usize| {
             let lane = match self.ranks.get(i) {
                 Some(Some(rank)) => self.lanes.contains(rank).then(|| rank - self.lanes.start),
@@ -328,7 +335,7 @@ impl<'a, R: Real> Quantities<'a, R> {
     }
 
     fn line_error(&self, key: &str, message: String) -> ParamError {
-        measurement_error(self.readings, self.readings.keys.get(key).map(|entry| entry.line), message)
+        measurement_error(self.readings, self.readings.key(key).map(|entry| entry.line), message)
     }
 }
 
@@ -344,11 +351,12 @@ fn torsional_pendulum_inertia<R: Real>(k: &R, t: &R) -> R {
     t.squared() * k / (4.0 * PI * PI)
 }
 
-/// A part's in-plane geometry and pendulum lines.
-struct Lines<R> {
-    slopes: Vec<R>,
-    intercepts: Vec<R>,
-    betas: Vec<R>,
+/// The line through a part's mass centre in one orientation, in benchmark axes.
+struct Line<R> {
+    slope: R,
+    intercept: R,
+    /// The angle from the bicycle's x axis to the pendulum's.
+    beta: R,
 }
 
 /// The wheel radii, the steer axis tilt and the wheelbase.
@@ -392,11 +400,11 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let g = q.get("g")?;
     // By part, in the plan's order.
     let mut centres: Vec<(R, R)> = Vec::with_capacity(plan.parts.len());
-    let mut betas: Vec<Vec<R>> = Vec::with_capacity(plan.parts.len());
+    let mut part_lines: Vec<Vec<Line<R>>> = Vec::with_capacity(plan.parts.len());
     for part in &plan.parts {
         let lines = pendulum_lines(q, part, &frame, handlebar_reference.as_ref())?;
         centres.push(mass_centre(q, part, &lines)?);
-        betas.push(lines.betas);
+        part_lines.push(lines);
     }
     let index = |letter: char| plan.parts.iter().position(|part| part.letter == letter).expect("a planned part");
     let centre = |letter: char| centres[index(letter)].clone();
@@ -413,7 +421,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
     let i_rxx = torsional_pendulum_inertia(&stiffness, &q.get("TtR1")?);
 
     let mut inertias: Vec<[R; 4]> = Vec::with_capacity(plan.parts.len()); // xx, yy, zz, xz, by part
-    for (part, betas) in plan.parts.iter().zip(&betas) {
+    for (part, lines) in plan.parts.iter().zip(&part_lines) {
         let (x, z) = centre(part.letter);
         // The pivot, on the wheel axle (or, for the handlebar, its reference point), to the
         // mass centre.
@@ -429,7 +437,7 @@ pub(super) fn derive<R: Real>(plan: &Plan, q: &Quantities<R>) -> Result<Derived<
             .iter()
             .map(|orientation| Ok(torsional_pendulum_inertia(&stiffness, &q.get(&orientation.period)?)))
             .collect::<Result<_, ParamError>>()?;
-        let [i_xx, i_xz, i_zz] = in_plane_inertia(q, part, &moments, betas)?;
+        let [i_xx, i_xz, i_zz] = in_plane_inertia(q, part, &moments, lines)?;
         inertias.push([i_xx, i_yy, i_zz, i_xz]);
     }
 
@@ -538,15 +546,14 @@ fn table_geometry<R: Real>(q: &Quantities<R>, r_f: &R, r_r: &R) -> Result<(R, R,
     Ok((lam, w, b))
 }
 
-/// The line through a part's mass centre in each orientation, in benchmark axes: slope,
-/// z-intercept and β, the angle from the bicycle's x axis to the pendulum's.
+/// The line through a part's mass centre in each of its orientations.
 fn pendulum_lines<R: Real>(
     q: &Quantities<R>,
     part: &Part,
     frame: &Frame<R>,
     handlebar_reference: Option<&(R, R)>,
-) -> Result<Lines<R>, ParamError> {
-    let mut lines = Lines { slopes: Vec::new(), intercepts: Vec::new(), betas: Vec::new() };
+) -> Result<Vec<Line<R>>, ParamError> {
+    let mut lines = Vec::with_capacity(part.orientations.len());
     for orientation in &part.orientations {
         let beta = frame.lam.clone() - q.get(&orientation.alpha)? * (PI / 180.0);
         let offset = -(q.get(&orientation.distance)? / beta.cos());
@@ -555,20 +562,18 @@ fn pendulum_lines<R: Real>(
             ('G', Some((u1, u2))) => offset - (frame.r_f.clone() + u2) + (frame.w.clone() - u1) * beta.tan(),
             _ => offset - &frame.r_f + frame.w.clone() * beta.tan(),
         };
-        lines.slopes.push(-beta.tan());
-        lines.intercepts.push(intercept);
-        lines.betas.push(beta);
+        lines.push(Line { slope: -beta.tan(), intercept, beta });
     }
     Ok(lines)
 }
 
 /// The mean of the pairwise intersections of a part's lines.
-fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Result<(R, R), ParamError> {
-    let n = lines.slopes.len();
+fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &[Line<R>]) -> Result<(R, R), ParamError> {
+    let n = lines.len();
     let (mut x_sum, mut z_sum) = (R::constant(0.0), R::constant(0.0));
     for i in 0..n {
         for j in i + 1..n {
-            let (m_i, m_j) = (&lines.slopes[i], &lines.slopes[j]);
+            let (m_i, m_j) = (&lines[i].slope, &lines[j].slope);
             let spread = m_j.clone() - m_i;
             if spread.value().abs() <= 1e-9 * (1.0 + m_i.value().abs().max(m_j.value().abs())) {
                 let (first, second) = (&part.orientations[i].alpha, &part.orientations[j].alpha);
@@ -580,8 +585,8 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
                     ),
                 ));
             }
-            let x = (lines.intercepts[i].clone() - &lines.intercepts[j]) / spread;
-            z_sum = z_sum + &lines.intercepts[i] + m_i.clone() * &x;
+            let x = (lines[i].intercept.clone() - &lines[j].intercept) / spread;
+            z_sum = z_sum + &lines[i].intercept + m_i.clone() * &x;
             x_sum = x_sum + x;
         }
     }
@@ -595,11 +600,16 @@ fn mass_centre<R: Real>(q: &Quantities<R>, part: &Part, lines: &Lines<R>) -> Res
 /// The normal equations AᵀA x = AᵀJ are solved on the values; the derivatives follow from
 /// the implicit-function theorem on F(x) = Aᵀ(A x − J) = 0, dx = −(AᵀA)⁻¹ dF, with dF the
 /// gradient of F evaluated at the solution (a third of the operations of solving in `R`).
-fn in_plane_inertia<R: Real>(q: &Quantities<R>, part: &Part, moments: &[R], betas: &[R]) -> Result<[R; 3], ParamError> {
-    let rows: Vec<[R; 3]> = betas
+fn in_plane_inertia<R: Real>(
+    q: &Quantities<R>,
+    part: &Part,
+    moments: &[R],
+    lines: &[Line<R>],
+) -> Result<[R; 3], ParamError> {
+    let rows: Vec<[R; 3]> = lines
         .iter()
-        .map(|beta| {
-            let (s, c) = (beta.sin(), beta.cos());
+        .map(|line| {
+            let (s, c) = (line.beta.sin(), line.beta.cos());
             [c.squared(), s.clone() * &c * -2.0, s.squared()]
         })
         .collect();

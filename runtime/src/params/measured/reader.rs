@@ -2,9 +2,12 @@
 //! values without `+/-`, `#` comments, and comma lists of repeated measurements
 //! (`dF = a+/-s, b+/-s`), each reading an independent input.
 
+use std::borrow::Borrow;
 use std::collections::HashMap;
 use std::collections::hash_map::Entry;
-use std::hash::BuildHasherDefault;
+use std::fmt;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
+use std::ops::Deref;
 
 use crate::params::{NameHasher, ParamError};
 
@@ -23,7 +26,97 @@ pub(super) struct Readings {
     pub source: String,
     pub values: Vec<f64>,
     pub stds: Vec<f64>,
-    pub keys: HashMap<String, Key, BuildHasherDefault<NameHasher>>,
+    pub keys: HashMap<KeyName, Key, BuildHasherDefault<NameHasher>>,
+}
+
+/// The name of a key, inline when it is as short as the keys of the files are (`alphaB1`,
+/// `TcH1`), so that reading a file and planning it allocate none; a longer one on the heap.
+/// Tables of them are looked up by the bytes of the name sought.
+#[derive(Clone, PartialEq, Eq)]
+pub(super) struct KeyName(Spelling);
+
+#[derive(Clone, PartialEq, Eq)]
+enum Spelling {
+    Short { len: u8, bytes: [u8; SHORT_KEY] },
+    Long(Box<str>),
+}
+
+/// The longest key kept inline.
+const SHORT_KEY: usize = 22;
+
+impl KeyName {
+    /// The name that is `pieces` one after another.
+    pub fn joined(pieces: &[&str]) -> Self {
+        let len: usize = pieces.iter().map(|piece| piece.len()).sum();
+        if len > SHORT_KEY {
+            return Self(Spelling::Long(pieces.concat().into_boxed_str()));
+        }
+        let (mut bytes, mut end) = ([0; SHORT_KEY], 0);
+        for piece in pieces {
+            bytes[end..end + piece.len()].copy_from_slice(piece.as_bytes());
+            end += piece.len();
+        }
+        Self(Spelling::Short { len: len as u8, bytes })
+    }
+
+    pub fn as_bytes(&self) -> &[u8] {
+        match &self.0 {
+            Spelling::Short { len, bytes } => &bytes[..usize::from(*len)],
+            Spelling::Long(name) => name.as_bytes(),
+        }
+    }
+
+    pub fn as_str(&self) -> &str {
+        match &self.0 {
+            // Copied whole from `str`s, so valid UTF-8: the fallback is never taken.
+            Spelling::Short { len, bytes } => std::str::from_utf8(&bytes[..usize::from(*len)]).unwrap_or_default(),
+            Spelling::Long(name) => name,
+        }
+    }
+}
+
+impl From<&str> for KeyName {
+    fn from(name: &str) -> Self {
+        Self::joined(&[name])
+    }
+}
+
+impl Deref for KeyName {
+    type Target = str;
+    fn deref(&self) -> &str {
+        self.as_str()
+    }
+}
+
+/// Hashed and compared as its bytes, so that a table of them is looked up by `&[u8]`.
+impl Hash for KeyName {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.as_bytes().hash(state);
+    }
+}
+
+impl Borrow<[u8]> for KeyName {
+    fn borrow(&self) -> &[u8] {
+        self.as_bytes()
+    }
+}
+
+impl AsRef<[u8]> for KeyName {
+    fn as_ref(&self) -> &[u8] {
+        self.as_bytes()
+    }
+}
+
+impl fmt::Display for KeyName {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(self)
+    }
+}
+
+impl fmt::Debug for KeyName {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
+    }
 }
 
 /// Readings that cannot be physical, by key: what they must be.
@@ -110,7 +203,7 @@ impl Readings {
             self.stds.push(std);
         }
         let count = self.values.len() - first;
-        match self.keys.entry(key.to_string()) {
+        match self.keys.entry(KeyName::from(key)) {
             Entry::Occupied(entry) => Err(ParamError::DuplicateKey {
                 source: self.source.clone(),
                 line,
@@ -163,12 +256,17 @@ impl Readings {
         }
     }
 
+    /// The entry of the key `name`, if the file has it.
+    pub fn key(&self, name: &(impl AsRef<[u8]> + ?Sized)) -> Option<Key> {
+        self.keys.get(name.as_ref()).copied()
+    }
+
     /// The name of every reading, in file order: its key, with its index in a list (`dF[1]`).
     pub fn names(&self) -> Vec<String> {
         let mut names = vec![String::new(); self.values.len()];
         for (key, entry) in &self.keys {
             for (index, name) in names[entry.first..entry.first + entry.count].iter_mut().enumerate() {
-                *name = if entry.count == 1 { key.clone() } else { format!("{key}[{index}]") };
+                *name = if entry.count == 1 { key.to_string() } else { format!("{key}[{index}]") };
             }
         }
         names
@@ -235,7 +333,7 @@ mod tests {
         assert_eq!(readings.names(), ["nF[0]", "nF[1]", "dF[0]", "dF[1]", "g"]);
         assert_eq!((readings.values[3], readings.stds[3]), (8.884, 0.005));
         assert_eq!(readings.stds[0], 0.0);
-        let key = readings.keys["dF"];
+        let key = readings.key("dF").unwrap();
         assert_eq!((key.line, key.first, key.count), (4, 2, 2));
     }
 

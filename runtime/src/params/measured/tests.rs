@@ -75,7 +75,7 @@ fn quantities(estimate: &Estimate) -> BTreeMap<String, (f64, f64)> {
 fn depends_on_solved_tilt(measurements: &Measurements, estimate: &Estimate, name: &str) -> bool {
     let Some((_, gradient)) = estimate.sensitivities.iter().find(|(parameter, _)| *parameter == name) else {
         // An extra quantity: of the split fork's parts all but the masses depend on λ.
-        return measurements.readings.keys.contains_key("h1") && !name.starts_with('m') && !name.ends_with("cl");
+        return measurements.readings.key("h1").is_some() && !name.starts_with('m') && !name.ends_with("cl");
     };
     measurements.inputs().iter().zip(gradient).any(|(input, derivative)| {
         let key = input.name.split('[').next().unwrap();
