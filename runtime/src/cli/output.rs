@@ -8,7 +8,7 @@
 //! closes the pipe early ends the program quietly by SIGPIPE, as for other Unix tools.)
 
 use std::fmt;
-use std::io::{self, BufWriter, IsTerminal, Stdout, Write};
+use std::io::{self, BufWriter, IsTerminal, Write};
 use std::sync::{Mutex, MutexGuard, OnceLock, PoisonError};
 
 use serde_json::Value;
@@ -24,22 +24,39 @@ static SINK: Mutex<Sink> = Mutex::new(Sink { writer: None, failure: None });
 static PRETTY: OnceLock<bool> = OnceLock::new();
 
 struct Sink {
-    writer: Option<BufWriter<Stdout>>,
+    writer: Option<BufWriter<Box<dyn Write + Send>>>,
     failure: Option<String>,
 }
 
 impl Sink {
-    fn write(&mut self, write: impl FnOnce(&mut BufWriter<Stdout>) -> io::Result<()>) -> Result<(), String> {
+    fn write(
+        &mut self,
+        write: impl FnOnce(&mut BufWriter<Box<dyn Write + Send>>) -> io::Result<()>,
+    ) -> Result<(), String> {
         if let Some(failure) = &self.failure {
             return Err(failure.clone());
         }
-        let writer = self.writer.get_or_insert_with(|| BufWriter::with_capacity(BUFFER, io::stdout()));
+        let writer = self.writer.get_or_insert_with(|| BufWriter::with_capacity(BUFFER, unbuffered_stdout()));
         write(writer).map_err(|e| {
             let failure = cannot_write(&e);
             self.failure = Some(failure.clone());
             failure
         })
     }
+}
+
+/// Standard output without the standard library's line buffering, which would scan every
+/// block for its last line end and copy the rest: a duplicate of its descriptor where there
+/// is one.
+fn unbuffered_stdout() -> Box<dyn Write + Send> {
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        if let Ok(descriptor) = io::stdout().as_fd().try_clone_to_owned() {
+            return Box::new(std::fs::File::from(descriptor));
+        }
+    }
+    Box::new(io::stdout())
 }
 
 fn cannot_write(error: &io::Error) -> String {
