@@ -118,6 +118,11 @@ pub(super) fn polish(
             b = x;
         }
         let newton = x - value / slope;
+        // A step below the rounding of x: x is the root (stepping on could land on the far
+        // side of the bracket end just set to x, and bisect away from it).
+        if (newton - x).abs() <= f64::EPSILON * x.abs() {
+            return newton;
+        }
         let next = if a < newton && newton < b { newton } else { 0.5 * (a + b) };
         let settled =
             (next - x).abs() <= f64::EPSILON * next.abs() || b - a <= resolution.max(2.0 * f64::EPSILON * b.abs());

@@ -151,6 +151,27 @@ impl Interpolant {
         b[0]
     }
 
+    /// For a quadratic (the weave's Hurwitz determinant of two coordinates, in v²), its root
+    /// in `(lower, upper)` of `[0, 1]` in closed form, where it has one there: the stable
+    /// quadratic formula on a₀ + a₁x + a₂(2x² − 1) with x = 2t − 1, so that the polish
+    /// starts at the root instead of stepping to it.
+    fn quadratic_root(&self, lower: f64, upper: f64) -> Option<f64> {
+        if self.length != 3 {
+            return None;
+        }
+        let (a, b, c) = (2.0 * self.chebyshev[2], self.chebyshev[1], self.chebyshev[0] - self.chebyshev[2]);
+        let discriminant = b * b - 4.0 * a * c;
+        // A linear or root-free quadratic, or a NaN, keeps the bracket's own start.
+        if a == 0.0 || discriminant.is_nan() || discriminant < 0.0 {
+            return None;
+        }
+        let q = -0.5 * (b + discriminant.sqrt().copysign(b));
+        if q == 0.0 {
+            return None;
+        }
+        [q / a, c / q].into_iter().map(|x| 0.5 * (x + 1.0)).find(|&t| lower < t && t < upper)
+    }
+
     /// Appends the roots of odd multiplicity in the open interval, ascending, each to
     /// `POLISH_TOLERANCE` relative.
     pub(super) fn roots(&self, scratch: &mut Scratch, roots: &mut Vec<f64>) {
@@ -161,7 +182,7 @@ impl Interpolant {
                     |u| self.value_and_slope(u),
                     (to_u(lower), to_u(upper)),
                     rising,
-                    to_u(start),
+                    to_u(self.quadratic_root(lower, upper).unwrap_or(start)),
                     POLISH_TOLERANCE,
                 ),
                 Isolated::At(t) => to_u(t),
@@ -198,6 +219,26 @@ mod tests {
             assert_eq!(found.len(), roots.len(), "degree {degree}: {found:?}");
             for (got, expected) in found.iter().zip(roots) {
                 assert!((got - expected).abs() <= 1e-11 * expected, "degree {degree}: {found:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_quadratic_has_its_roots_in_closed_form() {
+        for (roots, lower, upper) in [([3.0, 11.0], 0.0, 20.0), ([-4.0, 0.7], 0.0, 1.0), ([2.5, 2.5000001], 2.0, 3.0)] {
+            let values: Vec<f64> = nodes(2, lower, upper).map(|x| product(&roots, x)).collect();
+            let interpolant = Interpolant::new(lower, upper, &values);
+            for root in roots.into_iter().filter(|root| (lower..upper).contains(root)) {
+                let t = (root - lower) / (upper - lower);
+                let got = interpolant.quadratic_root(t - 1e-9, t + 1e-9).expect("a root in the bracket");
+                assert!((got - t).abs() <= 1e-14, "{roots:?}: {got} against {t}");
+            }
+            let mut found = Vec::new();
+            interpolant.roots(&mut Scratch::default(), &mut found);
+            let inside: Vec<f64> = roots.into_iter().filter(|root| lower < *root && *root < upper).collect();
+            assert_eq!(found.len(), inside.len(), "{roots:?}: {found:?}");
+            for (got, expected) in found.iter().zip(&inside) {
+                assert!((got - expected).abs() <= 1e-13 * expected.abs().max(1.0), "{roots:?}: {found:?}");
             }
         }
     }
