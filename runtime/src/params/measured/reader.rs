@@ -337,6 +337,20 @@ mod tests {
         assert_eq!((key.line, key.first, key.count), (4, 2, 2));
     }
 
+    #[test]
+    fn keys_longer_than_the_inline_ones_are_kept_too() {
+        let long = "a_key_longer_than_twenty_two_bytes";
+        let text = format!("{long} = 1.5+/-0.1\nmB = 3\n{long}x = 2, 3\n");
+        let readings = Readings::parse(&text, "Bike.txt").unwrap();
+        let entry = readings.key(long).expect("the long key");
+        assert_eq!((entry.line, entry.first, entry.count), (1, 0, 1));
+        assert_eq!(readings.key(&format!("{long}x")).map(|entry| entry.count), Some(2));
+        assert_eq!(readings.key("mB").map(|entry| entry.first), Some(1));
+        assert!(readings.key(&long[..22]).is_none() && readings.key(&long[..23]).is_none());
+        let error = Readings::parse(&format!("{long} = 1\n{long} = 2\n"), "Bike.txt").unwrap_err();
+        assert_eq!(error.to_string(), format!("Bike.txt:2: `{long}` is given again (first on line 1)"));
+    }
+
     proptest::proptest! {
         #![proptest_config(proptest::test_runner::Config { cases: 5_000, failure_persistence: None, ..Default::default() })]
 
