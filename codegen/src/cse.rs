@@ -114,15 +114,17 @@ impl Dag {
         Ok(self.intern(key, node))
     }
 
-    /// `let` bindings for the shared nodes reachable from `roots`, then one expression per root.
+    /// For each stage of roots in turn, the `let` bindings for the shared nodes it reaches that
+    /// no earlier stage bound, and one expression per root. A later stage reuses the bindings of
+    /// the earlier ones, so an evaluator can compute a stage, act on its results and go on.
     /// With `generic`, numbers are written `S::constant(x)`, for evaluators generic over the
     /// scalar type `S: Scalar`.
     pub fn emit(
         &self,
-        roots: &[usize],
+        stages: &[&[usize]],
         names: &HashMap<Symbol, Ident>,
         generic: bool,
-    ) -> (TokenStream, Vec<TokenStream>, OperationCount) {
+    ) -> (Vec<(TokenStream, Vec<TokenStream>)>, OperationCount) {
         let mut emitter = Emitter {
             dag: self,
             names,
@@ -131,8 +133,14 @@ impl Dag {
             count: OperationCount::default(),
             generic,
         };
-        let exprs = roots.iter().map(|&r| emitter.expr(r)).collect();
-        (emitter.lets, exprs, emitter.count)
+        let stages = stages
+            .iter()
+            .map(|roots| {
+                let exprs = roots.iter().map(|&r| emitter.expr(r)).collect();
+                (std::mem::take(&mut emitter.lets), exprs)
+            })
+            .collect();
+        (stages, emitter.count)
     }
 }
 

@@ -42,6 +42,11 @@ enum Argument {
     Coordinates,
     /// `u`: every speed, independent then dependent.
     Speeds,
+    /// `independent_speeds`: the independent speeds.
+    IndependentSpeeds,
+    /// The dependent speeds, bound by the evaluator itself between its stages (to
+    /// [`Body::dependent_speeds`]).
+    DependentSpeeds,
     /// `inputs`: the inputs in spec order.
     Inputs,
     /// `v`: the forward speed.
@@ -50,8 +55,15 @@ enum Argument {
 
 /// The statements and result expressions of one evaluator.
 struct Body {
+    /// The arguments' bindings, the sines and cosines, and the first stage's shared values.
     statements: TokenStream,
+    /// The first stage's results.
     results: Vec<TokenStream>,
+    /// Each later stage's shared values and results.
+    later: Vec<(TokenStream, Vec<TokenStream>)>,
+    /// `[a, _, c]`: the names of the dependent speeds (`_` where unread), for an evaluator
+    /// taking [`Argument::DependentSpeeds`].
+    dependent_speeds: TokenStream,
     count: OperationCount,
     trig_calls: usize,
 }
@@ -75,27 +87,31 @@ fn body(
     symbols: &Symbols,
     speeds: &[String],
     definitions: &[(Symbol, Atom)],
-    roots: &[Atom],
+    stages: &[Vec<Atom>],
     arguments: &[Argument],
     generic: bool,
 ) -> Result<Body, String> {
-    let (used, reached) = reach(roots, definitions);
+    let roots: Vec<Atom> = stages.concat();
+    let (used, reached) = reach(&roots, definitions);
     let mut dag = Dag::default();
     // Horner-like nesting of common factors: fewer multiplications than the expanded form.
     let nested = |e: &Atom| e.collect_horner(None::<&[Symbol]>);
     for (s, value) in &reached {
         dag.define(*s, &nested(value))?;
     }
-    let root_ids = roots.iter().map(|r| dag.add(&nested(r))).collect::<Result<Vec<_>, _>>()?;
+    let stage_ids = stages
+        .iter()
+        .map(|roots| roots.iter().map(|r| dag.add(&nested(r))).collect::<Result<Vec<_>, _>>())
+        .collect::<Result<Vec<_>, _>>()?;
 
     let mut names: HashMap<Symbol, Ident> = HashMap::new();
     for (s, _) in &reached {
         names.insert(*s, ident("_"));
     }
     let mut statements = TokenStream::new();
-    // Binds `let [a, b, _, …] = *arg;`, a name where the evaluator reads the value.
-    let mut bind = |arg: &str, entries: Vec<(String, Vec<Symbol>)>, names: &mut HashMap<Symbol, Ident>| {
-        let arg = ident(arg);
+    let mut dependent_speeds = TokenStream::new();
+    // `[a, b, _, …]`, a name where the evaluator reads the value.
+    let pattern = |entries: Vec<(String, Vec<Symbol>)>, names: &mut HashMap<Symbol, Ident>| {
         let slots = entries.iter().map(|(name, reads)| {
             let read = reads.iter().any(|s| used.contains(s));
             if read { ident(name) } else { ident("_") }
@@ -106,8 +122,15 @@ fn body(
                 names.insert(*first, ident(name));
             }
         }
-        statements.extend(quote!(let [#(#slots),*] = *#arg;));
+        quote!([#(#slots),*])
     };
+    // Binds `let [a, b, _, …] = *arg;`.
+    let mut bind = |arg: &str, entries: Vec<(String, Vec<Symbol>)>, names: &mut HashMap<Symbol, Ident>| {
+        let (arg, slots) = (ident(arg), pattern(entries, names));
+        statements.extend(quote!(let #slots = *#arg;));
+    };
+    let speed_entries =
+        |speeds: &[String]| speeds.iter().map(|s| (s.clone(), vec![symbols.speed[s]])).collect::<Vec<_>>();
     let trig_reads = |name: &str| symbols.trig.get(name).map(|t| vec![t.sin, t.cos]).unwrap_or_default();
     let mut bound_angles = BTreeSet::new();
     for argument in arguments {
@@ -143,10 +166,11 @@ fn body(
                     .collect();
                 bind("q", entries, &mut names);
             }
-            Argument::Speeds => {
-                let entries = speeds.iter().map(|s| (s.clone(), vec![symbols.speed[s]])).collect();
-                bind("u", entries, &mut names);
+            Argument::Speeds => bind("u", speed_entries(speeds), &mut names),
+            Argument::IndependentSpeeds => {
+                bind("independent_speeds", speed_entries(&model.independent_speeds), &mut names);
             }
+            Argument::DependentSpeeds => dependent_speeds = pattern(speed_entries(&model.dependent_speeds), &mut names),
             Argument::Inputs => {
                 let entries = model.inputs.iter().map(|i| (i.name.clone(), vec![symbols.input[&i.name]])).collect();
                 bind("inputs", entries, &mut names);
@@ -173,9 +197,12 @@ fn body(
     if let Some(s) = used.iter().find(|s| !names.contains_key(s)) {
         return Err(format!("the evaluator depends on `{}`, which it does not take", s.get_name()));
     }
-    let (lets, results, count) = dag.emit(&root_ids, &names, generic);
+    let stage_ids: Vec<&[usize]> = stage_ids.iter().map(Vec::as_slice).collect();
+    let (stages, count) = dag.emit(&stage_ids, &names, generic);
+    let mut stages = stages.into_iter();
+    let (lets, results) = stages.next().unwrap_or_default();
     statements.extend(lets);
-    Ok(Body { statements, results, count, trig_calls })
+    Ok(Body { statements, results, later: stages.collect(), dependent_speeds, count, trig_calls })
 }
 
 /// `[[…], …]` of `rows` rows from row-major expressions.
@@ -201,9 +228,11 @@ pub fn model_module(
     let speeds: Vec<String> = model.independent_speeds.iter().chain(&model.dependent_speeds).cloned().collect();
     // Generic evaluators (over `S: Scalar`) run on f64 and on dual numbers, which give the
     // exact derivatives that linearise the nonlinear equations about any motion.
-    let evaluator = |roots: Vec<Atom>, arguments: &[Argument], generic: bool| {
-        body(model, symbols, &speeds, &nonlinear.definitions, &roots, arguments, generic).map_err(fail)
+    let staged_evaluator = |stages: &[Vec<Atom>], arguments: &[Argument], generic: bool| {
+        body(model, symbols, &speeds, &nonlinear.definitions, stages, arguments, generic).map_err(fail)
     };
+    let evaluator =
+        |roots: Vec<Atom>, arguments: &[Argument], generic: bool| staged_evaluator(&[roots], arguments, generic);
     use Argument::*;
 
     let blocks = [&canonical.m, &canonical.c0, &canonical.c1, &canonical.k0, &canonical.k2, &canonical.ks];
@@ -225,25 +254,46 @@ pub fn model_module(
     let constraints =
         evaluator(nonlinear.constraint_matrix.iter().flatten().cloned().collect(), &[Parameters, Coordinates], true)?;
     let constraint_matrix = matrix(&constraints.results, c);
-    let motion = evaluator(
-        nonlinear
-            .mass_matrix
-            .iter()
-            .flatten()
-            .chain(&nonlinear.forcing)
-            .chain(&nonlinear.constraint_bias)
-            .chain(&nonlinear.contact_velocity)
-            .cloned()
-            .collect(),
-        &[Parameters, Coordinates, Speeds, Inputs],
-        true,
-    )?;
-    let (mass_matrix, forcing, bias, contact_velocity) = {
-        let e = &motion.results;
+    let motion_roots: Vec<Atom> = nonlinear
+        .mass_matrix
+        .iter()
+        .flatten()
+        .chain(&nonlinear.forcing)
+        .chain(&nonlinear.constraint_bias)
+        .chain(&nonlinear.contact_velocity)
+        .cloned()
+        .collect();
+    let motion = evaluator(motion_roots.clone(), &[Parameters, Coordinates, Speeds, Inputs], true)?;
+    // `Dynamics { … }` of M (row-major), f, b and the contact velocity.
+    let dynamics_value = |e: &[TokenStream]| {
+        let mass_matrix = matrix(&e[..u * u], u);
         let (forcing, rest) = e[u * u..].split_at(u);
         let (bias, velocity) = rest.split_at(c);
-        (matrix(&e[..u * u], u), forcing.to_vec(), bias.to_vec(), velocity.to_vec())
+        quote! {
+            Dynamics {
+                mass_matrix: #mass_matrix,
+                forcing: [#(#forcing),*],
+                constraint_bias: [#(#bias),*],
+                contact_velocity: [#(#velocity),*],
+            }
+        }
     };
+    let motion_value = dynamics_value(&motion.results);
+    // The simulation's right-hand side: the constraints and the motion in one pass (f64),
+    // sharing their sines, cosines and intermediates.
+    let one_pass = staged_evaluator(
+        &[nonlinear.constraint_matrix.iter().flatten().cloned().collect(), motion_roots],
+        &[Parameters, Coordinates, IndependentSpeeds, Inputs, DependentSpeeds],
+        false,
+    )?;
+    let one_pass_constraints = matrix(&one_pass.results, c);
+    let (one_pass_later_lets, one_pass_value) = match one_pass.later.as_slice() {
+        [(lets, results)] => (lets, dynamics_value(results)),
+        _ => unreachable!("two stages in, two out"),
+    };
+    let one_pass_lets = &one_pass.statements;
+    let one_pass_dependent = &one_pass.dependent_speeds;
+    let nd = model.dependent_speeds.len();
     let contact = evaluator(
         nonlinear.holonomic.iter().chain(nonlinear.holonomic_jacobian.iter().flatten()).cloned().collect(),
         &[Parameters, Coordinates],
@@ -320,6 +370,8 @@ pub fn model_module(
         String::new(),
         describe("mass matrix, forcing, constraint rate, contact velocity", &motion),
         String::new(),
+        describe("velocity constraints and motion in one pass", &one_pass),
+        String::new(),
         describe("contact heights and their Jacobian", &contact),
         String::new(),
         describe("potential energy", &potential),
@@ -375,12 +427,25 @@ pub fn model_module(
             inputs: &[S; #inputs],
         ) -> Dynamics<#u, #c, S> {
             #motion_lets
-            Dynamics {
-                mass_matrix: #mass_matrix,
-                forcing: [#(#forcing),*],
-                constraint_bias: [#(#bias),*],
-                contact_velocity: [#(#contact_velocity),*],
-            }
+            #motion_value
+        }
+
+        /// The velocity constraints and the unconstrained equations in one pass, sharing their
+        /// sines, cosines and intermediates: A(q), then the dependent speeds that
+        /// `dependent_speeds` gives for it (`None` ends the evaluation with `None`), then M, f,
+        /// b and the root contact velocity as [`dynamics`] gives them at all the speeds.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn motion(
+            p: &[f64; #p],
+            q: &[f64; #nq],
+            independent_speeds: &[f64; #ni],
+            inputs: &[f64; #inputs],
+            dependent_speeds: impl FnOnce(&[[f64; #u]; #c]) -> Option<[f64; #nd]>,
+        ) -> Option<Dynamics<#u, #c>> {
+            #one_pass_lets
+            let #one_pass_dependent = dependent_speeds(&#one_pass_constraints)?;
+            #one_pass_later_lets
+            Some(#one_pass_value)
         }
 
         /// The constrained wheels' contact heights and their Jacobian in q.
@@ -418,9 +483,7 @@ pub fn model_module(
 
         fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
             let a = velocity_constraints::<S>(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
-            for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
-                *slot = *value;
-            }
+            out[..#c * #u].copy_from_slice(a.as_flattened());
         }
 
         fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
@@ -431,6 +494,27 @@ pub fn model_module(
                 inputs.try_into().expect("one value per input"),
             )
             .write_into(out);
+        }
+
+        fn motion_into(
+            p: &[f64],
+            q: &[f64],
+            independent_speeds: &[f64],
+            inputs: &[f64],
+            dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+            out: &mut [f64],
+        ) -> bool {
+            let solved = motion(
+                p.try_into().expect("one value per parameter"),
+                q.try_into().expect("one value per coordinate"),
+                independent_speeds.try_into().expect("one value per independent speed"),
+                inputs.try_into().expect("one value per input"),
+                |a| {
+                    let mut speeds = [0.0; #nd];
+                    dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+                },
+            );
+            solved.map(|d| d.write_into(out)).is_some()
         }
 
         fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
@@ -478,6 +562,7 @@ pub fn model_module(
                 dynamics_into: dynamics_into::<f64>,
                 velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
                 dynamics_dual_into: dynamics_into::<Dual>,
+                motion_into,
                 contact_into,
                 potential_energy: potential_energy_of,
                 steady_speeds_into,

@@ -10,6 +10,8 @@
 //!
 //! mass matrix, forcing, constraint rate, contact velocity: 1083 additions, 1761 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
 //!
+//! velocity constraints and motion in one pass: 1100 additions, 1779 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 60 additions, 80 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
@@ -1892,6 +1894,887 @@ pub fn dynamics<S: Scalar>(
         ],
     }
 }
+/// The velocity constraints and the unconstrained equations in one pass, sharing their
+/// sines, cosines and intermediates: A(q), then the dependent speeds that
+/// `dependent_speeds` gives for it (`None` ends the evaluation with `None`), then M, f,
+/// b and the root contact velocity as [`dynamics`] gives them at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn motion(
+    p: &[f64; 40usize],
+    q: &[f64; 6usize],
+    independent_speeds: &[f64; 3usize],
+    inputs: &[f64; 2usize],
+    dependent_speeds: impl FnOnce(&[[f64; 6usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<Dynamics<6usize, 3usize>> {
+    let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, ILyy, ILzz, ILxz,
+    mC, xC, zC, ICxx, ICyy, ICzz, ICxz] = *p;
+    let [yaw, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate] = *independent_speeds;
+    let [lean_torque, steer_torque] = *inputs;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let (sin_yaw, cos_yaw) = yaw.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t8 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t7);
+    let t9 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t10 = cos_lean * t9;
+    let t11 = rF * t6 * t5;
+    let t12 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t13 = sin_lean * t12;
+    let t14 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t15 = -rR;
+    let t16 = -sin_pitch * w;
+    let t17 = -cos_steer * rF;
+    let t18 = t17 + rR;
+    let t19 = cos_pitch * t18;
+    let t20 = 1.0 - cos_steer;
+    let t21 = sin_pitch * sin_lam * rF * t20;
+    let t22 = -c;
+    let t23 = cos_steer * c + t22;
+    let t24 = sin_pitch * t23;
+    let t25 = -1.0 + cos_steer;
+    let t26 = cos_pitch * rF * t25;
+    let t27 = sin_lean
+        * (t16 + t19
+            + cos_lam * (t21 + cos_pitch * sin_lam * t23 + cos_lam * (t24 + t26)) + t15)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t28 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t29 = sin_lam * cos_steer * c - sin_lam * c;
+    let t30 = cos_steer * rF;
+    let t31 = t30 - rF;
+    let t32 = t16 + t19
+        + cos_lam
+            * (sin_pitch * t28 + cos_pitch * t29 + cos_lam * (t24 + cos_pitch * t31))
+        + t15;
+    let t33 = sin_lean * cos_steer;
+    let t34 = cos_pitch * sin_lam;
+    let t35 = sin_pitch * cos_lam + t34;
+    let t36 = t33 + cos_lean * sin_steer * t35;
+    let t37 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t38 = sin_lean * sin_steer * t37 + cos_lean * cos_steer;
+    let t39 = t30 + t15;
+    let t40 = sin_pitch * sin_lam * rF * t25;
+    let t41 = -cos_steer * c + c;
+    let t42 = cos_pitch * rF * t20;
+    let t43 = sin_pitch * w + cos_pitch * t39
+        + cos_lam * (t40 + cos_pitch * sin_lam * t41 + cos_lam * (sin_pitch * t41 + t42))
+        + rR;
+    let t44 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t43;
+    let t45 = -sin_pitch;
+    let t46 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t45 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t47 = sin_pitch * c;
+    let t48 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (t47 + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t49 = cos_lam
+        * (sin_pitch * t29 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+            + cos_lam * (sin_pitch * t31 + cos_pitch * t41));
+    let t50 = sin_pitch * t18 + cos_pitch * w + t49;
+    let t51 = sin_lean * t50;
+    let t52 = sin_steer * t12;
+    let t53 = cos_lean * sin_lam * sin_steer * rF;
+    let t54 = -cos_lean * cos_lam * sin_steer * c;
+    let t55 = sin_lean * t43 + t53 + t54;
+    let t56 = -sin_pitch * c;
+    let t57 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (t56 - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t58 = cos_lean
+        * (sin_pitch * t39 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t28
+                    + cos_lam * (sin_pitch * (t17 + rF) + cos_pitch * t23)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t8 * t10 + t11 * t13 + t14,
+                t15,
+                -t8 + t27,
+                -sin_lean * t8 + cos_lean * t11 + t32,
+                -t8 * t36 + t11 * t38,
+            ],
+            [
+                -t11 + t44,
+                t46 * t10 - t11 * t35 + t48,
+                0.0,
+                t46 + t50,
+                sin_lean * t46 + t51,
+                t46 * t36 - t11 * t52,
+            ],
+            [
+                t8 + t55,
+                -t46 * t13 + t8 * t35 + t57,
+                0.0,
+                0.0,
+                -cos_lean * t46 + t58,
+                -t46 * t38 + t8 * t52,
+            ],
+        ],
+    )?;
+    let t59 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t60 = sin_pitch * ICzz + cos_pitch * ICxz;
+    let t61 = sin_pitch * IRxx;
+    let t62 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t63 = sin_pitch * ICxz + cos_pitch * ICxx;
+    let t64 = cos_pitch * IRxx;
+    let t65 = cos_lean * rR;
+    let t66 = sin_lean * rR;
+    let t67 = sin_pitch * xB;
+    let t68 = t15 - zB;
+    let t69 = cos_pitch * t68;
+    let t70 = t67 + t69 + rR;
+    let t71 = cos_lean * t70;
+    let t72 = sin_lean * t70;
+    let t73 = -cos_steer * zH;
+    let t74 = t73 + t15;
+    let t75 = t73 + zH;
+    let t76 = -w;
+    let t77 = t76 + t22 + xH;
+    let t78 = -xH;
+    let t79 = cos_steer * t77 + w + c + t78;
+    let t80 = cos_steer * zH;
+    let t81 = t80 - zH;
+    let t82 = cos_lam
+        * (sin_pitch * sin_lam * t75 + cos_pitch * sin_lam * t79
+            + cos_lam * (sin_pitch * t79 + cos_pitch * t81));
+    let t83 = sin_pitch * xH + cos_pitch * t74 + t82 + rR;
+    let t84 = sin_lean * sin_steer * w;
+    let t85 = sin_lean * sin_steer * c;
+    let t86 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t83
+        + cos_lam * (t84 + t85 - sin_lean * sin_steer * xH);
+    let t87 = -cos_lean * sin_lam * sin_steer * zH;
+    let t88 = -cos_lean * sin_steer * w;
+    let t89 = -cos_lean * sin_steer * c;
+    let t90 = cos_lam * (t88 + t89 + cos_lean * sin_steer * xH);
+    let t91 = sin_lean * t83 + t87 + t90;
+    let t92 = -cos_steer * zL;
+    let t93 = t92 + t15;
+    let t94 = t92 + zL;
+    let t95 = t76 + t22 + xL;
+    let t96 = -xL;
+    let t97 = cos_steer * t95 + w + c + t96;
+    let t98 = cos_steer * zL;
+    let t99 = t98 - zL;
+    let t100 = cos_lam
+        * (sin_pitch * sin_lam * t94 + cos_pitch * sin_lam * t97
+            + cos_lam * (sin_pitch * t97 + cos_pitch * t99));
+    let t101 = sin_pitch * xL + cos_pitch * t93 + t100 + rR;
+    let t102 = sin_lean * sin_lam * sin_steer * zL + cos_lean * t101
+        + cos_lam * (t84 + t85 - sin_lean * sin_steer * xL);
+    let t103 = -cos_lean * sin_lam * sin_steer * zL;
+    let t104 = cos_lam * (t88 + t89 + cos_lean * sin_steer * xL);
+    let t105 = sin_lean * t101 + t103 + t104;
+    let t106 = sin_pitch * xC;
+    let t107 = t15 - zC;
+    let t108 = cos_pitch * t107;
+    let t109 = t106 + t108 + rR;
+    let t110 = cos_lean * t109;
+    let t111 = sin_lean * t109;
+    let t112 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t20 + cos_pitch * cos_lam * t25);
+    let t113 = sin_pitch * cos_steer;
+    let t114 = sin_pitch * cos_lam * t20;
+    let t115 = -cos_pitch * sin_lam * cos_steer;
+    let t116 = t113 + cos_lam * (t114 + t34 + t115);
+    let t117 = IHxx * t112 + IHxz * t116;
+    let t118 = IHyy * t52;
+    let t119 = IHzz * t116 + IHxz * t112;
+    let t120 = ILxx * t112 + ILxz * t116;
+    let t121 = ILyy * t52;
+    let t122 = ILzz * t116 + ILxz * t112;
+    let t123 = IFxx * t112;
+    let t124 = IFyy * t52;
+    let t125 = IFxx * t116;
+    let t126 = w + c + t78;
+    let t127 = sin_pitch * t126;
+    let t128 = sin_lean * cos_pitch * sin_steer * zH
+        - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t127 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t126)
+                + cos_lean * cos_steer * t77);
+    let t129 = sin_pitch * t77;
+    let t130 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t77
+                + cos_lean * cos_lam * sin_steer * (t129 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t77));
+    let t131 = mH * (t86 * t128 + t91 * t130);
+    let t132 = mF * (t44 * t48 + t55 * t57);
+    let t133 = w + c + t96;
+    let t134 = sin_pitch * t133;
+    let t135 = sin_lean * cos_pitch * sin_steer * zL
+        - cos_lean * sin_lam * cos_steer * zL
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t134 - cos_pitch * zL)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t133)
+                + cos_lean * cos_steer * t95);
+    let t136 = sin_pitch * t95;
+    let t137 = -sin_lean * sin_lam * cos_steer * zL
+        - cos_lean * cos_pitch * sin_steer * zL
+        + cos_lam
+            * (sin_lean * cos_steer * t95
+                + cos_lean * cos_lam * sin_steer * (t136 + cos_pitch * zL)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t95));
+    let t138 = mL * (t102 * t135 + t105 * t137);
+    let t139 = sin_lam * IHxx + cos_lam * IHxz;
+    let t140 = sin_lam * IHxz + cos_lam * IHzz;
+    let t141 = sin_lam * ILxx + cos_lam * ILxz;
+    let t142 = sin_lam * ILxz + cos_lam * ILzz;
+    let t143 = sin_lam * IFxx;
+    let t144 = cos_lam * IFxx;
+    let t145 = cos_lean * cos_pitch;
+    let t146 = -cos_lean * sin_pitch;
+    let t147 = IBzz * t145 + IBxz * t146;
+    let t148 = ICzz * t145 + ICxz * t146;
+    let t149 = IRxx * t145;
+    let t150 = IBxx * t146 + IBxz * t145;
+    let t151 = ICxx * t146 + ICxz * t145;
+    let t152 = IRxx * t146;
+    let t153 = rR + zB;
+    let t154 = sin_pitch * t153 + cos_pitch * xB;
+    let t155 = mB * t71 * t154;
+    let t156 = t80 + rR;
+    let t157 = sin_lam * cos_steer * t126 + sin_lam * t77;
+    let t158 = cos_lam
+        * (sin_pitch * t157 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+            + cos_lam * (sin_pitch * t75 + cos_pitch * t79));
+    let t159 = sin_pitch * t156 + cos_pitch * xH + t158;
+    let t160 = mH * t86 * t159;
+    let t161 = mF * t44 * t50;
+    let t162 = t98 + rR;
+    let t163 = sin_lam * cos_steer * t133 + sin_lam * t95;
+    let t164 = cos_lam
+        * (sin_pitch * t163 + cos_pitch * (-sin_lam * cos_steer * zL + sin_lam * zL)
+            + cos_lam * (sin_pitch * t94 + cos_pitch * t97));
+    let t165 = sin_pitch * t162 + cos_pitch * xL + t164;
+    let t166 = mL * t102 * t165;
+    let t167 = rR + zC;
+    let t168 = sin_pitch * t167 + cos_pitch * xC;
+    let t169 = mC * t110 * t168;
+    let t170 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t45 + cos_lam * (t114 + cos_pitch * sin_lam * t20));
+    let t171 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t20 + sin_lam * (t45 + t113)));
+    let t172 = IHxx * t170 + IHxz * t171;
+    let t173 = IHyy * t36;
+    let t174 = IHzz * t171 + IHxz * t170;
+    let t175 = ILxx * t170 + ILxz * t171;
+    let t176 = ILyy * t36;
+    let t177 = ILzz * t171 + ILxz * t170;
+    let t178 = IFxx * t170;
+    let t179 = IFyy * t36;
+    let t180 = IFxx * t171;
+    let t181 = sin_lean * t154;
+    let t182 = cos_lean * (sin_pitch * t68 - cos_pitch * xB);
+    let t183 = mB * (t71 * t181 + t72 * t182);
+    let t184 = sin_lean * t159;
+    let t185 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t186 = cos_steer * t126 + t76 + t22 + xH;
+    let t187 = cos_lean
+        * (sin_pitch * t74 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t77 + sin_lam * t126)
+                    + cos_pitch * t185
+                    + cos_lam * (sin_pitch * t81 + cos_pitch * t186)));
+    let t188 = mH * (t86 * t184 + t91 * t187);
+    let t189 = mF * (t44 * t51 + t55 * t58);
+    let t190 = sin_lean * t165;
+    let t191 = sin_lam * cos_steer * zL - sin_lam * zL;
+    let t192 = cos_steer * t133 + t76 + t22 + xL;
+    let t193 = cos_lean
+        * (sin_pitch * t93 - cos_pitch * xL
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t95 + sin_lam * t133)
+                    + cos_pitch * t191
+                    + cos_lam * (sin_pitch * t99 + cos_pitch * t192)));
+    let t194 = mL * (t102 * t190 + t105 * t193);
+    let t195 = sin_lean * t168;
+    let t196 = cos_lean * (sin_pitch * t107 - cos_pitch * xC);
+    let t197 = mC * (t110 * t195 + t111 * t196);
+    let t198 = cos_lam * sin_steer;
+    let t199 = -sin_lam * sin_steer;
+    let t200 = IHxx * t198 + IHxz * t199;
+    let t201 = cos_steer * IHyy;
+    let t202 = IHzz * t199 + IHxz * t198;
+    let t203 = ILxx * t198 + ILxz * t199;
+    let t204 = cos_steer * ILyy;
+    let t205 = ILzz * t199 + ILxz * t198;
+    let t206 = IFxx * t198;
+    let t207 = cos_steer * IFyy;
+    let t208 = IFxx * t199;
+    let t209 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t77 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t126)));
+    let t210 = sin_steer
+        * (-sin_pitch * zL
+            + cos_lam
+                * (sin_pitch * sin_lam * t95 + cos_pitch * sin_lam * zL
+                    + cos_lam * (sin_pitch * zL + cos_pitch * t133)));
+    let t211 = mH * t209 * t15 + mF * t14 * t15 + mL * t210 * t15;
+    let t212 = -sin_pitch * xH;
+    let t213 = cos_pitch * t156;
+    let t214 = cos_lam * (sin_pitch * t186 + cos_pitch * t75);
+    let t215 = cos_lam * (sin_pitch * sin_lam * t81 + cos_pitch * sin_lam * t186 + t214);
+    let t216 = cos_lean * sin_steer * w;
+    let t217 = cos_lean * sin_steer * c;
+    let t218 = sin_lean * (t212 + t213 + t215 + t15)
+        + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam * (t216 + t217 - cos_lean * sin_steer * xH);
+    let t219 = mH * (t209 * t218 + t128 * t159);
+    let t220 = mF * (t14 * t27 + t48 * t50);
+    let t221 = -sin_pitch * xL;
+    let t222 = cos_pitch * t162;
+    let t223 = cos_lam * (sin_pitch * t192 + cos_pitch * t94);
+    let t224 = cos_lam * (sin_pitch * sin_lam * t99 + cos_pitch * sin_lam * t192 + t223);
+    let t225 = sin_lean * (t221 + t222 + t224 + t15)
+        + cos_lean * sin_lam * sin_steer * zL
+        + cos_lam * (t216 + t217 - cos_lean * sin_steer * xL);
+    let t226 = mL * (t210 * t225 + t135 * t165);
+    let t227 = t212 + t213 + cos_lam * (sin_pitch * t185 + cos_pitch * t157 + t214)
+        + t15;
+    let t228 = mH * (t209 * t227 + t128 * t184 + t130 * t187);
+    let t229 = mF * (t14 * t32 + t48 * t51 + t57 * t58);
+    let t230 = t221 + t222 + cos_lam * (sin_pitch * t191 + cos_pitch * t163 + t223)
+        + t15;
+    let t231 = mL * (t210 * t230 + t135 * t190 + t137 * t193);
+    let t232 = -sin_lean * rR;
+    let t233 = mR * t15 * t232;
+    let t234 = -sin_pitch * xB;
+    let t235 = cos_pitch * t153;
+    let t236 = t234 + t235 + t15;
+    let t237 = sin_lean * t236;
+    let t238 = mB * t15 * t237;
+    let t239 = mH * t15 * t218;
+    let t240 = mF * t15 * t27;
+    let t241 = mL * t15 * t225;
+    let t242 = -sin_pitch * xC;
+    let t243 = cos_pitch * t167;
+    let t244 = t242 + t243 + t15;
+    let t245 = sin_lean * t244;
+    let t246 = mC * t15 * t245;
+    let t247 = sin_lean * IRyy;
+    let t248 = mR * t15 * t15 + IRyy + mB * t15 * t236 + mH * t15 * t227 + mF * t15 * t32
+        + mL * t15 * t230 + mC * t15 * t244;
+    let t249 = sin_lean * IByy;
+    let t250 = sin_lean * ICyy;
+    let t251 = mR * t232 * t15;
+    let t252 = mB * (t237 * t236 + t154 * t181);
+    let t253 = mH * (t218 * t227 + t159 * t184);
+    let t254 = mF * (t27 * t32 + t50 * t51);
+    let t255 = mL * (t225 * t230 + t165 * t190);
+    let t256 = mC * (t245 * t244 + t168 * t195);
+    let t257 = -sin_lean * yaw_rate;
+    let t258 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
+        + cos_pitch * lean_rate * (t257 + pitch_rate);
+    let t259 = sin_lean * yaw_rate;
+    let t260 = -pitch_rate;
+    let t261 = -cos_lean * cos_pitch * yaw_rate * pitch_rate
+        + sin_pitch * lean_rate * (t259 + t260);
+    let t262 = -cos_lean * sin_pitch * yaw_rate;
+    let t263 = cos_pitch * lean_rate;
+    let t264 = t262 + t263;
+    let t265 = t259 + pitch_rate;
+    let t266 = IByy * t265;
+    let t267 = cos_lean * cos_pitch * yaw_rate;
+    let t268 = sin_pitch * lean_rate;
+    let t269 = t267 + t268;
+    let t270 = IBxx * t264 + IBxz * t269;
+    let t271 = IBzz * t258 + IBxz * t261 + t264 * t266 - t265 * t270;
+    let t272 = ICyy * t265;
+    let t273 = ICxx * t264 + ICxz * t269;
+    let t274 = ICzz * t258 + ICxz * t261 + t264 * t272 - t265 * t273;
+    let t275 = IRyy * (t259 + rear_wheel_rate + pitch_rate);
+    let t276 = IRxx * t264;
+    let t277 = IRxx * t258 + t264 * t275 - t265 * t276;
+    let t278 = IBzz * t269 + IBxz * t264;
+    let t279 = IBxx * t261 + IBxz * t258 + t265 * t278 - t269 * t266;
+    let t280 = ICzz * t269 + ICxz * t264;
+    let t281 = ICxx * t261 + ICxz * t258 + t265 * t280 - t269 * t272;
+    let t282 = IRxx * t269;
+    let t283 = IRxx * t261 + t265 * t282 - t269 * t275;
+    let t284 = sin_lean * (t67 + t69);
+    let t285 = cos_lean * pitch_rate;
+    let t286 = lean_rate * t284 - t154 * t285;
+    let t287 = lean_rate * lean_rate;
+    let t288 = t257 - rear_wheel_rate + t260;
+    let t289 = rR * (-sin_lean * t287 + yaw_rate * t288);
+    let t290 = cos_lean * lean_rate * pitch_rate;
+    let t291 = cos_lean * (t234 + t235);
+    let t292 = -cos_lean * yaw_rate * pitch_rate;
+    let t293 = sin_lean * pitch_rate;
+    let t294 = t293 + yaw_rate;
+    let t295 = -t284 * t294 + t291 * t285;
+    let t296 = -mB
+        * (-lean_rate * t286 + t289 + t154 * t290 - t291 * t292 + t294 * t295);
+    let t297 = -lean_rate * t291 + t154 * t294;
+    let t298 = cos_lean * rR * t287;
+    let t299 = -sin_lean * pitch_rate;
+    let t300 = lean_rate * (t299 + yaw_rate);
+    let t301 = mB
+        * (g - (lean_rate * t297 + t298 - t154 * t300 + t284 * t292 - t285 * t295));
+    let t302 = w + c;
+    let t303 = sin_lean * (sin_pitch * t302 - cos_pitch * rR);
+    let t304 = sin_pitch * rR + cos_pitch * t302;
+    let t305 = lean_rate * t303 - t304 * t285;
+    let t306 = cos_lean * (sin_pitch * (t76 + t22) + cos_pitch * rR);
+    let t307 = -t303 * t294 + t306 * t285;
+    let t308 = -lean_rate * t305 + t289 + t304 * t290 - t306 * t292 + t294 * t307;
+    let t309 = sin_pitch * cos_steer * zH + cos_pitch * t77 + t158;
+    let t310 = t290
+        + steer_rate * (sin_lean * lean_rate * t12 + cos_lean * pitch_rate * t37);
+    let t311 = -sin_lean * sin_steer * w;
+    let t312 = -sin_lean * sin_steer * c;
+    let t313 = -sin_lean * sin_lam * sin_steer * zH
+        + cos_lean * (t127 + cos_pitch * cos_steer * zH + t215)
+        + cos_lam * (t311 + t312 + sin_lean * sin_steer * xH);
+    let t314 = t292 + steer_rate * (sin_lean * yaw_rate * t9 + pitch_rate * t9);
+    let t315 = lean_rate + steer_rate * t35;
+    let t316 = sin_lean * steer_rate * t12 + t285;
+    let t317 = sin_lean * (t129 - cos_pitch * cos_steer * zH + t82) + t87 + t90;
+    let t318 = -t309 * t316 + t317 * t315;
+    let t319 = t293 + cos_lean * steer_rate * t9 + yaw_rate;
+    let t320 = -t317 * t319 + t313 * t316;
+    let t321 = -mH * (t308 + t309 * t310 - t313 * t314 - t315 * t318 + t319 * t320);
+    let t322 = -lean_rate * t306 + t304 * t294;
+    let t323 = lean_rate * t322 + t298 - t304 * t300 + t303 * t292 - t285 * t307;
+    let t324 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t325 = sin_lean * t324;
+    let t326 = t300
+        + steer_rate
+            * (t325 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+                + lean_rate
+                    * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
+    let t327 = t309 * t319 - t313 * t315;
+    let t328 = mH * (g - (t323 - t309 * t326 + t317 * t314 + t315 * t327 - t316 * t320));
+    let t329 = -sin_lean + t33;
+    let t330 = -sin_pitch * lean_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * pitch_rate * t20 - cos_pitch * sin_steer * steer_rate)
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * sin_steer * steer_rate
+                            + cos_lean * cos_pitch * pitch_rate * t20
+                            + sin_pitch * lean_rate * t329))
+                + cos_steer * steer_rate * pitch_rate
+                + lean_rate
+                    * (sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam * pitch_rate * t20)
+                + yaw_rate
+                    * (sin_lean * cos_steer * steer_rate
+                        + cos_lean * sin_pitch * sin_lam * pitch_rate * t25
+                        + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
+                        + lean_rate
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t329)))
+        + yaw_rate
+            * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
+    let t331 = -sin_lam * cos_steer * steer_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * sin_steer * steer_rate
+                        + cos_pitch * (-cos_steer * pitch_rate + pitch_rate))
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * cos_steer * pitch_rate
+                            - cos_lean * sin_pitch * pitch_rate
+                            + cos_lean * cos_pitch * sin_steer * steer_rate
+                            + cos_pitch * lean_rate * t329))
+                + lean_rate
+                    * (cos_pitch * sin_lam * sin_steer * steer_rate
+                        + sin_lam
+                            * (sin_pitch * cos_steer * pitch_rate
+                                - sin_pitch * pitch_rate))
+                + yaw_rate
+                    * (-cos_lean * sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam
+                            * (cos_lean * cos_steer * pitch_rate - cos_lean * pitch_rate)
+                        + sin_lam * lean_rate
+                            * (sin_lean * sin_pitch - sin_lean * sin_pitch * cos_steer)))
+        + lean_rate
+            * (-sin_pitch * sin_steer * steer_rate + cos_pitch * cos_steer * pitch_rate)
+        + yaw_rate
+            * (-sin_lean * sin_lam * cos_steer * steer_rate
+                - cos_lean * sin_pitch * cos_steer * pitch_rate
+                - cos_lean * cos_pitch * sin_steer * steer_rate
+                + lean_rate
+                    * (-sin_lean * cos_pitch * cos_steer
+                        - cos_lean * sin_lam * sin_steer));
+    let t332 = sin_lean * cos_steer * yaw_rate;
+    let t333 = sin_steer
+        * (cos_lean * yaw_rate * t35 + sin_pitch * sin_lam * lean_rate
+            - cos_pitch * cos_lam * lean_rate);
+    let t334 = cos_steer * pitch_rate;
+    let t335 = t332 + t333 + t334;
+    let t336 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+        + cos_lam
+            * (sin_lam
+                * (t262 + t263
+                    + cos_steer
+                        * (cos_lean * sin_pitch * yaw_rate - cos_pitch * lean_rate))
+                + cos_lam
+                    * (t267 + t268
+                        + cos_steer
+                            * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
+                + steer_rate) + cos_steer * t269;
+    let t337 = sin_lam * steer_rate;
+    let t338 = t262 + t263 + t337
+        + cos_lam
+            * (sin_pitch * sin_lam * lean_rate * t20
+                + cos_lam
+                    * (cos_lean * sin_pitch * yaw_rate * t20
+                        + cos_pitch * lean_rate * t25) + sin_steer * pitch_rate
+                + yaw_rate
+                    * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t20));
+    let t339 = IHzz * t336 + IHxz * t338;
+    let t340 = IHyy * t335;
+    let t341 = IHxx * t330 + IHxz * t331 + t335 * t339 - t336 * t340;
+    let t342 = -sin_pitch * sin_lam * pitch_rate;
+    let t343 = cos_pitch * cos_lam * pitch_rate;
+    let t344 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t345 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t346 = sin_steer
+        * (lean_rate * t324 - steer_rate * pitch_rate
+            + yaw_rate
+                * (-sin_lean * steer_rate + cos_lean * (t342 + t343)
+                    + lean_rate
+                        * (-sin_lean * sin_pitch * cos_lam
+                            - sin_lean * cos_pitch * sin_lam)))
+        + lean_rate * steer_rate * t344
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t345);
+    let t347 = IHxx * t338 + IHxz * t336;
+    let t348 = IHyy * t346 - t338 * t339 + t336 * t347;
+    let t349 = IHzz * t331 + IHxz * t330 + t338 * t340 - t335 * t347;
+    let t350 = sin_pitch * cos_steer * zL + cos_pitch * t95 + t164;
+    let t351 = -sin_lean * sin_lam * sin_steer * zL
+        + cos_lean * (t134 + cos_pitch * cos_steer * zL + t224)
+        + cos_lam * (t311 + t312 + sin_lean * sin_steer * xL);
+    let t352 = sin_lean * (t136 - cos_pitch * cos_steer * zL + t100) + t103 + t104;
+    let t353 = -t350 * t316 + t352 * t315;
+    let t354 = -t352 * t319 + t351 * t316;
+    let t355 = -mL * (t308 + t350 * t310 - t351 * t314 - t315 * t353 + t319 * t354);
+    let t356 = t350 * t319 - t351 * t315;
+    let t357 = mL * (g - (t323 - t350 * t326 + t352 * t314 + t315 * t356 - t316 * t354));
+    let t358 = ILzz * t336 + ILxz * t338;
+    let t359 = ILyy * t335;
+    let t360 = ILxx * t330 + ILxz * t331 + t335 * t358 - t336 * t359;
+    let t361 = ILxx * t338 + ILxz * t336;
+    let t362 = ILyy * t346 - t338 * t358 + t336 * t361;
+    let t363 = ILzz * t331 + ILxz * t330 + t338 * t359 - t335 * t361;
+    let t364 = sin_lean * (t106 + t108);
+    let t365 = lean_rate * t364 - t168 * t285;
+    let t366 = cos_lean * (t242 + t243);
+    let t367 = -t364 * t294 + t366 * t285;
+    let t368 = -mC
+        * (-lean_rate * t365 + t289 + t168 * t290 - t366 * t292 + t294 * t367);
+    let t369 = -lean_rate * t366 + t168 * t294;
+    let t370 = mC
+        * (g - (lean_rate * t369 + t298 - t168 * t300 + t364 * t292 - t285 * t367));
+    let t371 = -sin_pitch * cos_steer * rF - cos_pitch * c + t49;
+    let t372 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + cos_lean
+            * (t47 - cos_pitch * cos_steer * rF
+                + cos_lam
+                    * (t21 + cos_pitch * sin_lam * c * t25
+                        + cos_lam * (sin_pitch * c * t25 + t26)));
+    let t373 = sin_lean
+        * (t56 + cos_pitch * cos_steer * rF
+            + cos_lam
+                * (t40 + cos_pitch * sin_lam * c * t20
+                    + cos_lam * (sin_pitch * c * t20 + t42))) + t53 + t54;
+    let t374 = -t371 * t316 + t373 * t315;
+    let t375 = -t373 * t319 + t372 * t316;
+    let t376 = t308 + t371 * t310 - t372 * t314 - t315 * t374 + t319 * t375;
+    let t377 = -mF * t376;
+    let t378 = t371 * t319 - t372 * t315;
+    let t379 = t323 - t371 * t326 + t373 * t314 + t315 * t378 - t316 * t375;
+    let t380 = mF * (g - t379);
+    let t381 = IFxx * t336;
+    let t382 = IFyy * (t332 + t333 + t334 + front_wheel_rate);
+    let t383 = IFxx * t330 + t335 * t381 - t336 * t382;
+    let t384 = IFxx * t338;
+    let t385 = IFyy * t346 - t338 * t381 + t336 * t384;
+    let t386 = IFxx * t331 + t338 * t382 - t335 * t384;
+    let t387 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t388 = t387 - t303 * t290 + t306 * t300 + t285 * t305 - t294 * t322;
+    let t389 = -mH * (t388 - t317 * t310 + t313 * t326 + t316 * t318 - t319 * t327);
+    let t390 = -mL * (t388 - t352 * t310 + t351 * t326 + t316 * t353 - t319 * t356);
+    let t391 = t388 - t373 * t310 + t372 * t326 + t316 * t374 - t319 * t378;
+    let t392 = -mF * t391;
+    let t393 = -mB * (t387 - t284 * t290 + t291 * t300 + t285 * t286 - t294 * t297);
+    let t394 = -mC * (t387 - t364 * t290 + t366 * t300 + t285 * t365 - t294 * t369);
+    let t395 = -mR * t387;
+    let t396 = cos_lean * lean_rate * yaw_rate;
+    let t397 = -(IRyy * t396 - t264 * t282 + t269 * t276);
+    let t398 = -(IByy * t396 - t264 * t278 + t269 * t270);
+    let t399 = -(ICyy * t396 - t264 * t280 + t269 * t273);
+    let t400 = -t385;
+    let t401 = sin_lean * cos_steer * front_wheel_rate + t293
+        + cos_lean
+            * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
+                + front_wheel_rate * t7) + yaw_rate;
+    let t402 = -cos_lean * pitch_rate * t52 + lean_rate * t38
+        + steer_rate * (sin_lean * t52 * t9 + t38 * t35);
+    let t403 = t401 * t38 * t402;
+    let t404 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t405 = sin_lean
+        * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
+            + front_wheel_rate * t404) + cos_lean * cos_steer * front_wheel_rate + t285;
+    let t406 = -lean_rate * t36 + steer_rate * (cos_lean * t52 * t9 + t36 * t37)
+        + t52 * t294;
+    let t407 = t6 * t6;
+    let t408 = sin_lean * lean_rate * steer_rate * t12
+        + cos_lean
+            * (lean_rate * pitch_rate
+                + steer_rate
+                    * (-sin_pitch * cos_lam * pitch_rate
+                        - cos_pitch * sin_lam * pitch_rate)
+                + front_wheel_rate
+                    * (-sin_pitch * sin_lam * sin_steer * pitch_rate
+                        + cos_pitch * cos_lam * sin_steer * pitch_rate
+                        + cos_steer * lean_rate + steer_rate * t345))
+        + front_wheel_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t404);
+    let t409 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+        + steer_rate
+            * (t325 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+                + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
+        + front_wheel_rate
+            * (sin_lean
+                * (sin_pitch * sin_lam * sin_steer * pitch_rate
+                    - cos_pitch * cos_lam * sin_steer * pitch_rate
+                    - cos_steer * lean_rate)
+                + sin_pitch
+                    * (-cos_lean * cos_lam * sin_steer * lean_rate
+                        + sin_lam * sin_steer * yaw_rate)
+                + cos_pitch
+                    * (-cos_lean * sin_lam * sin_steer * lean_rate
+                        - cos_lam * sin_steer * yaw_rate)
+                + steer_rate
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t115)
+                        - cos_lean * sin_steer));
+    let t410 = -t401 * t52 * t402;
+    let t411 = sin_pitch
+        * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
+        + cos_pitch * (t337 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t412 = cos_lean * pitch_rate * t36
+        + steer_rate * (sin_lean * t36 * t12 + cos_lean * t38 * t12)
+        + t38 * (t299 - yaw_rate);
+    let t413 = t292
+        + steer_rate
+            * (t342 + t343
+                + yaw_rate
+                    * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
+        + front_wheel_rate
+            * (sin_pitch * cos_lam * sin_steer * pitch_rate
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t344
+                + yaw_rate
+                    * (sin_lean * sin_pitch * cos_lam * sin_steer
+                        + sin_lean * cos_pitch * sin_lam * sin_steer
+                        - cos_lean * cos_steer));
+    let t414 = -t411 * t38 + t405 * t52;
+    let t415 = 1.0 / cos_lean;
+    let t416 = -sin_lean * lean_rate;
+    let t417 = cos_lean * lean_rate;
+    let t418 = t415 * t415;
+    let t419 = cos_lean * cos_lean;
+    let t420 = -cos_lean * yaw_rate;
+    Some(Dynamics {
+        mass_matrix: [
+            [
+                sin_pitch * (t59 + t60 + t61) + cos_pitch * (t62 + t63 + t64)
+                    + mR * (t65 * t65 + t66 * t66) + mB * (t71 * t71 + t72 * t72)
+                    + mH * (t86 * t86 + t91 * t91) + mF * (t44 * t44 + t55 * t55)
+                    + mL * (t102 * t102 + t105 * t105) + mC * (t110 * t110 + t111 * t111)
+                    + t112 * t117 + t52 * t118 + t116 * t119 + t112 * t120 + t52 * t121
+                    + t116 * t122 + t112 * t123 + t52 * t124 + t116 * t125,
+                t131 + t132 + t138 + t112 * t139 + t116 * t140 + t112 * t141
+                    + t116 * t142 + t112 * t143 + t116 * t144,
+                0.0,
+                sin_pitch * (t147 + t148 + t149) + cos_pitch * (t150 + t151 + t152)
+                    + t155 + t160 + t161 + t166 + t169 + t112 * t172 + t52 * t173
+                    + t116 * t174 + t112 * t175 + t52 * t176 + t116 * t177 + t112 * t178
+                    + t52 * t179 + t116 * t180,
+                t183 + t188 + t189 + t194 + t197 + t112 * t200 + t52 * t201 + t116 * t202
+                    + t112 * t203 + t52 * t204 + t116 * t205 + t112 * t206 + t52 * t207
+                    + t116 * t208,
+                t124,
+            ],
+            [
+                sin_lam * (t117 + t120 + t123) + cos_lam * (t119 + t122 + t125) + t131
+                    + t132 + t138,
+                sin_lam * (t139 + t141 + t143) + cos_lam * (t140 + t142 + t144)
+                    + mH * (t209 * t209 + t128 * t128 + t130 * t130)
+                    + mF * (t14 * t14 + t48 * t48 + t57 * t57)
+                    + mL * (t210 * t210 + t135 * t135 + t137 * t137),
+                t211,
+                sin_lam * (t172 + t175 + t178) + cos_lam * (t174 + t177 + t180) + t219
+                    + t220 + t226,
+                sin_lam * (t200 + t203 + t206) + cos_lam * (t202 + t205 + t208) + t228
+                    + t229 + t231,
+                0.0,
+            ],
+            [
+                0.0,
+                t211,
+                mR * (t15 * t15) + IRyy + mB * (t15 * t15) + mH * (t15 * t15)
+                    + mF * (t15 * t15) + mL * (t15 * t15) + mC * (t15 * t15),
+                t233 + t238 + t239 + t240 + t241 + t246 + t247,
+                t248,
+                0.0,
+            ],
+            [
+                t155 + t160 + t161 + t166 + t169 + t62 * t146 + t59 * t145 + t117 * t170
+                    + t118 * t36 + t119 * t171 + t120 * t170 + t121 * t36 + t122 * t171
+                    + t63 * t146 + t60 * t145 + t64 * t146 + t61 * t145 + t123 * t170
+                    + t124 * t36 + t125 * t171,
+                t219 + t220 + t226 + t139 * t170 + t140 * t171 + t141 * t170
+                    + t142 * t171 + t143 * t170 + t144 * t171,
+                t247 + t233 + t238 + t239 + t240 + t241 + t246,
+                sin_lean * (t249 + t250 + t247) + mR * (t232 * t232)
+                    + mB * (t237 * t237 + t154 * t154) + mH * (t218 * t218 + t159 * t159)
+                    + mF * (t27 * t27 + t50 * t50) + mL * (t225 * t225 + t165 * t165)
+                    + mC * (t245 * t245 + t168 * t168) + t146 * t150 + t145 * t147
+                    + t170 * t172 + t36 * t173 + t171 * t174 + t170 * t175 + t36 * t176
+                    + t171 * t177 + t146 * t151 + t145 * t148 + t146 * t152 + t145 * t149
+                    + t170 * t178 + t36 * t179 + t171 * t180,
+                sin_lean * (IRyy + IByy + ICyy) + t251 + t252 + t253 + t254 + t255 + t256
+                    + t170 * t200 + t36 * t201 + t171 * t202 + t170 * t203 + t36 * t204
+                    + t171 * t205 + t170 * t206 + t36 * t207 + t171 * t208,
+                t179,
+            ],
+            [
+                cos_steer * (t118 + t121 + t124) + t183 + t188 + t189 + t194 + t197
+                    + t117 * t198 + t119 * t199 + t120 * t198 + t122 * t199 + t123 * t198
+                    + t125 * t199,
+                t228 + t229 + t231 + t139 * t198 + t140 * t199 + t141 * t198
+                    + t142 * t199 + t143 * t198 + t144 * t199,
+                t248,
+                cos_steer * (t173 + t176 + t179) + t251 + t252 + t253 + t254 + t255
+                    + t256 + t249 + t172 * t198 + t174 * t199 + t175 * t198 + t177 * t199
+                    + t250 + t247 + t178 * t198 + t180 * t199,
+                cos_steer * (t201 + t204 + t207) + mR * (t15 * t15) + IRyy
+                    + mB * (t236 * t236 + t181 * t181 + t182 * t182) + IByy
+                    + mH * (t227 * t227 + t184 * t184 + t187 * t187)
+                    + mF * (t32 * t32 + t51 * t51 + t58 * t58)
+                    + mL * (t230 * t230 + t190 * t190 + t193 * t193)
+                    + mC * (t244 * t244 + t195 * t195 + t196 * t196) + ICyy + t198 * t200
+                    + t199 * t202 + t198 * t203 + t199 * t205 + t198 * t206
+                    + t199 * t208,
+                t207,
+            ],
+            [t124, 0.0, 0.0, t179, t207, IFyy],
+        ],
+        forcing: [
+            sin_pitch * (-t271 - t274 - t277) + cos_pitch * (-t279 - t281 - t283)
+                + lean_torque + t71 * t296 + t72 * t301 + t86 * t321 + t91 * t328
+                - t112 * t341 - t52 * t348 - t116 * t349 + t102 * t355 + t105 * t357
+                - t112 * t360 - t52 * t362 - t116 * t363 + t110 * t368 + t111 * t370
+                + t65 * (-mR * t289) + t66 * (mR * (g - t298)) + t44 * t377 + t55 * t380
+                - t112 * t383 - t52 * t385 - t116 * t386,
+            sin_lam * (-t341 - t360 - t383) + cos_lam * (-t349 - t363 - t386)
+                + steer_torque + t209 * t389 + t128 * t321 + t130 * t328 + t210 * t390
+                + t135 * t355 + t137 * t357 + t14 * t392 + t48 * t377 + t57 * t380,
+            t15 * t393 + t15 * t389 + t15 * t390 + t15 * t394 + t15 * t395 + t397
+                + t15 * t392,
+            sin_lean * (t398 + t399 + t397) + t237 * t393 + t154 * t296 - t146 * t279
+                - t145 * t271 + t218 * t389 + t159 * t321 - t170 * t341 - t36 * t348
+                - t171 * t349 + t225 * t390 + t165 * t355 - t170 * t360 - t36 * t362
+                - t171 * t363 + t245 * t394 + t168 * t368 - t146 * t281 - t145 * t274
+                + t232 * t395 - t146 * t283 - t145 * t277 + t27 * t392 + t50 * t377
+                - t170 * t383 - t36 * t385 - t171 * t386,
+            cos_steer * (-t348 - t362 + t400) + t236 * t393 + t181 * t296 + t182 * t301
+                + t398 + t227 * t389 + t184 * t321 + t187 * t328 - t198 * t341
+                - t199 * t349 + t230 * t390 + t190 * t355 + t193 * t357 - t198 * t360
+                - t199 * t363 + t244 * t394 + t195 * t368 + t196 * t370 + t399
+                + t15 * t395 + t397 + t32 * t392 + t51 * t377 + t58 * t380 - t198 * t383
+                - t199 * t386,
+            t400,
+        ],
+        constraint_bias: [
+            rF * t6
+                * (t403 + t36 * (-2.0 * t405 * t402 + t401 * t406)
+                    + t407 * t36 * (t405 * t402 + t36 * (-t405 * t36 * t402 + t403)))
+                + t391 - t8 * t408 + t11 * t409,
+            rF * t6
+                * (t410 + t36 * (2.0 * t411 * t402 - t401 * t412)
+                    + t407 * t36 * (-t411 * t402 + t36 * (t411 * t36 * t402 + t410)))
+                + t376 + t46 * t408 - t11 * t413,
+            rF * t6
+                * (t36 * (-t411 * t406 + t405 * t412) + t402 * t414
+                    + t407 * (t36 * t36) * t402 * t414) + t379 - t46 * t409 + t8 * t413,
+        ],
+        contact_velocity: [
+            rR
+                * (sin_yaw
+                    * (-cos_lean * lean_rate
+                        + t415
+                            * (sin_lean * t416 + cos_lean * t417
+                                + cos_lean * t418 * (t417 - t419 * t417)))
+                    - cos_yaw * sin_lean * t420 * t415 + cos_yaw * t288),
+            rR
+                * (-sin_yaw * sin_lean * t420 * t415 + sin_yaw * t288
+                    + cos_yaw
+                        * (t417
+                            + t415
+                                * (-sin_lean * t416 - cos_lean * t417
+                                    + cos_lean * t418 * (-t417 + t419 * t417)))),
+            sin_lean * rR * (lean_rate + t417 * t415 * (-2.0 + t419 * t418)),
+        ],
+    })
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 40usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
@@ -2497,9 +3380,7 @@ fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
-    for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
-        *slot = *value;
-    }
+    out[..3usize * 6usize].copy_from_slice(a.as_flattened());
 }
 fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
     dynamics::<
@@ -2511,6 +3392,26 @@ fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [
             inputs.try_into().expect("one value per input"),
         )
         .write_into(out);
+}
+fn motion_into(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    inputs: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+    out: &mut [f64],
+) -> bool {
+    let solved = motion(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        inputs.try_into().expect("one value per input"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    );
+    solved.map(|d| d.write_into(out)).is_some()
 }
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
@@ -2566,6 +3467,7 @@ pub const MODEL: crate::Model = crate::Model {
         dynamics_into: dynamics_into::<f64>,
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
+        motion_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

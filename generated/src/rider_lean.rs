@@ -10,6 +10,8 @@
 //!
 //! mass matrix, forcing, constraint rate, contact velocity: 974 additions, 1650 multiplications, 2 divisions, 1 square roots, 12 trigonometric calls
 //!
+//! velocity constraints and motion in one pass: 991 additions, 1668 multiplications, 2 divisions, 1 square roots, 12 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 45 additions, 70 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
@@ -1833,6 +1835,863 @@ pub fn dynamics<S: Scalar>(
         ],
     }
 }
+/// The velocity constraints and the unconstrained equations in one pass, sharing their
+/// sines, cosines and intermediates: A(q), then the dependent speeds that
+/// `dependent_speeds` gives for it (`None` ends the evaluation with `None`), then M, f,
+/// b and the root contact velocity as [`dynamics`] gives them at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn motion(
+    p: &[f64; 36usize],
+    q: &[f64; 7usize],
+    independent_speeds: &[f64; 4usize],
+    inputs: &[f64; 3usize],
+    dependent_speeds: impl FnOnce(&[[f64; 7usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<Dynamics<7usize, 3usize>> {
+    let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mU, xU, zU, IUxx, IUyy, IUzz, IUxz,
+    zP, kP, cP] = *p;
+    let [yaw, lean, pitch, steer, _, _, rider_lean] = *q;
+    let [lean_rate, steer_rate, rider_lean_rate, rear_wheel_rate] = *independent_speeds;
+    let [lean_torque, steer_torque, hip_torque] = *inputs;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_rider_lean, cos_rider_lean) = rider_lean.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let (sin_yaw, cos_yaw) = yaw.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t8 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t7);
+    let t9 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t10 = cos_lean * t9;
+    let t11 = rF * t6 * t5;
+    let t12 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t13 = sin_lean * t12;
+    let t14 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t15 = -rR;
+    let t16 = -sin_pitch * w;
+    let t17 = -cos_steer * rF;
+    let t18 = t17 + rR;
+    let t19 = cos_pitch * t18;
+    let t20 = 1.0 - cos_steer;
+    let t21 = sin_pitch * sin_lam * rF * t20;
+    let t22 = -c;
+    let t23 = cos_steer * c + t22;
+    let t24 = sin_pitch * t23;
+    let t25 = -1.0 + cos_steer;
+    let t26 = cos_pitch * rF * t25;
+    let t27 = sin_lean
+        * (t16 + t19
+            + cos_lam * (t21 + cos_pitch * sin_lam * t23 + cos_lam * (t24 + t26)) + t15)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t28 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t29 = sin_lam * cos_steer * c - sin_lam * c;
+    let t30 = cos_steer * rF;
+    let t31 = t30 - rF;
+    let t32 = t16 + t19
+        + cos_lam
+            * (sin_pitch * t28 + cos_pitch * t29 + cos_lam * (t24 + cos_pitch * t31))
+        + t15;
+    let t33 = sin_lean * cos_steer;
+    let t34 = cos_pitch * sin_lam;
+    let t35 = sin_pitch * cos_lam + t34;
+    let t36 = t33 + cos_lean * sin_steer * t35;
+    let t37 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t38 = sin_lean * sin_steer * t37 + cos_lean * cos_steer;
+    let t39 = t30 + t15;
+    let t40 = sin_pitch * sin_lam * rF * t25;
+    let t41 = -cos_steer * c + c;
+    let t42 = cos_pitch * rF * t20;
+    let t43 = sin_pitch * w + cos_pitch * t39
+        + cos_lam * (t40 + cos_pitch * sin_lam * t41 + cos_lam * (sin_pitch * t41 + t42))
+        + rR;
+    let t44 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t43;
+    let t45 = -sin_pitch;
+    let t46 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t45 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t47 = sin_pitch * c;
+    let t48 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (t47 + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t49 = cos_lam
+        * (sin_pitch * t29 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+            + cos_lam * (sin_pitch * t31 + cos_pitch * t41));
+    let t50 = sin_pitch * t18 + cos_pitch * w + t49;
+    let t51 = sin_lean * t50;
+    let t52 = sin_steer * t12;
+    let t53 = cos_lean * sin_lam * sin_steer * rF;
+    let t54 = -cos_lean * cos_lam * sin_steer * c;
+    let t55 = sin_lean * t43 + t53 + t54;
+    let t56 = -sin_pitch * c;
+    let t57 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (t56 - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t58 = cos_lean
+        * (sin_pitch * t39 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t28
+                    + cos_lam * (sin_pitch * (t17 + rF) + cos_pitch * t23)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t8 * t10 + t11 * t13 + t14,
+                0.0,
+                t15,
+                -t8 + t27,
+                -sin_lean * t8 + cos_lean * t11 + t32,
+                -t8 * t36 + t11 * t38,
+            ],
+            [
+                -t11 + t44,
+                t46 * t10 - t11 * t35 + t48,
+                0.0,
+                0.0,
+                t46 + t50,
+                sin_lean * t46 + t51,
+                t46 * t36 - t11 * t52,
+            ],
+            [
+                t8 + t55,
+                -t46 * t13 + t8 * t35 + t57,
+                0.0,
+                0.0,
+                0.0,
+                -cos_lean * t46 + t58,
+                -t46 * t38 + t8 * t52,
+            ],
+        ],
+    )?;
+    let t59 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t60 = sin_pitch * IRxx;
+    let t61 = cos_pitch * IUxx;
+    let t62 = sin_pitch * cos_rider_lean;
+    let t63 = IUxz * t62;
+    let t64 = t61 + t63;
+    let t65 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t66 = cos_pitch * IRxx;
+    let t67 = cos_lean * rR;
+    let t68 = sin_lean * rR;
+    let t69 = sin_pitch * xB;
+    let t70 = t15 - zB;
+    let t71 = cos_pitch * t70;
+    let t72 = t69 + t71 + rR;
+    let t73 = cos_lean * t72;
+    let t74 = sin_lean * t72;
+    let t75 = -cos_steer * zH;
+    let t76 = t75 + t15;
+    let t77 = t75 + zH;
+    let t78 = -w;
+    let t79 = t78 + t22 + xH;
+    let t80 = -xH;
+    let t81 = cos_steer * t79 + w + c + t80;
+    let t82 = cos_steer * zH;
+    let t83 = t82 - zH;
+    let t84 = cos_lam
+        * (sin_pitch * sin_lam * t77 + cos_pitch * sin_lam * t81
+            + cos_lam * (sin_pitch * t81 + cos_pitch * t83));
+    let t85 = sin_pitch * xH + cos_pitch * t76 + t84 + rR;
+    let t86 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t85
+        + cos_lam
+            * (sin_lean * sin_steer * w + sin_lean * sin_steer * c
+                - sin_lean * sin_steer * xH);
+    let t87 = -cos_lean * sin_lam * sin_steer * zH;
+    let t88 = cos_lam
+        * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+            + cos_lean * sin_steer * xH);
+    let t89 = sin_lean * t85 + t87 + t88;
+    let t90 = cos_pitch * IUxz + IUzz * t62;
+    let t91 = IFyy * t52;
+    let t92 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t20 + cos_pitch * cos_lam * t25);
+    let t93 = sin_pitch * cos_steer;
+    let t94 = sin_pitch * cos_lam * t20;
+    let t95 = -cos_pitch * sin_lam * cos_steer;
+    let t96 = t93 + cos_lam * (t94 + t34 + t95);
+    let t97 = IHxx * t92 + IHxz * t96;
+    let t98 = IHyy * t52;
+    let t99 = IHzz * t96 + IHxz * t92;
+    let t100 = IFxx * t92;
+    let t101 = IFxx * t96;
+    let t102 = sin_pitch * xU;
+    let t103 = t102
+        + cos_pitch * (t15 - cos_rider_lean * zU + zP * (-1.0 + cos_rider_lean)) + rR;
+    let t104 = sin_lean * sin_rider_lean * zU - sin_lean * sin_rider_lean * zP
+        + cos_lean * t103;
+    let t105 = sin_lean * t103 - cos_lean * sin_rider_lean * zU
+        + cos_lean * sin_rider_lean * zP;
+    let t106 = sin_pitch * sin_rider_lean;
+    let t107 = IUyy * t106;
+    let t108 = w + c + t80;
+    let t109 = sin_pitch * t108;
+    let t110 = sin_lean * cos_pitch * sin_steer * zH
+        - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t109 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t108)
+                + cos_lean * cos_steer * t79);
+    let t111 = sin_pitch * t79;
+    let t112 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t79
+                + cos_lean * cos_lam * sin_steer * (t111 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t79));
+    let t113 = mH * (t86 * t110 + t89 * t112);
+    let t114 = mF * (t44 * t48 + t55 * t57);
+    let t115 = sin_lam * IFxx;
+    let t116 = cos_lam * IFxx;
+    let t117 = sin_lam * IHxx + cos_lam * IHxz;
+    let t118 = sin_lam * IHxz + cos_lam * IHzz;
+    let t119 = -zP;
+    let t120 = zU + t119;
+    let t121 = -zU + zP;
+    let t122 = sin_lean * cos_pitch * sin_rider_lean * t120
+        + cos_lean * cos_rider_lean * t121;
+    let t123 = sin_lean * cos_rider_lean * t121
+        + cos_lean * cos_pitch * sin_rider_lean * t121;
+    let t124 = mU * (t104 * t122 + t105 * t123);
+    let t125 = cos_lean * cos_pitch;
+    let t126 = -cos_lean * sin_pitch;
+    let t127 = IBzz * t125 + IBxz * t126;
+    let t128 = IRxx * t125;
+    let t129 = IUxx * t126;
+    let t130 = -sin_lean * sin_rider_lean + cos_lean * cos_pitch * cos_rider_lean;
+    let t131 = IUxz * t130;
+    let t132 = t129 + t131;
+    let t133 = IBxx * t126 + IBxz * t125;
+    let t134 = IRxx * t126;
+    let t135 = rR + zB;
+    let t136 = sin_pitch * t135 + cos_pitch * xB;
+    let t137 = mB * t73 * t136;
+    let t138 = t82 + rR;
+    let t139 = sin_lam * cos_steer * t108 + sin_lam * t79;
+    let t140 = cos_lam
+        * (sin_pitch * t139 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+            + cos_lam * (sin_pitch * t77 + cos_pitch * t81));
+    let t141 = sin_pitch * t138 + cos_pitch * xH + t140;
+    let t142 = mH * t86 * t141;
+    let t143 = mF * t44 * t50;
+    let t144 = rR + cos_rider_lean * t120 + zP;
+    let t145 = cos_pitch * xU;
+    let t146 = sin_pitch * t144 + t145;
+    let t147 = t104 * t146 * mU;
+    let t148 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t45 + cos_lam * (t94 + cos_pitch * sin_lam * t20));
+    let t149 = IFxx * t148;
+    let t150 = IFyy * t36;
+    let t151 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t20 + sin_lam * (t45 + t93)));
+    let t152 = IFxx * t151;
+    let t153 = IHxx * t148 + IHxz * t151;
+    let t154 = IHyy * t36;
+    let t155 = IHzz * t151 + IHxz * t148;
+    let t156 = sin_lean * cos_rider_lean + cos_lean * cos_pitch * sin_rider_lean;
+    let t157 = IUyy * t156;
+    let t158 = IUzz * t130 + IUxz * t126;
+    let t159 = -sin_rider_lean;
+    let t160 = IUxz * t159;
+    let t161 = sin_lean * t136;
+    let t162 = cos_lean * (sin_pitch * t70 - cos_pitch * xB);
+    let t163 = mB * (t73 * t161 + t74 * t162);
+    let t164 = sin_lean * t141;
+    let t165 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t166 = cos_steer * t108 + t78 + t22 + xH;
+    let t167 = cos_lean
+        * (sin_pitch * t76 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t79 + sin_lam * t108)
+                    + cos_pitch * t165
+                    + cos_lam * (sin_pitch * t83 + cos_pitch * t166)));
+    let t168 = mH * (t86 * t164 + t89 * t167);
+    let t169 = mF * (t44 * t51 + t55 * t58);
+    let t170 = cos_lam * sin_steer;
+    let t171 = IFxx * t170;
+    let t172 = cos_steer * IFyy;
+    let t173 = -sin_lam * sin_steer;
+    let t174 = IFxx * t173;
+    let t175 = IHxx * t170 + IHxz * t173;
+    let t176 = cos_steer * IHyy;
+    let t177 = IHzz * t173 + IHxz * t170;
+    let t178 = sin_lean * t146;
+    let t179 = cos_lean
+        * (sin_pitch * (t15 + cos_rider_lean * t121 + t119) - cos_pitch * xU);
+    let t180 = mU * (t104 * t178 + t105 * t179);
+    let t181 = cos_rider_lean * IUyy;
+    let t182 = IUzz * t159;
+    let t183 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t79 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t108)));
+    let t184 = mH * t183 * t15 + mF * t15 * t14;
+    let t185 = -sin_pitch * xH;
+    let t186 = cos_pitch * t138;
+    let t187 = cos_lam * (sin_pitch * t166 + cos_pitch * t77);
+    let t188 = cos_lam * (sin_pitch * sin_lam * t83 + cos_pitch * sin_lam * t166 + t187);
+    let t189 = sin_lean * (t185 + t186 + t188 + t15)
+        + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
+                - cos_lean * sin_steer * xH);
+    let t190 = mH * (t183 * t189 + t110 * t141);
+    let t191 = mF * (t48 * t50 + t27 * t14);
+    let t192 = t185 + t186 + cos_lam * (sin_pitch * t165 + cos_pitch * t139 + t187)
+        + t15;
+    let t193 = mH * (t183 * t192 + t110 * t164 + t112 * t167);
+    let t194 = mF * (t14 * t32 + t48 * t51 + t57 * t58);
+    let t195 = sin_pitch * sin_rider_lean * t121;
+    let t196 = t195 * t15 * mU;
+    let t197 = -sin_pitch * xU;
+    let t198 = sin_lean
+        * (t197 + cos_pitch * (rR + cos_rider_lean * zU + zP * (1.0 - cos_rider_lean))
+            + t15) + cos_lean * sin_rider_lean * zU - cos_lean * sin_rider_lean * zP;
+    let t199 = mU * (t195 * t198 + t146 * t122);
+    let t200 = t197 + cos_pitch * t144 + t15;
+    let t201 = mU * (t195 * t200 + t122 * t178 + t123 * t179);
+    let t202 = -sin_lean * rR;
+    let t203 = mR * t15 * t202;
+    let t204 = -sin_pitch * xB;
+    let t205 = cos_pitch * t135;
+    let t206 = t204 + t205 + t15;
+    let t207 = sin_lean * t206;
+    let t208 = mB * t15 * t207;
+    let t209 = mH * t15 * t189;
+    let t210 = mF * t15 * t27;
+    let t211 = t15 * t198 * mU;
+    let t212 = sin_lean * IRyy;
+    let t213 = mR * t15 * t15 + IRyy + mB * t15 * t206 + mH * t15 * t192 + mF * t15 * t32
+        + t15 * mU * t200;
+    let t214 = sin_lean * IByy;
+    let t215 = mR * t202 * t15;
+    let t216 = mB * (t207 * t206 + t136 * t161);
+    let t217 = mH * (t189 * t192 + t141 * t164);
+    let t218 = mF * (t50 * t51 + t27 * t32);
+    let t219 = mU * (t198 * t200 + t146 * t178);
+    let t220 = -sin_lean * yaw_rate;
+    let t221 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
+        + cos_pitch * lean_rate * (t220 + pitch_rate);
+    let t222 = sin_lean * yaw_rate;
+    let t223 = -pitch_rate;
+    let t224 = -cos_lean * cos_pitch * yaw_rate * pitch_rate
+        + sin_pitch * lean_rate * (t222 + t223);
+    let t225 = -cos_lean * sin_pitch * yaw_rate;
+    let t226 = cos_pitch * lean_rate;
+    let t227 = t225 + t226;
+    let t228 = t222 + pitch_rate;
+    let t229 = IByy * t228;
+    let t230 = cos_lean * cos_pitch * yaw_rate;
+    let t231 = sin_pitch * lean_rate;
+    let t232 = t230 + t231;
+    let t233 = IBxx * t227 + IBxz * t232;
+    let t234 = IBzz * t221 + IBxz * t224 + t227 * t229 - t228 * t233;
+    let t235 = IRyy * (t222 + rear_wheel_rate + pitch_rate);
+    let t236 = IRxx * t227;
+    let t237 = IRxx * t221 + t227 * t235 - t228 * t236;
+    let t238 = -cos_lean * sin_pitch * pitch_rate;
+    let t239 = -sin_lean * cos_pitch * lean_rate - sin_lean * rider_lean_rate + t238;
+    let t240 = -pitch_rate * rider_lean_rate;
+    let t241 = cos_pitch * lean_rate * pitch_rate + t240;
+    let t242 = -sin_pitch * lean_rate * sin_rider_lean * rider_lean_rate
+        + yaw_rate
+            * (-cos_lean * cos_pitch * sin_rider_lean * rider_lean_rate
+                - cos_lean * lean_rate * sin_rider_lean + cos_rider_lean * t239)
+        + cos_rider_lean * t241;
+    let t243 = sin_pitch * lean_rate * sin_rider_lean + yaw_rate * t156
+        + pitch_rate * cos_rider_lean;
+    let t244 = t225 + t226 + rider_lean_rate;
+    let t245 = sin_pitch * lean_rate * cos_rider_lean + yaw_rate * t130
+        - pitch_rate * sin_rider_lean;
+    let t246 = t244 * IUxz + t245 * IUzz;
+    let t247 = t243 * IUyy;
+    let t248 = t224 * IUxx + t242 * IUxz + t243 * t246 - t245 * t247;
+    let t249 = -t248;
+    let t250 = IBzz * t232 + IBxz * t227;
+    let t251 = IBxx * t224 + IBxz * t221 + t228 * t250 - t232 * t229;
+    let t252 = IRxx * t232;
+    let t253 = IRxx * t224 + t228 * t252 - t232 * t235;
+    let t254 = sin_lean * (t102 + cos_pitch * (t15 + t119));
+    let t255 = rR + zP;
+    let t256 = sin_pitch * t255 + t145;
+    let t257 = cos_lean * pitch_rate;
+    let t258 = lean_rate * t254 - t256 * t257;
+    let t259 = lean_rate * lean_rate;
+    let t260 = t220 - rear_wheel_rate + t223;
+    let t261 = rR * (-sin_lean * t259 + yaw_rate * t260);
+    let t262 = cos_lean * lean_rate * pitch_rate;
+    let t263 = cos_lean * (t197 + cos_pitch * t255);
+    let t264 = -cos_lean * yaw_rate * pitch_rate;
+    let t265 = sin_lean * pitch_rate;
+    let t266 = t265 + yaw_rate;
+    let t267 = -t254 * t266 + t263 * t257;
+    let t268 = sin_pitch * cos_rider_lean * t120;
+    let t269 = lean_rate * pitch_rate;
+    let t270 = sin_lean * sin_pitch * lean_rate * rider_lean_rate
+        + cos_lean * (-cos_pitch * pitch_rate * rider_lean_rate + t269);
+    let t271 = sin_lean * sin_rider_lean * t121
+        + cos_lean * cos_pitch * cos_rider_lean * t120;
+    let t272 = t264 + sin_pitch * (-sin_lean * yaw_rate * rider_lean_rate + t240);
+    let t273 = t265 - cos_lean * sin_pitch * rider_lean_rate + yaw_rate;
+    let t274 = sin_lean * cos_pitch * cos_rider_lean * t121
+        + cos_lean * sin_rider_lean * t121;
+    let t275 = sin_lean * sin_pitch * rider_lean_rate + t257;
+    let t276 = -t274 * t273 + t271 * t275;
+    let t277 = cos_pitch * rider_lean_rate + lean_rate;
+    let t278 = -t268 * t275 + t274 * t277;
+    let t279 = -(-lean_rate * t258 + t261 + t256 * t262 - t263 * t264 + t266 * t267
+        + t268 * t270 - t271 * t272 + t273 * t276 - t278 * t277) * mU;
+    let t280 = -lean_rate * t263 + t256 * t266;
+    let t281 = cos_lean * rR * t259;
+    let t282 = -sin_lean * pitch_rate;
+    let t283 = lean_rate * (t282 + yaw_rate);
+    let t284 = lean_rate * (t282 + cos_lean * sin_pitch * rider_lean_rate + yaw_rate)
+        + rider_lean_rate * (sin_lean * cos_pitch * pitch_rate + cos_pitch * yaw_rate);
+    let t285 = t268 * t273 - t271 * t277;
+    let t286 = mU
+        * (g
+            - (lean_rate * t280 + t281 - t256 * t283 + t254 * t264 - t257 * t267
+                - t268 * t284 + t274 * t272 - t275 * t276 + t285 * t277));
+    let t287 = t244 * IUxx + t245 * IUxz;
+    let t288 = (sin_pitch * lean_rate * cos_rider_lean * rider_lean_rate
+        + yaw_rate
+            * (cos_lean * cos_pitch * cos_rider_lean * rider_lean_rate
+                + cos_lean * lean_rate * cos_rider_lean + sin_rider_lean * t239)
+        + sin_rider_lean * t241) * IUyy - t244 * t246 + t245 * t287;
+    let t289 = t224 * IUxz + t242 * IUzz + t244 * t247 - t243 * t287;
+    let t290 = sin_lean * (t69 + t71);
+    let t291 = lean_rate * t290 - t136 * t257;
+    let t292 = cos_lean * (t204 + t205);
+    let t293 = -t290 * t266 + t292 * t257;
+    let t294 = -mB
+        * (-lean_rate * t291 + t261 + t136 * t262 - t292 * t264 + t266 * t293);
+    let t295 = -lean_rate * t292 + t136 * t266;
+    let t296 = mB
+        * (g - (lean_rate * t295 + t281 - t136 * t283 + t290 * t264 - t257 * t293));
+    let t297 = w + c;
+    let t298 = sin_lean * (sin_pitch * t297 - cos_pitch * rR);
+    let t299 = sin_pitch * rR + cos_pitch * t297;
+    let t300 = lean_rate * t298 - t299 * t257;
+    let t301 = cos_lean * (sin_pitch * (t78 + t22) + cos_pitch * rR);
+    let t302 = -t298 * t266 + t301 * t257;
+    let t303 = -lean_rate * t300 + t261 + t299 * t262 - t301 * t264 + t266 * t302;
+    let t304 = sin_pitch * cos_steer * zH + cos_pitch * t79 + t140;
+    let t305 = t262
+        + steer_rate * (sin_lean * lean_rate * t12 + cos_lean * pitch_rate * t37);
+    let t306 = -sin_lean * sin_lam * sin_steer * zH
+        + cos_lean * (t109 + cos_pitch * cos_steer * zH + t188)
+        + cos_lam
+            * (-sin_lean * sin_steer * w - sin_lean * sin_steer * c
+                + sin_lean * sin_steer * xH);
+    let t307 = t264 + steer_rate * (sin_lean * yaw_rate * t9 + pitch_rate * t9);
+    let t308 = lean_rate + steer_rate * t35;
+    let t309 = sin_lean * steer_rate * t12 + t257;
+    let t310 = sin_lean * (t111 - cos_pitch * cos_steer * zH + t84) + t87 + t88;
+    let t311 = -t304 * t309 + t310 * t308;
+    let t312 = t265 + cos_lean * steer_rate * t9 + yaw_rate;
+    let t313 = -t310 * t312 + t306 * t309;
+    let t314 = -mH * (t303 + t304 * t305 - t306 * t307 - t308 * t311 + t312 * t313);
+    let t315 = -lean_rate * t301 + t299 * t266;
+    let t316 = lean_rate * t315 + t281 - t299 * t283 + t298 * t264 - t257 * t302;
+    let t317 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t318 = sin_lean * t317;
+    let t319 = t283
+        + steer_rate
+            * (t318 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+                + lean_rate
+                    * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
+    let t320 = t304 * t312 - t306 * t308;
+    let t321 = mH * (g - (t316 - t304 * t319 + t310 * t307 + t308 * t320 - t309 * t313));
+    let t322 = -sin_lean + t33;
+    let t323 = -sin_pitch * lean_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * pitch_rate * t20 - cos_pitch * sin_steer * steer_rate)
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * sin_steer * steer_rate
+                            + cos_lean * cos_pitch * pitch_rate * t20
+                            + sin_pitch * lean_rate * t322))
+                + cos_steer * steer_rate * pitch_rate
+                + lean_rate
+                    * (sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam * pitch_rate * t20)
+                + yaw_rate
+                    * (sin_lean * cos_steer * steer_rate
+                        + cos_lean * sin_pitch * sin_lam * pitch_rate * t25
+                        + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
+                        + lean_rate
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t322)))
+        + yaw_rate
+            * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
+    let t324 = -sin_lam * cos_steer * steer_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * sin_steer * steer_rate
+                        + cos_pitch * (-cos_steer * pitch_rate + pitch_rate))
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * cos_steer * pitch_rate + t238
+                            + cos_lean * cos_pitch * sin_steer * steer_rate
+                            + cos_pitch * lean_rate * t322))
+                + lean_rate
+                    * (cos_pitch * sin_lam * sin_steer * steer_rate
+                        + sin_lam
+                            * (sin_pitch * cos_steer * pitch_rate
+                                - sin_pitch * pitch_rate))
+                + yaw_rate
+                    * (-cos_lean * sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam
+                            * (cos_lean * cos_steer * pitch_rate - cos_lean * pitch_rate)
+                        + sin_lam * lean_rate
+                            * (sin_lean * sin_pitch - sin_lean * sin_pitch * cos_steer)))
+        + lean_rate
+            * (-sin_pitch * sin_steer * steer_rate + cos_pitch * cos_steer * pitch_rate)
+        + yaw_rate
+            * (-sin_lean * sin_lam * cos_steer * steer_rate
+                - cos_lean * sin_pitch * cos_steer * pitch_rate
+                - cos_lean * cos_pitch * sin_steer * steer_rate
+                + lean_rate
+                    * (-sin_lean * cos_pitch * cos_steer
+                        - cos_lean * sin_lam * sin_steer));
+    let t325 = sin_lean * cos_steer * yaw_rate;
+    let t326 = sin_steer
+        * (cos_lean * yaw_rate * t35 + sin_pitch * sin_lam * lean_rate
+            - cos_pitch * cos_lam * lean_rate);
+    let t327 = cos_steer * pitch_rate;
+    let t328 = t325 + t326 + t327;
+    let t329 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+        + cos_lam
+            * (sin_lam
+                * (t225 + t226
+                    + cos_steer
+                        * (cos_lean * sin_pitch * yaw_rate - cos_pitch * lean_rate))
+                + cos_lam
+                    * (t230 + t231
+                        + cos_steer
+                            * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
+                + steer_rate) + cos_steer * t232;
+    let t330 = sin_lam * steer_rate;
+    let t331 = t225 + t226 + t330
+        + cos_lam
+            * (sin_pitch * sin_lam * lean_rate * t20
+                + cos_lam
+                    * (cos_lean * sin_pitch * yaw_rate * t20
+                        + cos_pitch * lean_rate * t25) + sin_steer * pitch_rate
+                + yaw_rate
+                    * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t20));
+    let t332 = IHzz * t329 + IHxz * t331;
+    let t333 = IHyy * t328;
+    let t334 = IHxx * t323 + IHxz * t324 + t328 * t332 - t329 * t333;
+    let t335 = -sin_pitch * sin_lam * pitch_rate;
+    let t336 = cos_pitch * cos_lam * pitch_rate;
+    let t337 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t338 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t339 = sin_steer
+        * (lean_rate * t317 - steer_rate * pitch_rate
+            + yaw_rate
+                * (-sin_lean * steer_rate + cos_lean * (t335 + t336)
+                    + lean_rate
+                        * (-sin_lean * sin_pitch * cos_lam
+                            - sin_lean * cos_pitch * sin_lam)))
+        + lean_rate * steer_rate * t337
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t338);
+    let t340 = IHxx * t331 + IHxz * t329;
+    let t341 = IHyy * t339 - t331 * t332 + t329 * t340;
+    let t342 = IHzz * t324 + IHxz * t323 + t331 * t333 - t328 * t340;
+    let t343 = -sin_pitch * cos_steer * rF - cos_pitch * c + t49;
+    let t344 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + cos_lean
+            * (t47 - cos_pitch * cos_steer * rF
+                + cos_lam
+                    * (t21 + cos_pitch * sin_lam * c * t25
+                        + cos_lam * (sin_pitch * c * t25 + t26)));
+    let t345 = sin_lean
+        * (t56 + cos_pitch * cos_steer * rF
+            + cos_lam
+                * (t40 + cos_pitch * sin_lam * c * t20
+                    + cos_lam * (sin_pitch * c * t20 + t42))) + t53 + t54;
+    let t346 = -t343 * t309 + t345 * t308;
+    let t347 = -t345 * t312 + t344 * t309;
+    let t348 = t303 + t343 * t305 - t344 * t307 - t308 * t346 + t312 * t347;
+    let t349 = -mF * t348;
+    let t350 = t343 * t312 - t344 * t308;
+    let t351 = t316 - t343 * t319 + t345 * t307 + t308 * t350 - t309 * t347;
+    let t352 = mF * (g - t351);
+    let t353 = IFxx * t329;
+    let t354 = IFyy * (t325 + t326 + t327 + front_wheel_rate);
+    let t355 = IFxx * t323 + t328 * t353 - t329 * t354;
+    let t356 = IFxx * t331;
+    let t357 = IFyy * t339 - t331 * t353 + t329 * t356;
+    let t358 = IFxx * t324 + t331 * t354 - t328 * t356;
+    let t359 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t360 = t359 - t298 * t262 + t301 * t283 + t257 * t300 - t266 * t315;
+    let t361 = -mH * (t360 - t310 * t305 + t306 * t319 + t309 * t311 - t312 * t320);
+    let t362 = t360 - t345 * t305 + t344 * t319 + t309 * t346 - t312 * t350;
+    let t363 = -mF * t362;
+    let t364 = -(t359 - t254 * t262 + t263 * t283 + t257 * t258 - t266 * t280
+        - t274 * t270 + t271 * t284 + t275 * t278 - t273 * t285) * mU;
+    let t365 = -mB * (t359 - t290 * t262 + t292 * t283 + t257 * t291 - t266 * t295);
+    let t366 = -mR * t359;
+    let t367 = cos_lean * lean_rate * yaw_rate;
+    let t368 = -(IRyy * t367 - t227 * t252 + t232 * t236);
+    let t369 = -(IByy * t367 - t227 * t250 + t232 * t233);
+    let t370 = -t357;
+    let t371 = sin_lean * cos_steer * front_wheel_rate + t265
+        + cos_lean
+            * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
+                + front_wheel_rate * t7) + yaw_rate;
+    let t372 = -cos_lean * pitch_rate * t52 + lean_rate * t38
+        + steer_rate * (sin_lean * t52 * t9 + t38 * t35);
+    let t373 = t371 * t38 * t372;
+    let t374 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t375 = sin_lean
+        * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
+            + front_wheel_rate * t374) + cos_lean * cos_steer * front_wheel_rate + t257;
+    let t376 = -lean_rate * t36 + steer_rate * (cos_lean * t52 * t9 + t36 * t37)
+        + t52 * t266;
+    let t377 = t6 * t6;
+    let t378 = sin_lean * lean_rate * steer_rate * t12
+        + cos_lean
+            * (t269
+                + steer_rate
+                    * (-sin_pitch * cos_lam * pitch_rate
+                        - cos_pitch * sin_lam * pitch_rate)
+                + front_wheel_rate
+                    * (-sin_pitch * sin_lam * sin_steer * pitch_rate
+                        + cos_pitch * cos_lam * sin_steer * pitch_rate
+                        + cos_steer * lean_rate + steer_rate * t338))
+        + front_wheel_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t374);
+    let t379 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+        + steer_rate
+            * (t318 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+                + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
+        + front_wheel_rate
+            * (sin_lean
+                * (sin_pitch * sin_lam * sin_steer * pitch_rate
+                    - cos_pitch * cos_lam * sin_steer * pitch_rate
+                    - cos_steer * lean_rate)
+                + sin_pitch
+                    * (-cos_lean * cos_lam * sin_steer * lean_rate
+                        + sin_lam * sin_steer * yaw_rate)
+                + cos_pitch
+                    * (-cos_lean * sin_lam * sin_steer * lean_rate
+                        - cos_lam * sin_steer * yaw_rate)
+                + steer_rate
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t95)
+                        - cos_lean * sin_steer));
+    let t380 = -t371 * t52 * t372;
+    let t381 = sin_pitch
+        * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
+        + cos_pitch * (t330 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t382 = cos_lean * pitch_rate * t36
+        + steer_rate * (sin_lean * t36 * t12 + cos_lean * t38 * t12)
+        + t38 * (t282 - yaw_rate);
+    let t383 = t264
+        + steer_rate
+            * (t335 + t336
+                + yaw_rate
+                    * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
+        + front_wheel_rate
+            * (sin_pitch * cos_lam * sin_steer * pitch_rate
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t337
+                + yaw_rate
+                    * (sin_lean * sin_pitch * cos_lam * sin_steer
+                        + sin_lean * cos_pitch * sin_lam * sin_steer
+                        - cos_lean * cos_steer));
+    let t384 = -t381 * t38 + t375 * t52;
+    let t385 = 1.0 / cos_lean;
+    let t386 = -sin_lean * lean_rate;
+    let t387 = cos_lean * lean_rate;
+    let t388 = t385 * t385;
+    let t389 = cos_lean * cos_lean;
+    let t390 = -cos_lean * yaw_rate;
+    Some(Dynamics {
+        mass_matrix: [
+            [
+                sin_pitch * (t59 + t60) + cos_pitch * (t64 + t65 + t66)
+                    + mR * (t67 * t67 + t68 * t68) + mB * (t73 * t73 + t74 * t74)
+                    + mH * (t86 * t86 + t89 * t89) + mF * (t44 * t44 + t55 * t55)
+                    + t90 * t62 + t52 * t91 + t92 * t97 + t52 * t98 + t96 * t99
+                    + t100 * t92 + t101 * t96 + mU * (t104 * t104 + t105 * t105)
+                    + t106 * t107,
+                t113 + t114 + t92 * t115 + t96 * t116 + t92 * t117 + t96 * t118,
+                t61 + t124 + t63,
+                0.0,
+                sin_pitch * (t127 + t128) + cos_pitch * (t132 + t133 + t134) + t137
+                    + t142 + t143 + t147 + t92 * t149 + t52 * t150 + t96 * t152
+                    + t92 * t153 + t52 * t154 + t96 * t155 + t106 * t157 + t62 * t158,
+                cos_pitch * t160 + t163 + t168 + t169 + t92 * t171 + t52 * t172
+                    + t96 * t174 + t92 * t175 + t52 * t176 + t96 * t177 + t180
+                    + t106 * t181 + t62 * t182,
+                t91,
+            ],
+            [
+                sin_lam * (t97 + t100) + cos_lam * (t99 + t101) + t113 + t114,
+                sin_lam * (t115 + t117) + cos_lam * (t116 + t118)
+                    + mH * (t183 * t183 + t110 * t110 + t112 * t112)
+                    + mF * (t14 * t14 + t48 * t48 + t57 * t57),
+                0.0,
+                t184,
+                sin_lam * (t149 + t153) + cos_lam * (t152 + t155) + t190 + t191,
+                sin_lam * (t175 + t171) + cos_lam * (t177 + t174) + t193 + t194,
+                0.0,
+            ],
+            [
+                t64 + t124,
+                0.0,
+                mU * (t195 * t195 + t122 * t122 + t123 * t123) + IUxx,
+                t196,
+                t132 + t199,
+                t160 + t201,
+                0.0,
+            ],
+            [
+                0.0,
+                t184,
+                t196,
+                mR * (t15 * t15) + IRyy + mB * (t15 * t15) + mH * (t15 * t15)
+                    + mF * (t15 * t15) + (t15 * t15) * mU,
+                t203 + t208 + t209 + t210 + t211 + t212,
+                t213,
+                0.0,
+            ],
+            [
+                t137 + t142 + t143 + t147 + t64 * t126 + t90 * t130 + t65 * t126
+                    + t59 * t125 + t91 * t36 + t97 * t148 + t98 * t36 + t99 * t151
+                    + t66 * t126 + t60 * t125 + t100 * t148 + t101 * t151 + t107 * t156,
+                t190 + t191 + t115 * t148 + t116 * t151 + t117 * t148 + t118 * t151,
+                t199 + t129 + t131,
+                t212 + t203 + t208 + t209 + t210 + t211,
+                sin_lean * (t214 + t212) + mR * (t202 * t202)
+                    + mB * (t207 * t207 + t136 * t136) + mH * (t189 * t189 + t141 * t141)
+                    + mF * (t50 * t50 + t27 * t27) + t126 * t132 + t156 * t157
+                    + t130 * t158 + t126 * t133 + t125 * t127 + t126 * t134 + t125 * t128
+                    + t148 * t149 + t36 * t150 + t151 * t152 + t148 * t153 + t151 * t155
+                    + t154 * t36 + mU * (t198 * t198 + t146 * t146),
+                sin_lean * (IRyy + IByy) + t215 + t216 + t217 + t218 + t126 * t160
+                    + t156 * t181 + t130 * t182 + t36 * t176 + t148 * t171 + t36 * t172
+                    + t151 * t174 + t148 * t175 + t151 * t177 + t219,
+                t150,
+            ],
+            [
+                cos_steer * (t91 + t98) + t163 + t168 + t169 + t90 * t159 + t97 * t170
+                    + t99 * t173 + t100 * t170 + t101 * t173 + cos_rider_lean * t107
+                    + t180,
+                t193 + t194 + t115 * t170 + t116 * t173 + t117 * t170 + t118 * t173,
+                t201 + t160,
+                t213,
+                cos_steer * (t150 + t154) + t215 + t216 + t217 + t218 + t158 * t159
+                    + t214 + t212 + t149 * t170 + t152 * t173 + t153 * t170 + t155 * t173
+                    + cos_rider_lean * t157 + t219,
+                cos_steer * (t176 + t172) + mR * (t15 * t15) + IRyy
+                    + mB * (t206 * t206 + t161 * t161 + t162 * t162) + IByy
+                    + mH * (t192 * t192 + t164 * t164 + t167 * t167)
+                    + mF * (t32 * t32 + t51 * t51 + t58 * t58) + t159 * t182
+                    + t170 * t175 + t173 * t177 + t170 * t171 + t173 * t174
+                    + cos_rider_lean * t181
+                    + mU * (t200 * t200 + t178 * t178 + t179 * t179),
+                t172,
+            ],
+            [t91, 0.0, 0.0, 0.0, t150, t172, IFyy],
+        ],
+        forcing: [
+            sin_pitch * (-t234 - t237) + cos_pitch * (t249 - t251 - t253) + lean_torque
+                + t104 * t279 + t105 * t286 - t288 * t106 - t289 * t62 + t73 * t294
+                + t74 * t296 + t86 * t314 + t89 * t321 - t92 * t334 - t52 * t341
+                - t96 * t342 + t67 * (-mR * t261) + t68 * (mR * (g - t281)) + t44 * t349
+                + t55 * t352 - t355 * t92 - t357 * t52 - t358 * t96,
+            sin_lam * (-t334 - t355) + cos_lam * (-t342 - t358) + steer_torque
+                + t183 * t361 + t110 * t314 + t112 * t321 + t363 * t14 + t349 * t48
+                + t352 * t57,
+            t195 * t364 + t279 * t122 + t286 * t123 + t249 - kP * rider_lean
+                - cP * rider_lean_rate + hip_torque,
+            t15 * t364 + t15 * t365 + t15 * t361 + t15 * t366 + t368 + t15 * t363,
+            sin_lean * (t369 + t368) + t198 * t364 + t146 * t279 - t248 * t126
+                - t288 * t156 - t289 * t130 + t207 * t365 + t136 * t294 - t126 * t251
+                - t125 * t234 + t189 * t361 + t141 * t314 - t148 * t334 - t151 * t342
+                - t341 * t36 + t202 * t366 - t253 * t126 - t237 * t125 + t27 * t363
+                + t349 * t50 - t355 * t148 - t357 * t36 - t358 * t151,
+            cos_steer * (-t341 + t370) + t364 * t200 + t279 * t178 + t286 * t179
+                - t288 * cos_rider_lean - t289 * t159 + t365 * t206 + t294 * t161
+                + t296 * t162 + t369 + t361 * t192 + t314 * t164 + t321 * t167
+                - t334 * t170 - t342 * t173 + t366 * t15 + t368 + t363 * t32 + t349 * t51
+                + t352 * t58 - t355 * t170 - t358 * t173,
+            t370,
+        ],
+        constraint_bias: [
+            rF * t6
+                * (t373 + t36 * (-2.0 * t375 * t372 + t371 * t376)
+                    + t377 * t36 * (t375 * t372 + t36 * (-t375 * t36 * t372 + t373)))
+                + t362 - t8 * t378 + t11 * t379,
+            rF * t6
+                * (t380 + t36 * (2.0 * t381 * t372 - t371 * t382)
+                    + t377 * t36 * (-t381 * t372 + t36 * (t381 * t36 * t372 + t380)))
+                + t348 + t46 * t378 - t11 * t383,
+            rF * t6
+                * (t36 * (-t381 * t376 + t375 * t382) + t372 * t384
+                    + t377 * (t36 * t36) * t372 * t384) + t351 - t46 * t379 + t8 * t383,
+        ],
+        contact_velocity: [
+            rR
+                * (sin_yaw
+                    * (-cos_lean * lean_rate
+                        + t385
+                            * (sin_lean * t386 + cos_lean * t387
+                                + cos_lean * t388 * (t387 - t389 * t387)))
+                    - cos_yaw * sin_lean * t390 * t385 + cos_yaw * t260),
+            rR
+                * (-sin_yaw * sin_lean * t390 * t385 + sin_yaw * t260
+                    + cos_yaw
+                        * (t387
+                            + t385
+                                * (-sin_lean * t386 - cos_lean * t387
+                                    + cos_lean * t388 * (-t387 + t389 * t387)))),
+            sin_lean * rR * (lean_rate + t387 * t385 * (-2.0 + t389 * t388)),
+        ],
+    })
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 36usize], q: &[f64; 7usize]) -> Contact<1usize, 7usize> {
@@ -2409,9 +3268,7 @@ fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
-    for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
-        *slot = *value;
-    }
+    out[..3usize * 7usize].copy_from_slice(a.as_flattened());
 }
 fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
     dynamics::<
@@ -2423,6 +3280,26 @@ fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [
             inputs.try_into().expect("one value per input"),
         )
         .write_into(out);
+}
+fn motion_into(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    inputs: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+    out: &mut [f64],
+) -> bool {
+    let solved = motion(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        inputs.try_into().expect("one value per input"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    );
+    solved.map(|d| d.write_into(out)).is_some()
 }
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
@@ -2478,6 +3355,7 @@ pub const MODEL: crate::Model = crate::Model {
         dynamics_into: dynamics_into::<f64>,
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
+        motion_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

@@ -10,6 +10,8 @@
 //!
 //! mass matrix, forcing, constraint rate, contact velocity: 783 additions, 1374 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
 //!
+//! velocity constraints and motion in one pass: 800 additions, 1392 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 36 additions, 59 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
@@ -1481,6 +1483,722 @@ pub fn dynamics<S: Scalar>(
         ],
     }
 }
+/// The velocity constraints and the unconstrained equations in one pass, sharing their
+/// sines, cosines and intermediates: A(q), then the dependent speeds that
+/// `dependent_speeds` gives for it (`None` ends the evaluation with `None`), then M, f,
+/// b and the root contact velocity as [`dynamics`] gives them at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn motion(
+    p: &[f64; 26usize],
+    q: &[f64; 6usize],
+    independent_speeds: &[f64; 3usize],
+    inputs: &[f64; 2usize],
+    dependent_speeds: impl FnOnce(&[[f64; 6usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<Dynamics<6usize, 3usize>> {
+    let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy] = *p;
+    let [yaw, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate] = *independent_speeds;
+    let [lean_torque, steer_torque] = *inputs;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let (sin_yaw, cos_yaw) = yaw.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer;
+    let t8 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer)) + cos_steer * t7);
+    let t9 = -sin_pitch * sin_lam + cos_pitch * cos_lam;
+    let t10 = cos_lean * t9;
+    let t11 = rF * t6 * t5;
+    let t12 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t13 = sin_lean * t12;
+    let t14 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t15 = -rR;
+    let t16 = -sin_pitch * w;
+    let t17 = -cos_steer * rF;
+    let t18 = t17 + rR;
+    let t19 = cos_pitch * t18;
+    let t20 = 1.0 - cos_steer;
+    let t21 = sin_pitch * sin_lam * rF * t20;
+    let t22 = -c;
+    let t23 = cos_steer * c + t22;
+    let t24 = sin_pitch * t23;
+    let t25 = -1.0 + cos_steer;
+    let t26 = cos_pitch * rF * t25;
+    let t27 = sin_lean
+        * (t16 + t19
+            + cos_lam * (t21 + cos_pitch * sin_lam * t23 + cos_lam * (t24 + t26)) + t15)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t28 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t29 = sin_lam * cos_steer * c - sin_lam * c;
+    let t30 = cos_steer * rF;
+    let t31 = t30 - rF;
+    let t32 = t16 + t19
+        + cos_lam
+            * (sin_pitch * t28 + cos_pitch * t29 + cos_lam * (t24 + cos_pitch * t31))
+        + t15;
+    let t33 = sin_lean * cos_steer;
+    let t34 = cos_pitch * sin_lam;
+    let t35 = sin_pitch * cos_lam + t34;
+    let t36 = t33 + cos_lean * sin_steer * t35;
+    let t37 = -sin_pitch * cos_lam - cos_pitch * sin_lam;
+    let t38 = sin_lean * sin_steer * t37 + cos_lean * cos_steer;
+    let t39 = t30 + t15;
+    let t40 = sin_pitch * sin_lam * rF * t25;
+    let t41 = -cos_steer * c + c;
+    let t42 = cos_pitch * rF * t20;
+    let t43 = sin_pitch * w + cos_pitch * t39
+        + cos_lam * (t40 + cos_pitch * sin_lam * t41 + cos_lam * (sin_pitch * t41 + t42))
+        + rR;
+    let t44 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t43;
+    let t45 = -sin_pitch;
+    let t46 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t45 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t47 = sin_pitch * c;
+    let t48 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (t47 + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t49 = cos_lam
+        * (sin_pitch * t29 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+            + cos_lam * (sin_pitch * t31 + cos_pitch * t41));
+    let t50 = sin_pitch * t18 + cos_pitch * w + t49;
+    let t51 = sin_lean * t50;
+    let t52 = sin_steer * t12;
+    let t53 = cos_lean * sin_lam * sin_steer * rF;
+    let t54 = -cos_lean * cos_lam * sin_steer * c;
+    let t55 = sin_lean * t43 + t53 + t54;
+    let t56 = -sin_pitch * c;
+    let t57 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (t56 - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t58 = cos_lean
+        * (sin_pitch * t39 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t28
+                    + cos_lam * (sin_pitch * (t17 + rF) + cos_pitch * t23)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t8 * t10 + t11 * t13 + t14,
+                t15,
+                -t8 + t27,
+                -sin_lean * t8 + cos_lean * t11 + t32,
+                -t8 * t36 + t11 * t38,
+            ],
+            [
+                -t11 + t44,
+                t46 * t10 - t11 * t35 + t48,
+                0.0,
+                t46 + t50,
+                sin_lean * t46 + t51,
+                t46 * t36 - t11 * t52,
+            ],
+            [
+                t8 + t55,
+                -t46 * t13 + t8 * t35 + t57,
+                0.0,
+                0.0,
+                -cos_lean * t46 + t58,
+                -t46 * t38 + t8 * t52,
+            ],
+        ],
+    )?;
+    let t59 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t60 = sin_pitch * IRxx;
+    let t61 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t62 = cos_pitch * IRxx;
+    let t63 = cos_lean * rR;
+    let t64 = sin_lean * rR;
+    let t65 = sin_pitch * xB;
+    let t66 = t15 - zB;
+    let t67 = cos_pitch * t66;
+    let t68 = t65 + t67 + rR;
+    let t69 = cos_lean * t68;
+    let t70 = sin_lean * t68;
+    let t71 = -cos_steer * zH;
+    let t72 = t71 + t15;
+    let t73 = t71 + zH;
+    let t74 = -w;
+    let t75 = t74 + t22 + xH;
+    let t76 = -xH;
+    let t77 = cos_steer * t75 + w + c + t76;
+    let t78 = cos_steer * zH;
+    let t79 = t78 - zH;
+    let t80 = cos_lam
+        * (sin_pitch * sin_lam * t73 + cos_pitch * sin_lam * t77
+            + cos_lam * (sin_pitch * t77 + cos_pitch * t79));
+    let t81 = sin_pitch * xH + cos_pitch * t72 + t80 + rR;
+    let t82 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t81
+        + cos_lam
+            * (sin_lean * sin_steer * w + sin_lean * sin_steer * c
+                - sin_lean * sin_steer * xH);
+    let t83 = -cos_lean * sin_lam * sin_steer * zH;
+    let t84 = cos_lam
+        * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+            + cos_lean * sin_steer * xH);
+    let t85 = sin_lean * t81 + t83 + t84;
+    let t86 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t20 + cos_pitch * cos_lam * t25);
+    let t87 = sin_pitch * cos_steer;
+    let t88 = sin_pitch * cos_lam * t20;
+    let t89 = -cos_pitch * sin_lam * cos_steer;
+    let t90 = t87 + cos_lam * (t88 + t34 + t89);
+    let t91 = IHxx * t86 + IHxz * t90;
+    let t92 = IHyy * t52;
+    let t93 = IHzz * t90 + IHxz * t86;
+    let t94 = IFyy * t52;
+    let t95 = IFxx * t86;
+    let t96 = IFxx * t90;
+    let t97 = w + c + t76;
+    let t98 = sin_pitch * t97;
+    let t99 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (t98 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t97)
+                + cos_lean * cos_steer * t75);
+    let t100 = sin_pitch * t75;
+    let t101 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t75
+                + cos_lean * cos_lam * sin_steer * (t100 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t75));
+    let t102 = mH * (t82 * t99 + t85 * t101);
+    let t103 = mF * (t44 * t48 + t55 * t57);
+    let t104 = sin_lam * IHxx + cos_lam * IHxz;
+    let t105 = sin_lam * IHxz + cos_lam * IHzz;
+    let t106 = sin_lam * IFxx;
+    let t107 = cos_lam * IFxx;
+    let t108 = cos_lean * cos_pitch;
+    let t109 = -cos_lean * sin_pitch;
+    let t110 = IBzz * t108 + IBxz * t109;
+    let t111 = IRxx * t108;
+    let t112 = IBxx * t109 + IBxz * t108;
+    let t113 = IRxx * t109;
+    let t114 = rR + zB;
+    let t115 = sin_pitch * t114 + cos_pitch * xB;
+    let t116 = mB * t69 * t115;
+    let t117 = t78 + rR;
+    let t118 = sin_lam * cos_steer * t97 + sin_lam * t75;
+    let t119 = cos_lam
+        * (sin_pitch * t118 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+            + cos_lam * (sin_pitch * t73 + cos_pitch * t77));
+    let t120 = sin_pitch * t117 + cos_pitch * xH + t119;
+    let t121 = mH * t82 * t120;
+    let t122 = mF * t44 * t50;
+    let t123 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t45 + cos_lam * (t88 + cos_pitch * sin_lam * t20));
+    let t124 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t20 + sin_lam * (t45 + t87)));
+    let t125 = IHxx * t123 + IHxz * t124;
+    let t126 = IHyy * t36;
+    let t127 = IHzz * t124 + IHxz * t123;
+    let t128 = IFxx * t123;
+    let t129 = IFyy * t36;
+    let t130 = IFxx * t124;
+    let t131 = sin_lean * t115;
+    let t132 = cos_lean * (sin_pitch * t66 - cos_pitch * xB);
+    let t133 = mB * (t69 * t131 + t70 * t132);
+    let t134 = sin_lean * t120;
+    let t135 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t136 = cos_steer * t97 + t74 + t22 + xH;
+    let t137 = cos_lean
+        * (sin_pitch * t72 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t75 + sin_lam * t97)
+                    + cos_pitch * t135
+                    + cos_lam * (sin_pitch * t79 + cos_pitch * t136)));
+    let t138 = mH * (t82 * t134 + t85 * t137);
+    let t139 = mF * (t44 * t51 + t55 * t58);
+    let t140 = cos_lam * sin_steer;
+    let t141 = -sin_lam * sin_steer;
+    let t142 = IHxx * t140 + IHxz * t141;
+    let t143 = cos_steer * IHyy;
+    let t144 = IHzz * t141 + IHxz * t140;
+    let t145 = IFxx * t140;
+    let t146 = cos_steer * IFyy;
+    let t147 = IFxx * t141;
+    let t148 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t75 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t97)));
+    let t149 = mH * t148 * t15 + mF * t15 * t14;
+    let t150 = -sin_pitch * xH;
+    let t151 = cos_pitch * t117;
+    let t152 = cos_lam * (sin_pitch * t136 + cos_pitch * t73);
+    let t153 = cos_lam * (sin_pitch * sin_lam * t79 + cos_pitch * sin_lam * t136 + t152);
+    let t154 = sin_lean * (t150 + t151 + t153 + t15)
+        + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
+                - cos_lean * sin_steer * xH);
+    let t155 = mH * (t148 * t154 + t99 * t120);
+    let t156 = mF * (t27 * t14 + t50 * t48);
+    let t157 = t150 + t151 + cos_lam * (sin_pitch * t135 + cos_pitch * t118 + t152)
+        + t15;
+    let t158 = mH * (t148 * t157 + t99 * t134 + t101 * t137);
+    let t159 = mF * (t32 * t14 + t51 * t48 + t58 * t57);
+    let t160 = -sin_lean * rR;
+    let t161 = mR * t15 * t160;
+    let t162 = -sin_pitch * xB;
+    let t163 = cos_pitch * t114;
+    let t164 = t162 + t163 + t15;
+    let t165 = sin_lean * t164;
+    let t166 = mB * t15 * t165;
+    let t167 = mH * t15 * t154;
+    let t168 = mF * t15 * t27;
+    let t169 = sin_lean * IRyy;
+    let t170 = mR * t15 * t15 + IRyy + mB * t15 * t164 + mH * t15 * t157
+        + mF * t15 * t32;
+    let t171 = sin_lean * IByy;
+    let t172 = mR * t160 * t15;
+    let t173 = mB * (t165 * t164 + t115 * t131);
+    let t174 = mH * (t154 * t157 + t120 * t134);
+    let t175 = mF * (t27 * t32 + t50 * t51);
+    let t176 = -sin_lean * yaw_rate;
+    let t177 = -cos_lean * sin_pitch * yaw_rate * pitch_rate
+        + cos_pitch * lean_rate * (t176 + pitch_rate);
+    let t178 = sin_lean * yaw_rate;
+    let t179 = -pitch_rate;
+    let t180 = -cos_lean * cos_pitch * yaw_rate * pitch_rate
+        + sin_pitch * lean_rate * (t178 + t179);
+    let t181 = -cos_lean * sin_pitch * yaw_rate;
+    let t182 = cos_pitch * lean_rate;
+    let t183 = t181 + t182;
+    let t184 = t178 + pitch_rate;
+    let t185 = IByy * t184;
+    let t186 = cos_lean * cos_pitch * yaw_rate;
+    let t187 = sin_pitch * lean_rate;
+    let t188 = t186 + t187;
+    let t189 = IBxx * t183 + IBxz * t188;
+    let t190 = IBzz * t177 + IBxz * t180 + t183 * t185 - t184 * t189;
+    let t191 = IRyy * (t178 + rear_wheel_rate + pitch_rate);
+    let t192 = IRxx * t183;
+    let t193 = IRxx * t177 + t183 * t191 - t184 * t192;
+    let t194 = IBzz * t188 + IBxz * t183;
+    let t195 = IBxx * t180 + IBxz * t177 + t184 * t194 - t188 * t185;
+    let t196 = IRxx * t188;
+    let t197 = IRxx * t180 + t184 * t196 - t188 * t191;
+    let t198 = sin_lean * (t65 + t67);
+    let t199 = cos_lean * pitch_rate;
+    let t200 = lean_rate * t198 - t115 * t199;
+    let t201 = lean_rate * lean_rate;
+    let t202 = t176 - rear_wheel_rate + t179;
+    let t203 = rR * (-sin_lean * t201 + yaw_rate * t202);
+    let t204 = cos_lean * lean_rate * pitch_rate;
+    let t205 = cos_lean * (t162 + t163);
+    let t206 = -cos_lean * yaw_rate * pitch_rate;
+    let t207 = sin_lean * pitch_rate;
+    let t208 = t207 + yaw_rate;
+    let t209 = -t198 * t208 + t205 * t199;
+    let t210 = -mB
+        * (-lean_rate * t200 + t203 + t115 * t204 - t205 * t206 + t208 * t209);
+    let t211 = -lean_rate * t205 + t115 * t208;
+    let t212 = cos_lean * rR * t201;
+    let t213 = -sin_lean * pitch_rate;
+    let t214 = lean_rate * (t213 + yaw_rate);
+    let t215 = mB
+        * (g - (lean_rate * t211 + t212 - t115 * t214 + t198 * t206 - t199 * t209));
+    let t216 = w + c;
+    let t217 = sin_lean * (sin_pitch * t216 - cos_pitch * rR);
+    let t218 = sin_pitch * rR + cos_pitch * t216;
+    let t219 = lean_rate * t217 - t218 * t199;
+    let t220 = cos_lean * (sin_pitch * (t74 + t22) + cos_pitch * rR);
+    let t221 = -t217 * t208 + t220 * t199;
+    let t222 = -lean_rate * t219 + t203 + t218 * t204 - t220 * t206 + t208 * t221;
+    let t223 = sin_pitch * cos_steer * zH + cos_pitch * t75 + t119;
+    let t224 = t204
+        + steer_rate * (sin_lean * lean_rate * t12 + cos_lean * pitch_rate * t37);
+    let t225 = -sin_lean * sin_lam * sin_steer * zH
+        + cos_lean * (t98 + cos_pitch * cos_steer * zH + t153)
+        + cos_lam
+            * (-sin_lean * sin_steer * w - sin_lean * sin_steer * c
+                + sin_lean * sin_steer * xH);
+    let t226 = t206 + steer_rate * (sin_lean * yaw_rate * t9 + pitch_rate * t9);
+    let t227 = lean_rate + steer_rate * t35;
+    let t228 = sin_lean * steer_rate * t12 + t199;
+    let t229 = sin_lean * (t100 - cos_pitch * cos_steer * zH + t80) + t83 + t84;
+    let t230 = -t223 * t228 + t229 * t227;
+    let t231 = t207 + cos_lean * steer_rate * t9 + yaw_rate;
+    let t232 = -t229 * t231 + t225 * t228;
+    let t233 = -mH * (t222 + t223 * t224 - t225 * t226 - t227 * t230 + t231 * t232);
+    let t234 = -lean_rate * t220 + t218 * t208;
+    let t235 = lean_rate * t234 + t212 - t218 * t214 + t217 * t206 - t199 * t221;
+    let t236 = sin_pitch * cos_lam * pitch_rate + cos_pitch * sin_lam * pitch_rate;
+    let t237 = sin_lean * t236;
+    let t238 = t214
+        + steer_rate
+            * (t237 + sin_pitch * cos_lam * yaw_rate + cos_pitch * sin_lam * yaw_rate
+                + lean_rate
+                    * (cos_lean * sin_pitch * sin_lam - cos_lean * cos_pitch * cos_lam));
+    let t239 = t223 * t231 - t225 * t227;
+    let t240 = mH * (g - (t235 - t223 * t238 + t229 * t226 + t227 * t239 - t228 * t232));
+    let t241 = -sin_lean + t33;
+    let t242 = -sin_pitch * lean_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * pitch_rate * t20 - cos_pitch * sin_steer * steer_rate)
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * sin_steer * steer_rate
+                            + cos_lean * cos_pitch * pitch_rate * t20
+                            + sin_pitch * lean_rate * t241))
+                + cos_steer * steer_rate * pitch_rate
+                + lean_rate
+                    * (sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam * pitch_rate * t20)
+                + yaw_rate
+                    * (sin_lean * cos_steer * steer_rate
+                        + cos_lean * sin_pitch * sin_lam * pitch_rate * t25
+                        + cos_lean * cos_pitch * sin_lam * sin_steer * steer_rate
+                        + lean_rate
+                            * (cos_lean * sin_steer + cos_pitch * sin_lam * t241)))
+        + yaw_rate
+            * (sin_lean * sin_pitch * lean_rate - cos_lean * cos_pitch * pitch_rate);
+    let t243 = -sin_lam * cos_steer * steer_rate * pitch_rate
+        + cos_lam
+            * (cos_lam
+                * (lean_rate
+                    * (sin_pitch * sin_steer * steer_rate
+                        + cos_pitch * (-cos_steer * pitch_rate + pitch_rate))
+                    + yaw_rate
+                        * (cos_lean * sin_pitch * cos_steer * pitch_rate
+                            - cos_lean * sin_pitch * pitch_rate
+                            + cos_lean * cos_pitch * sin_steer * steer_rate
+                            + cos_pitch * lean_rate * t241))
+                + lean_rate
+                    * (cos_pitch * sin_lam * sin_steer * steer_rate
+                        + sin_lam
+                            * (sin_pitch * cos_steer * pitch_rate
+                                - sin_pitch * pitch_rate))
+                + yaw_rate
+                    * (-cos_lean * sin_pitch * sin_lam * sin_steer * steer_rate
+                        + cos_pitch * sin_lam
+                            * (cos_lean * cos_steer * pitch_rate - cos_lean * pitch_rate)
+                        + sin_lam * lean_rate
+                            * (sin_lean * sin_pitch - sin_lean * sin_pitch * cos_steer)))
+        + lean_rate
+            * (-sin_pitch * sin_steer * steer_rate + cos_pitch * cos_steer * pitch_rate)
+        + yaw_rate
+            * (-sin_lean * sin_lam * cos_steer * steer_rate
+                - cos_lean * sin_pitch * cos_steer * pitch_rate
+                - cos_lean * cos_pitch * sin_steer * steer_rate
+                + lean_rate
+                    * (-sin_lean * cos_pitch * cos_steer
+                        - cos_lean * sin_lam * sin_steer));
+    let t244 = sin_lean * cos_steer * yaw_rate;
+    let t245 = sin_steer
+        * (cos_lean * yaw_rate * t35 + sin_pitch * sin_lam * lean_rate
+            - cos_pitch * cos_lam * lean_rate);
+    let t246 = cos_steer * pitch_rate;
+    let t247 = t244 + t245 + t246;
+    let t248 = sin_lam * (-sin_lean * sin_steer * yaw_rate - sin_steer * pitch_rate)
+        + cos_lam
+            * (sin_lam
+                * (t181 + t182
+                    + cos_steer
+                        * (cos_lean * sin_pitch * yaw_rate - cos_pitch * lean_rate))
+                + cos_lam
+                    * (t186 + t187
+                        + cos_steer
+                            * (-cos_lean * cos_pitch * yaw_rate - sin_pitch * lean_rate))
+                + steer_rate) + cos_steer * t188;
+    let t249 = sin_lam * steer_rate;
+    let t250 = t181 + t182 + t249
+        + cos_lam
+            * (sin_pitch * sin_lam * lean_rate * t20
+                + cos_lam
+                    * (cos_lean * sin_pitch * yaw_rate * t20
+                        + cos_pitch * lean_rate * t25) + sin_steer * pitch_rate
+                + yaw_rate
+                    * (sin_lean * sin_steer + cos_lean * cos_pitch * sin_lam * t20));
+    let t251 = IHzz * t248 + IHxz * t250;
+    let t252 = IHyy * t247;
+    let t253 = IHxx * t242 + IHxz * t243 + t247 * t251 - t248 * t252;
+    let t254 = -sin_pitch * sin_lam * pitch_rate;
+    let t255 = cos_pitch * cos_lam * pitch_rate;
+    let t256 = sin_pitch * sin_lam * cos_steer - cos_pitch * cos_lam * cos_steer;
+    let t257 = sin_pitch * cos_lam * cos_steer + cos_pitch * sin_lam * cos_steer;
+    let t258 = sin_steer
+        * (lean_rate * t236 - steer_rate * pitch_rate
+            + yaw_rate
+                * (-sin_lean * steer_rate + cos_lean * (t254 + t255)
+                    + lean_rate
+                        * (-sin_lean * sin_pitch * cos_lam
+                            - sin_lean * cos_pitch * sin_lam)))
+        + lean_rate * steer_rate * t256
+        + yaw_rate * (cos_lean * cos_steer * lean_rate + cos_lean * steer_rate * t257);
+    let t259 = IHxx * t250 + IHxz * t248;
+    let t260 = IHyy * t258 - t250 * t251 + t248 * t259;
+    let t261 = IHzz * t243 + IHxz * t242 + t250 * t252 - t247 * t259;
+    let t262 = -sin_pitch * cos_steer * rF - cos_pitch * c + t49;
+    let t263 = sin_lean * sin_lam * sin_steer * rF - sin_lean * cos_lam * sin_steer * c
+        + cos_lean
+            * (t47 - cos_pitch * cos_steer * rF
+                + cos_lam
+                    * (t21 + cos_pitch * sin_lam * c * t25
+                        + cos_lam * (sin_pitch * c * t25 + t26)));
+    let t264 = sin_lean
+        * (t56 + cos_pitch * cos_steer * rF
+            + cos_lam
+                * (t40 + cos_pitch * sin_lam * c * t20
+                    + cos_lam * (sin_pitch * c * t20 + t42))) + t53 + t54;
+    let t265 = -t262 * t228 + t264 * t227;
+    let t266 = -t264 * t231 + t263 * t228;
+    let t267 = t222 + t262 * t224 - t263 * t226 - t227 * t265 + t231 * t266;
+    let t268 = -mF * t267;
+    let t269 = t262 * t231 - t263 * t227;
+    let t270 = t235 - t262 * t238 + t264 * t226 + t227 * t269 - t228 * t266;
+    let t271 = mF * (g - t270);
+    let t272 = IFxx * t248;
+    let t273 = IFyy * (t244 + t245 + t246 + front_wheel_rate);
+    let t274 = IFxx * t242 + t247 * t272 - t248 * t273;
+    let t275 = IFxx * t250;
+    let t276 = IFyy * t258 - t250 * t272 + t248 * t275;
+    let t277 = IFxx * t243 + t250 * t273 - t247 * t275;
+    let t278 = -2.0 * cos_lean * rR * lean_rate * yaw_rate;
+    let t279 = t278 - t217 * t204 + t220 * t214 + t199 * t219 - t208 * t234;
+    let t280 = -mH * (t279 - t229 * t224 + t225 * t238 + t228 * t230 - t231 * t239);
+    let t281 = t279 - t264 * t224 + t263 * t238 + t228 * t265 - t231 * t269;
+    let t282 = -mF * t281;
+    let t283 = -mB * (t278 - t198 * t204 + t205 * t214 + t199 * t200 - t208 * t211);
+    let t284 = -mR * t278;
+    let t285 = cos_lean * lean_rate * yaw_rate;
+    let t286 = -(IRyy * t285 - t183 * t196 + t188 * t192);
+    let t287 = -(IByy * t285 - t183 * t194 + t188 * t189);
+    let t288 = -t276;
+    let t289 = sin_lean * cos_steer * front_wheel_rate + t207
+        + cos_lean
+            * (-sin_pitch * sin_lam * steer_rate + cos_pitch * cos_lam * steer_rate
+                + front_wheel_rate * t7) + yaw_rate;
+    let t290 = -cos_lean * pitch_rate * t52 + lean_rate * t38
+        + steer_rate * (sin_lean * t52 * t9 + t38 * t35);
+    let t291 = t289 * t38 * t290;
+    let t292 = -sin_pitch * cos_lam * sin_steer - cos_pitch * sin_lam * sin_steer;
+    let t293 = sin_lean
+        * (sin_pitch * sin_lam * steer_rate - cos_pitch * cos_lam * steer_rate
+            + front_wheel_rate * t292) + cos_lean * cos_steer * front_wheel_rate + t199;
+    let t294 = -lean_rate * t36 + steer_rate * (cos_lean * t52 * t9 + t36 * t37)
+        + t52 * t208;
+    let t295 = t6 * t6;
+    let t296 = sin_lean * lean_rate * steer_rate * t12
+        + cos_lean
+            * (lean_rate * pitch_rate
+                + steer_rate
+                    * (-sin_pitch * cos_lam * pitch_rate
+                        - cos_pitch * sin_lam * pitch_rate)
+                + front_wheel_rate
+                    * (-sin_pitch * sin_lam * sin_steer * pitch_rate
+                        + cos_pitch * cos_lam * sin_steer * pitch_rate
+                        + cos_steer * lean_rate + steer_rate * t257))
+        + front_wheel_rate
+            * (-sin_lean * sin_steer * steer_rate + sin_lean * lean_rate * t292);
+    let t297 = -sin_lean * lean_rate * pitch_rate + lean_rate * yaw_rate
+        + steer_rate
+            * (t237 + sin_pitch * (cos_lean * sin_lam * lean_rate + cos_lam * yaw_rate)
+                + cos_pitch * (-cos_lean * cos_lam * lean_rate + sin_lam * yaw_rate))
+        + front_wheel_rate
+            * (sin_lean
+                * (sin_pitch * sin_lam * sin_steer * pitch_rate
+                    - cos_pitch * cos_lam * sin_steer * pitch_rate
+                    - cos_steer * lean_rate)
+                + sin_pitch
+                    * (-cos_lean * cos_lam * sin_steer * lean_rate
+                        + sin_lam * sin_steer * yaw_rate)
+                + cos_pitch
+                    * (-cos_lean * sin_lam * sin_steer * lean_rate
+                        - cos_lam * sin_steer * yaw_rate)
+                + steer_rate
+                    * (sin_lean * (-sin_pitch * cos_lam * cos_steer + t89)
+                        - cos_lean * sin_steer));
+    let t298 = -t289 * t52 * t290;
+    let t299 = sin_pitch
+        * (sin_lam * sin_steer * front_wheel_rate + cos_lam * steer_rate)
+        + cos_pitch * (t249 - cos_lam * sin_steer * front_wheel_rate) + lean_rate;
+    let t300 = cos_lean * pitch_rate * t36
+        + steer_rate * (sin_lean * t36 * t12 + cos_lean * t38 * t12)
+        + t38 * (t213 - yaw_rate);
+    let t301 = t206
+        + steer_rate
+            * (t254 + t255
+                + yaw_rate
+                    * (-sin_lean * sin_pitch * sin_lam + sin_lean * cos_pitch * cos_lam))
+        + front_wheel_rate
+            * (sin_pitch * cos_lam * sin_steer * pitch_rate
+                + cos_pitch * sin_lam * sin_steer * pitch_rate + steer_rate * t256
+                + yaw_rate
+                    * (sin_lean * sin_pitch * cos_lam * sin_steer
+                        + sin_lean * cos_pitch * sin_lam * sin_steer
+                        - cos_lean * cos_steer));
+    let t302 = -t299 * t38 + t293 * t52;
+    let t303 = 1.0 / cos_lean;
+    let t304 = -sin_lean * lean_rate;
+    let t305 = cos_lean * lean_rate;
+    let t306 = t303 * t303;
+    let t307 = cos_lean * cos_lean;
+    let t308 = -cos_lean * yaw_rate;
+    Some(Dynamics {
+        mass_matrix: [
+            [
+                sin_pitch * (t59 + t60) + cos_pitch * (t61 + t62)
+                    + mR * (t63 * t63 + t64 * t64) + mB * (t69 * t69 + t70 * t70)
+                    + mH * (t82 * t82 + t85 * t85) + mF * (t44 * t44 + t55 * t55)
+                    + t86 * t91 + t52 * t92 + t90 * t93 + t52 * t94 + t95 * t86
+                    + t96 * t90,
+                t102 + t103 + t86 * t104 + t90 * t105 + t86 * t106 + t90 * t107,
+                0.0,
+                sin_pitch * (t110 + t111) + cos_pitch * (t112 + t113) + t116 + t121
+                    + t122 + t86 * t125 + t52 * t126 + t90 * t127 + t128 * t86
+                    + t129 * t52 + t130 * t90,
+                t133 + t138 + t139 + t86 * t142 + t52 * t143 + t90 * t144 + t145 * t86
+                    + t146 * t52 + t147 * t90,
+                t94,
+            ],
+            [
+                sin_lam * (t91 + t95) + cos_lam * (t93 + t96) + t102 + t103,
+                sin_lam * (t104 + t106) + cos_lam * (t105 + t107)
+                    + mH * (t148 * t148 + t99 * t99 + t101 * t101)
+                    + mF * (t14 * t14 + t48 * t48 + t57 * t57),
+                t149,
+                sin_lam * (t125 + t128) + cos_lam * (t127 + t130) + t155 + t156,
+                sin_lam * (t142 + t145) + cos_lam * (t144 + t147) + t158 + t159,
+                0.0,
+            ],
+            [
+                0.0,
+                t149,
+                mR * (t15 * t15) + IRyy + mB * (t15 * t15) + mH * (t15 * t15)
+                    + mF * (t15 * t15),
+                t161 + t166 + t167 + t168 + t169,
+                t170,
+                0.0,
+            ],
+            [
+                t116 + t121 + t122 + t61 * t109 + t59 * t108 + t91 * t123 + t92 * t36
+                    + t93 * t124 + t62 * t109 + t60 * t108 + t94 * t36 + t95 * t123
+                    + t96 * t124,
+                t155 + t156 + t104 * t123 + t105 * t124 + t123 * t106 + t124 * t107,
+                t169 + t161 + t166 + t167 + t168,
+                sin_lean * (t171 + t169) + mR * (t160 * t160)
+                    + mB * (t165 * t165 + t115 * t115) + mH * (t154 * t154 + t120 * t120)
+                    + mF * (t27 * t27 + t50 * t50) + t109 * t112 + t108 * t110
+                    + t123 * t125 + t36 * t126 + t124 * t127 + t109 * t113 + t108 * t111
+                    + t123 * t128 + t124 * t130 + t129 * t36,
+                sin_lean * (IRyy + IByy) + t172 + t173 + t174 + t175 + t123 * t142
+                    + t36 * t143 + t124 * t144 + t146 * t36 + t123 * t145 + t124 * t147,
+                t129,
+            ],
+            [
+                cos_steer * (t92 + t94) + t133 + t138 + t139 + t91 * t140 + t93 * t141
+                    + t95 * t140 + t96 * t141,
+                t158 + t159 + t104 * t140 + t105 * t141 + t140 * t106 + t141 * t107,
+                t170,
+                cos_steer * (t126 + t129) + t172 + t173 + t174 + t175 + t171
+                    + t125 * t140 + t127 * t141 + t169 + t128 * t140 + t130 * t141,
+                cos_steer * (t143 + t146) + mR * (t15 * t15) + IRyy
+                    + mB * (t164 * t164 + t131 * t131 + t132 * t132) + IByy
+                    + mH * (t157 * t157 + t134 * t134 + t137 * t137)
+                    + mF * (t32 * t32 + t51 * t51 + t58 * t58) + t140 * t142
+                    + t141 * t144 + t140 * t145 + t141 * t147,
+                t146,
+            ],
+            [t94, 0.0, 0.0, t129, t146, IFyy],
+        ],
+        forcing: [
+            sin_pitch * (-t190 - t193) + cos_pitch * (-t195 - t197) + lean_torque
+                + t69 * t210 + t70 * t215 + t82 * t233 + t85 * t240 - t86 * t253
+                - t52 * t260 - t90 * t261 + t63 * (-mR * t203) + t64 * (mR * (g - t212))
+                + t44 * t268 + t55 * t271 - t274 * t86 - t276 * t52 - t277 * t90,
+            sin_lam * (-t253 - t274) + cos_lam * (-t261 - t277) + steer_torque
+                + t148 * t280 + t99 * t233 + t101 * t240 + t282 * t14 + t268 * t48
+                + t271 * t57,
+            t15 * t283 + t15 * t280 + t15 * t284 + t286 + t15 * t282,
+            sin_lean * (t287 + t286) + t165 * t283 + t115 * t210 - t109 * t195
+                - t108 * t190 + t154 * t280 + t120 * t233 - t123 * t253 - t36 * t260
+                - t124 * t261 + t160 * t284 - t109 * t197 - t108 * t193 + t27 * t282
+                + t50 * t268 - t123 * t274 - t124 * t277 - t276 * t36,
+            cos_steer * (-t260 + t288) + t164 * t283 + t131 * t210 + t132 * t215 + t287
+                + t157 * t280 + t134 * t233 + t137 * t240 - t140 * t253 - t141 * t261
+                + t15 * t284 + t286 + t32 * t282 + t51 * t268 + t58 * t271 - t274 * t140
+                - t277 * t141,
+            t288,
+        ],
+        constraint_bias: [
+            rF * t6
+                * (t291 + t36 * (-2.0 * t293 * t290 + t289 * t294)
+                    + t295 * t36 * (t293 * t290 + t36 * (-t293 * t36 * t290 + t291)))
+                + t281 - t8 * t296 + t11 * t297,
+            rF * t6
+                * (t298 + t36 * (2.0 * t299 * t290 - t289 * t300)
+                    + t295 * t36 * (-t299 * t290 + t36 * (t299 * t36 * t290 + t298)))
+                + t267 + t46 * t296 - t11 * t301,
+            rF * t6
+                * (t36 * (-t299 * t294 + t293 * t300) + t290 * t302
+                    + t295 * (t36 * t36) * t290 * t302) + t270 - t46 * t297 + t8 * t301,
+        ],
+        contact_velocity: [
+            rR
+                * (sin_yaw
+                    * (-cos_lean * lean_rate
+                        + t303
+                            * (sin_lean * t304 + cos_lean * t305
+                                + cos_lean * t306 * (t305 - t307 * t305)))
+                    - cos_yaw * sin_lean * t308 * t303 + cos_yaw * t202),
+            rR
+                * (-sin_yaw * sin_lean * t308 * t303 + sin_yaw * t202
+                    + cos_yaw
+                        * (t305
+                            + t303
+                                * (-sin_lean * t304 - cos_lean * t305
+                                    + cos_lean * t306 * (-t305 + t307 * t305)))),
+            sin_lean * rR * (lean_rate + t305 * t303 * (-2.0 + t307 * t306)),
+        ],
+    })
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 26usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
@@ -2036,9 +2754,7 @@ fn velocity_constraints_into<S: Scalar>(p: &[S], q: &[S], out: &mut [S]) {
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
     );
-    for (slot, value) in out.iter_mut().zip(a.iter().flatten()) {
-        *slot = *value;
-    }
+    out[..3usize * 6usize].copy_from_slice(a.as_flattened());
 }
 fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [S]) {
     dynamics::<
@@ -2050,6 +2766,26 @@ fn dynamics_into<S: Scalar>(p: &[S], q: &[S], u: &[S], inputs: &[S], out: &mut [
             inputs.try_into().expect("one value per input"),
         )
         .write_into(out);
+}
+fn motion_into(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    inputs: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+    out: &mut [f64],
+) -> bool {
+    let solved = motion(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        inputs.try_into().expect("one value per input"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    );
+    solved.map(|d| d.write_into(out)).is_some()
 }
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
@@ -2105,6 +2841,7 @@ pub const MODEL: crate::Model = crate::Model {
         dynamics_into: dynamics_into::<f64>,
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
+        motion_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

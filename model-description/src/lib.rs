@@ -196,8 +196,8 @@ impl<const N: usize, S: Copy> Canonical<N, S> {
     /// Writes M, C0, C1, K0, K2, Ks, each row-major, into the first 6·N² entries of `out`.
     pub fn write_row_major(&self, out: &mut [S]) {
         let blocks = [&self.m, &self.c0, &self.c1, &self.k0, &self.k2, &self.ks];
-        for (slot, value) in out.iter_mut().zip(blocks.into_iter().flatten().flatten()) {
-            *slot = *value;
+        for (slots, block) in out.chunks_exact_mut(N * N).zip(blocks) {
+            slots.copy_from_slice(block.as_flattened());
         }
     }
 }
@@ -220,16 +220,14 @@ pub struct Dynamics<const U: usize, const C: usize, S = f64> {
 impl<const U: usize, const C: usize, S: Copy> Dynamics<U, C, S> {
     /// Writes M (row-major), f, b and the contact velocity into the first U² + U + C + 3 entries of `out`.
     pub fn write_into(&self, out: &mut [S]) {
-        let values = self
-            .mass_matrix
-            .iter()
-            .flatten()
-            .chain(&self.forcing)
-            .chain(&self.constraint_bias)
-            .chain(&self.contact_velocity);
-        for (slot, value) in out.iter_mut().zip(values) {
-            *slot = *value;
-        }
+        // Part by part: a chained iterator checks at every value which part it is in.
+        let (mass_matrix, rest) = out.split_at_mut(U * U);
+        let (forcing, rest) = rest.split_at_mut(U);
+        let (constraint_bias, rest) = rest.split_at_mut(C);
+        mass_matrix.copy_from_slice(self.mass_matrix.as_flattened());
+        forcing.copy_from_slice(&self.forcing);
+        constraint_bias.copy_from_slice(&self.constraint_bias);
+        rest[..3].copy_from_slice(&self.contact_velocity);
     }
 }
 
@@ -245,9 +243,9 @@ pub struct Contact<const H: usize, const Q: usize> {
 impl<const H: usize, const Q: usize> Contact<H, Q> {
     /// Writes the residual and the Jacobian (row-major) into the first H + H·Q entries of `out`.
     pub fn write_into(&self, out: &mut [f64]) {
-        for (slot, value) in out.iter_mut().zip(self.residual.iter().chain(self.jacobian.iter().flatten())) {
-            *slot = *value;
-        }
+        let (residual, jacobian) = out.split_at_mut(H);
+        residual.copy_from_slice(&self.residual);
+        jacobian[..H * Q].copy_from_slice(self.jacobian.as_flattened());
     }
 }
 
@@ -276,6 +274,18 @@ pub struct Nonlinear {
     pub velocity_constraints_dual_into: fn(p: &[Dual], q: &[Dual], out: &mut [Dual]),
     /// [`Nonlinear::dynamics_into`] on dual numbers: values and derivatives.
     pub dynamics_dual_into: fn(p: &[Dual], q: &[Dual], u: &[Dual], inputs: &[Dual], out: &mut [Dual]),
+    /// The velocity constraints and the dynamics in one pass: A(q) (row-major) goes to
+    /// `dependent_speeds`, which writes the dependent speeds for the independent ones (and
+    /// returns false when it has none, which ends the evaluation with false); then M, f, b and
+    /// the contact velocity at all the speeds go to `out` as [`Dynamics::write_into`].
+    pub motion_into: fn(
+        p: &[f64],
+        q: &[f64],
+        independent_speeds: &[f64],
+        inputs: &[f64],
+        dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+        out: &mut [f64],
+    ) -> bool,
     /// Writes the contact heights and their Jacobian as [`Contact::write_into`].
     pub contact_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
     /// The potential energy of gravity and the joint springs (J).

@@ -92,7 +92,6 @@ pub struct Equations {
     dependent_coordinates: Vec<usize>,
     /// Unit forward speed's independent speeds: u_i = v · steady.
     steady: Vec<f64>,
-    constraint_matrix: Vec<f64>,
     dynamics: Vec<f64>,
     elimination: Box<dyn Elimination>,
     contact: Vec<f64>,
@@ -149,7 +148,6 @@ impl Equations {
             parameters,
             dependent_coordinates,
             steady,
-            constraint_matrix: vec![0.0; nd * nu],
             dynamics: vec![0.0; nu * nu + nu + nd + 3],
             elimination,
             contact: vec![0.0; n.holonomic * (1 + nq)],
@@ -228,12 +226,32 @@ impl Equations {
     }
 
     /// Speeds, accelerations, contact velocity and kinetic energy at coordinates `q`,
-    /// independent speeds `u_i` and inputs.
+    /// independent speeds `u_i` and inputs, each as long as the model has them.
     pub fn rates(&mut self, q: &[f64], independent_speeds: &[f64], inputs: &[f64]) -> Result<&Rates, EquationsError> {
-        let n = &self.model.nonlinear;
-        (n.velocity_constraints_into)(&self.parameters, q, &mut self.constraint_matrix);
-        self.elimination.dependent_speeds(&self.constraint_matrix, independent_speeds, &mut self.rates.speeds)?;
-        (n.dynamics_into)(&self.parameters, q, &self.rates.speeds, inputs, &mut self.dynamics);
+        let ni = independent_speeds.len();
+        let (elimination, speeds) = (&mut self.elimination, &mut self.rates.speeds);
+        let mut singular = None;
+        // One pass of the generated code: the dependent speeds are solved from A(q) between
+        // the constraints and the dynamics, which share their sines, cosines and intermediates.
+        let mut dependent_speeds = |a: &[f64], dependent: &mut [f64]| {
+            match elimination.dependent_speeds(a, independent_speeds, speeds) {
+                Ok(()) => dependent.copy_from_slice(&speeds[ni..]),
+                Err(e) => singular = Some(e),
+            }
+            singular.is_none()
+        };
+        let solved = (self.model.nonlinear.motion_into)(
+            &self.parameters,
+            q,
+            independent_speeds,
+            inputs,
+            &mut dependent_speeds,
+            &mut self.dynamics,
+        );
+        if let Some(e) = singular {
+            return Err(e);
+        }
+        debug_assert!(solved, "the dependent speeds were given");
         self.elimination.accelerations(&self.dynamics, &mut self.rates)?;
         let rates = &self.rates;
         if rates.accelerations.iter().chain(&rates.speeds).any(|x| !x.is_finite()) || !rates.kinetic_energy.is_finite()

@@ -1,13 +1,16 @@
 //! The nonlinear equations of motion against the linear model generated from the same spec:
 //! central finite differences of the nonlinear evaluators about upright straight running
-//! reproduce M, C1, K0 and K2.
+//! reproduce M, C1, K0 and K2. And every model's one-pass evaluator (constraints and dynamics
+//! sharing their intermediates) against its separate evaluators.
 
 use bikedyn::params::library;
 use bikedyn::simulation::equations::Equations;
 use bikedyn::{ParameterSet, models};
 use bikedyn_tests::appendix_a::BenchmarkParameters;
 use bikedyn_tests::random_parameters::draws;
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
+use rand::rngs::Xoshiro256PlusPlus;
+use rand::{RngExt, SeedableRng};
 
 /// Lean and steer accelerations at lean, steer, their rates and torques, at forward speed v.
 struct Accelerations {
@@ -114,4 +117,55 @@ fn jacobian_of_the_nonlinear_equations_is_the_linear_model_for_random_bicycles()
         worst = worst.max(difference);
     }
     eprintln!("50 random sets: worst scaled difference {worst:.2e}");
+}
+
+/// The one pass gives A(q) to its callback and, at the dependent speeds the callback solves,
+/// the M, f, b and contact velocity that the separate evaluators give at all the speeds: an
+/// identity in every argument, so random values of each do (angles up to 1 rad, so that the
+/// contact geometry is defined), for every model.
+#[test]
+fn the_one_pass_evaluator_equals_the_separate_evaluators() {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(0x0e_7a55);
+    for model in models::all() {
+        let n = &model.nonlinear;
+        let (nq, nu, ni, nc) = (n.coordinates.len(), n.speeds.len(), n.independent_speeds, n.constraints);
+        let mut worst = 0.0_f64;
+        for _ in 0..200 {
+            let mut draw =
+                |len: usize, low: f64, high: f64| (0..len).map(|_| rng.random_range(low..high)).collect::<Vec<_>>();
+            let (p, q) = (draw(model.parameters.len(), 0.1, 1.0), draw(nq, -1.0, 1.0));
+            let (independent, inputs) = (draw(ni, -3.0, 3.0), draw(n.inputs.len(), -2.0, 2.0));
+
+            let mut a = vec![0.0; nc * nu];
+            (n.velocity_constraints_into)(&p, &q, &mut a);
+            let (mut given, mut speeds) = (Vec::new(), independent.clone());
+            let mut solve = |one_pass_a: &[f64], dependent: &mut [f64]| {
+                given = one_pass_a.to_vec();
+                // u_d = −A_d⁻¹ A_i u_i, solved here independently of the runtime's elimination.
+                let a = DMatrix::from_row_slice(nc, nu, one_pass_a);
+                let a_i_u = a.columns(0, ni) * DVector::from_column_slice(&independent);
+                let u_d = a.columns(ni, nu - ni).into_owned().lu().solve(&-a_i_u).expect("regular constraints");
+                dependent.copy_from_slice(u_d.as_slice());
+                speeds.extend_from_slice(u_d.as_slice());
+                true
+            };
+            let width = nu * nu + nu + nc + 3;
+            let mut one_pass = vec![0.0; width];
+            assert!((n.motion_into)(&p, &q, &independent, &inputs, &mut solve, &mut one_pass));
+            let mut separate = vec![0.0; width];
+            (n.dynamics_into)(&p, &q, &speeds, &inputs, &mut separate);
+            for (got, want) in given.iter().zip(&a).chain(one_pass.iter().zip(&separate)) {
+                assert!(got.is_finite() && want.is_finite(), "{}: {got} against {want}", model.name);
+                worst = worst.max((got - want).abs() / want.abs().max(1.0));
+            }
+        }
+        eprintln!("{}: 200 random arguments, worst scaled difference {worst:.2e}", model.name);
+        assert!(worst <= 1e-12, "{}: worst scaled difference {worst:.2e}", model.name);
+
+        // A callback without dependent speeds ends the pass, and nothing is written.
+        let (p, q) = (vec![0.5; model.parameters.len()], vec![0.1; nq]);
+        let mut out = vec![f64::NAN; nu * nu + nu + nc + 3];
+        let refused = (n.motion_into)(&p, &q, &vec![1.0; ni], &vec![0.0; n.inputs.len()], &mut |_, _| false, &mut out);
+        assert!(!refused && out.iter().all(|x| x.is_nan()), "{}", model.name);
+    }
 }
