@@ -119,7 +119,7 @@ fn summary_lines(t: &Trajectory) -> Vec<String> {
     lines.push(format!("energy drift: {:.3e} J{relative}{work}", s.energy_drift));
     lines.push(format!("tolerances: relative {:e}, absolute {:e}", s.tolerances.relative, s.tolerances.absolute));
     lines.push(format!(
-        "steps: {} accepted, {} rejected, {} evaluations (Dormand–Prince 5(4))",
+        "steps: {} accepted, {} rejected, {} evaluations (Dormand–Prince 8(5,3))",
         s.statistics.accepted_steps, s.statistics.rejected_steps, s.statistics.evaluations
     ));
     lines
