@@ -293,6 +293,19 @@ pub fn model_module(
     };
     let one_pass_lets = &one_pass.statements;
     let one_pass_dependent = &one_pass.dependent_speeds;
+    // The kinetic energy at the simulation's samples, the same way: A, the dependent speeds, T.
+    let kinetic = staged_evaluator(
+        &[nonlinear.constraint_matrix.iter().flatten().cloned().collect(), vec![nonlinear.kinetic_energy.clone()]],
+        &[Parameters, Coordinates, IndependentSpeeds, DependentSpeeds],
+        false,
+    )?;
+    let kinetic_constraints = matrix(&kinetic.results, c);
+    let (kinetic_later_lets, kinetic_energy) = match kinetic.later.as_slice() {
+        [(lets, results)] => (lets, &results[0]),
+        _ => unreachable!("two stages in, two out"),
+    };
+    let kinetic_lets = &kinetic.statements;
+    let kinetic_dependent = &kinetic.dependent_speeds;
     let nd = model.dependent_speeds.len();
     let contact = evaluator(
         nonlinear.holonomic.iter().chain(nonlinear.holonomic_jacobian.iter().flatten()).cloned().collect(),
@@ -300,6 +313,8 @@ pub fn model_module(
         false,
     )?;
     let (residual, jacobian) = (&contact.results[..h], matrix(&contact.results[h..], h));
+    let heights = evaluator(nonlinear.holonomic.clone(), &[Parameters, Coordinates], false)?;
+    let height_values = &heights.results;
     let potential = evaluator(vec![nonlinear.potential_energy.clone()], &[Parameters, Coordinates], false)?;
     let potential_energy = &potential.results[0];
     let steady = evaluator(nonlinear.steady_speeds.clone(), &[Parameters, ForwardSpeed], false)?;
@@ -320,6 +335,7 @@ pub fn model_module(
     ];
     let [linear_lets, constraint_lets, motion_lets, contact_lets, potential_lets, steady_lets, position_lets] =
         statements;
+    let height_lets = &heights.statements;
 
     let p = model.parameters.len();
     let inputs = model.inputs.len();
@@ -372,7 +388,11 @@ pub fn model_module(
         String::new(),
         describe("velocity constraints and motion in one pass", &one_pass),
         String::new(),
+        describe("velocity constraints and kinetic energy in one pass", &kinetic),
+        String::new(),
         describe("contact heights and their Jacobian", &contact),
+        String::new(),
+        describe("contact heights", &heights),
         String::new(),
         describe("potential energy", &potential),
         String::new(),
@@ -448,6 +468,29 @@ pub fn model_module(
             Some(#one_pass_value)
         }
 
+        /// The kinetic energy ½ uᵀ M u (J) in one pass with the velocity constraints: A(q),
+        /// then the dependent speeds that `dependent_speeds` gives for it (`None` ends the
+        /// evaluation with `None`), then the energy at all the speeds.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn kinetic_energy(
+            p: &[f64; #p],
+            q: &[f64; #nq],
+            independent_speeds: &[f64; #ni],
+            dependent_speeds: impl FnOnce(&[[f64; #u]; #c]) -> Option<[f64; #nd]>,
+        ) -> Option<f64> {
+            #kinetic_lets
+            let #kinetic_dependent = dependent_speeds(&#kinetic_constraints)?;
+            #kinetic_later_lets
+            Some(#kinetic_energy)
+        }
+
+        /// The constrained wheels' contact heights (m), zero in contact.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn contact_heights(p: &[f64; #p], q: &[f64; #nq]) -> [f64; #h] {
+            #height_lets
+            [#(#height_values),*]
+        }
+
         /// The constrained wheels' contact heights and their Jacobian in q.
         #[allow(non_snake_case, clippy::all)]
         pub fn contact(p: &[f64; #p], q: &[f64; #nq]) -> Contact<#h, #nq> {
@@ -517,6 +560,28 @@ pub fn model_module(
             solved.map(|d| d.write_into(out)).is_some()
         }
 
+        fn kinetic_energy_of(
+            p: &[f64],
+            q: &[f64],
+            independent_speeds: &[f64],
+            dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+        ) -> Option<f64> {
+            kinetic_energy(
+                p.try_into().expect("one value per parameter"),
+                q.try_into().expect("one value per coordinate"),
+                independent_speeds.try_into().expect("one value per independent speed"),
+                |a| {
+                    let mut speeds = [0.0; #nd];
+                    dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+                },
+            )
+        }
+
+        fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+            let heights = contact_heights(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate"));
+            out[..#h].copy_from_slice(&heights);
+        }
+
         fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
             contact(p.try_into().expect("one value per parameter"), q.try_into().expect("one value per coordinate")).write_into(out);
         }
@@ -563,6 +628,8 @@ pub fn model_module(
                 velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
                 dynamics_dual_into: dynamics_into::<Dual>,
                 motion_into,
+                kinetic_energy: kinetic_energy_of,
+                contact_heights_into,
                 contact_into,
                 potential_energy: potential_energy_of,
                 steady_speeds_into,

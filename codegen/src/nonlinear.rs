@@ -41,6 +41,8 @@ pub struct NonlinearForm {
     pub holonomic_jacobian: Vec<Vec<Atom>>,
     /// Gravity's and the joint springs' potential energy.
     pub potential_energy: Atom,
+    /// The kinetic energy ½ uᵀ M u, in the speeds and the named intermediates of M.
+    pub kinetic_energy: Atom,
     /// The independent speeds of the steady motion at the forward speed.
     pub steady_speeds: Vec<Atom>,
     /// Every body's mass centre, then every wheel's centre, relative to the root wheel's
@@ -252,6 +254,12 @@ pub fn nonlinear(
         potential_energy += Atom::num((1, 2)) * var(symbols.parameter[&spring.stiffness]) * q.pow(int(2));
     }
     let potential_energy = algebra.reduce(&potential_energy);
+    let mut kinetic_energy = int(0);
+    for (row, &u_r) in mass_matrix.iter().zip(&speeds) {
+        for (m, &u_s) in row.iter().zip(&speeds) {
+            kinetic_energy += Atom::num((1, 2)) * var(u_r) * var(u_s) * m;
+        }
+    }
 
     let steady_speeds = model
         .independent_speeds
@@ -282,6 +290,7 @@ pub fn nonlinear(
         holonomic: dynamics.holonomic.clone(),
         holonomic_jacobian,
         potential_energy,
+        kinetic_energy,
         steady_speeds,
         positions,
     })

@@ -12,7 +12,11 @@
 //!
 //! velocity constraints and motion in one pass: 1100 additions, 1779 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
 //!
+//! velocity constraints and kinetic energy in one pass: 650 additions, 1064 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! contact heights: 38 additions, 81 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 60 additions, 80 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
 //!
@@ -2775,6 +2779,600 @@ pub fn motion(
         ],
     })
 }
+/// The kinetic energy ½ uᵀ M u (J) in one pass with the velocity constraints: A(q),
+/// then the dependent speeds that `dependent_speeds` gives for it (`None` ends the
+/// evaluation with `None`), then the energy at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn kinetic_energy(
+    p: &[f64; 40usize],
+    q: &[f64; 6usize],
+    independent_speeds: &[f64; 3usize],
+    dependent_speeds: impl FnOnce(&[[f64; 6usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<f64> {
+    let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mL, xL, zL, ILxx, ILyy, ILzz, ILxz,
+    mC, xC, zC, ICxx, ICyy, ICzz, ICxz] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate] = *independent_speeds;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+            + cos_steer
+                * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
+    let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
+    let t9 = rF * t6 * t5;
+    let t10 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t11 = sin_lean * t10;
+    let t12 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t13 = -rR;
+    let t14 = -sin_pitch * w;
+    let t15 = -cos_steer * rF;
+    let t16 = t15 + rR;
+    let t17 = cos_pitch * t16;
+    let t18 = 1.0 - cos_steer;
+    let t19 = -c;
+    let t20 = cos_steer * c + t19;
+    let t21 = sin_pitch * t20;
+    let t22 = -1.0 + cos_steer;
+    let t23 = sin_lean
+        * (t14 + t17
+            + cos_lam
+                * (sin_pitch * sin_lam * rF * t18 + cos_pitch * sin_lam * t20
+                    + cos_lam * (t21 + cos_pitch * rF * t22)) + t13)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t24 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t25 = sin_lam * cos_steer * c - sin_lam * c;
+    let t26 = cos_steer * rF;
+    let t27 = t26 - rF;
+    let t28 = t14 + t17
+        + cos_lam
+            * (sin_pitch * t24 + cos_pitch * t25 + cos_lam * (t21 + cos_pitch * t27))
+        + t13;
+    let t29 = cos_pitch * sin_lam;
+    let t30 = sin_pitch * cos_lam + t29;
+    let t31 = sin_lean * cos_steer + cos_lean * sin_steer * t30;
+    let t32 = sin_lean * sin_steer * (-sin_pitch * cos_lam - cos_pitch * sin_lam)
+        + cos_lean * cos_steer;
+    let t33 = t26 + t13;
+    let t34 = -cos_steer * c + c;
+    let t35 = sin_pitch * w + cos_pitch * t33
+        + cos_lam
+            * (sin_pitch * sin_lam * rF * t22 + cos_pitch * sin_lam * t34
+                + cos_lam * (sin_pitch * t34 + cos_pitch * rF * t18)) + rR;
+    let t36 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t35;
+    let t37 = -sin_pitch;
+    let t38 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t37 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t39 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (sin_pitch * c + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t40 = sin_pitch * t16 + cos_pitch * w
+        + cos_lam
+            * (sin_pitch * t25 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                + cos_lam * (sin_pitch * t27 + cos_pitch * t34));
+    let t41 = sin_lean * t40;
+    let t42 = sin_steer * t10;
+    let t43 = sin_lean * t35 + cos_lean * sin_lam * sin_steer * rF
+        - cos_lean * cos_lam * sin_steer * c;
+    let t44 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t45 = cos_lean
+        * (sin_pitch * t33 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t24
+                    + cos_lam * (sin_pitch * (t15 + rF) + cos_pitch * t20)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t7 * t8 + t9 * t11 + t12,
+                t13,
+                -t7 + t23,
+                -sin_lean * t7 + cos_lean * t9 + t28,
+                -t7 * t31 + t9 * t32,
+            ],
+            [
+                -t9 + t36,
+                t38 * t8 - t9 * t30 + t39,
+                0.0,
+                t38 + t40,
+                sin_lean * t38 + t41,
+                t38 * t31 - t9 * t42,
+            ],
+            [
+                t7 + t43,
+                -t38 * t11 + t7 * t30 + t44,
+                0.0,
+                0.0,
+                -cos_lean * t38 + t45,
+                -t38 * t32 + t7 * t42,
+            ],
+        ],
+    )?;
+    let t46 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t47 = sin_pitch * ICzz + cos_pitch * ICxz;
+    let t48 = sin_pitch * IRxx;
+    let t49 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t50 = sin_pitch * ICxz + cos_pitch * ICxx;
+    let t51 = cos_pitch * IRxx;
+    let t52 = t13 - zB;
+    let t53 = sin_pitch * xB + cos_pitch * t52 + rR;
+    let t54 = cos_lean * t53;
+    let t55 = sin_lean * t53;
+    let t56 = -cos_steer * zH;
+    let t57 = t56 + t13;
+    let t58 = t56 + zH;
+    let t59 = -w;
+    let t60 = t59 + t19 + xH;
+    let t61 = -xH;
+    let t62 = cos_steer * t60 + w + c + t61;
+    let t63 = cos_steer * zH;
+    let t64 = t63 - zH;
+    let t65 = sin_pitch * xH + cos_pitch * t57
+        + cos_lam
+            * (sin_pitch * sin_lam * t58 + cos_pitch * sin_lam * t62
+                + cos_lam * (sin_pitch * t62 + cos_pitch * t64)) + rR;
+    let t66 = sin_lean * sin_steer * w;
+    let t67 = sin_lean * sin_steer * c;
+    let t68 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t65
+        + cos_lam * (t66 + t67 - sin_lean * sin_steer * xH);
+    let t69 = -cos_lean * sin_steer * w;
+    let t70 = -cos_lean * sin_steer * c;
+    let t71 = sin_lean * t65 - cos_lean * sin_lam * sin_steer * zH
+        + cos_lam * (t69 + t70 + cos_lean * sin_steer * xH);
+    let t72 = -cos_steer * zL;
+    let t73 = t72 + t13;
+    let t74 = t72 + zL;
+    let t75 = t59 + t19 + xL;
+    let t76 = -xL;
+    let t77 = cos_steer * t75 + w + c + t76;
+    let t78 = cos_steer * zL;
+    let t79 = t78 - zL;
+    let t80 = sin_pitch * xL + cos_pitch * t73
+        + cos_lam
+            * (sin_pitch * sin_lam * t74 + cos_pitch * sin_lam * t77
+                + cos_lam * (sin_pitch * t77 + cos_pitch * t79)) + rR;
+    let t81 = sin_lean * sin_lam * sin_steer * zL + cos_lean * t80
+        + cos_lam * (t66 + t67 - sin_lean * sin_steer * xL);
+    let t82 = sin_lean * t80 - cos_lean * sin_lam * sin_steer * zL
+        + cos_lam * (t69 + t70 + cos_lean * sin_steer * xL);
+    let t83 = t13 - zC;
+    let t84 = sin_pitch * xC + cos_pitch * t83 + rR;
+    let t85 = cos_lean * t84;
+    let t86 = sin_lean * t84;
+    let t87 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t18 + cos_pitch * cos_lam * t22);
+    let t88 = sin_pitch * cos_steer;
+    let t89 = sin_pitch * cos_lam * t18;
+    let t90 = t88 + cos_lam * (t89 + t29 - cos_pitch * sin_lam * cos_steer);
+    let t91 = IHxx * t87 + IHxz * t90;
+    let t92 = IHyy * t42;
+    let t93 = IHzz * t90 + IHxz * t87;
+    let t94 = ILxx * t87 + ILxz * t90;
+    let t95 = ILyy * t42;
+    let t96 = ILzz * t90 + ILxz * t87;
+    let t97 = IFxx * t87;
+    let t98 = IFyy * t42;
+    let t99 = IFxx * t90;
+    let t100 = w + c + t61;
+    let t101 = sin_lean * cos_pitch * sin_steer * zH
+        - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (sin_pitch * t100 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t100)
+                + cos_lean * cos_steer * t60);
+    let t102 = mH * t68 * t101;
+    let t103 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t60
+                + cos_lean * cos_lam * sin_steer * (sin_pitch * t60 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t60));
+    let t104 = mH * t71 * t103;
+    let t105 = mF * t36 * t39;
+    let t106 = mF * t43 * t44;
+    let t107 = w + c + t76;
+    let t108 = sin_lean * cos_pitch * sin_steer * zL
+        - cos_lean * sin_lam * cos_steer * zL
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (sin_pitch * t107 - cos_pitch * zL)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t107)
+                + cos_lean * cos_steer * t75);
+    let t109 = mL * t81 * t108;
+    let t110 = -sin_lean * sin_lam * cos_steer * zL
+        - cos_lean * cos_pitch * sin_steer * zL
+        + cos_lam
+            * (sin_lean * cos_steer * t75
+                + cos_lean * cos_lam * sin_steer * (sin_pitch * t75 + cos_pitch * zL)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zL + cos_pitch * sin_lam * t75));
+    let t111 = mL * t82 * t110;
+    let t112 = sin_lam * IHxx + cos_lam * IHxz;
+    let t113 = sin_lam * IHxz + cos_lam * IHzz;
+    let t114 = sin_lam * ILxx + cos_lam * ILxz;
+    let t115 = sin_lam * ILxz + cos_lam * ILzz;
+    let t116 = sin_lam * IFxx;
+    let t117 = cos_lam * IFxx;
+    let t118 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t60 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t100)));
+    let t119 = sin_steer
+        * (-sin_pitch * zL
+            + cos_lam
+                * (sin_pitch * sin_lam * t75 + cos_pitch * sin_lam * zL
+                    + cos_lam * (sin_pitch * zL + cos_pitch * t107)));
+    let t120 = cos_lean * cos_pitch;
+    let t121 = -cos_lean * sin_pitch;
+    let t122 = IBzz * t120 + IBxz * t121;
+    let t123 = ICzz * t120 + ICxz * t121;
+    let t124 = IRxx * t120;
+    let t125 = IBxx * t121 + IBxz * t120;
+    let t126 = ICxx * t121 + ICxz * t120;
+    let t127 = IRxx * t121;
+    let t128 = rR + zB;
+    let t129 = sin_pitch * t128 + cos_pitch * xB;
+    let t130 = mB * t54 * t129;
+    let t131 = t63 + rR;
+    let t132 = sin_lam * cos_steer * t100 + sin_lam * t60;
+    let t133 = sin_pitch * t131 + cos_pitch * xH
+        + cos_lam
+            * (sin_pitch * t132 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+                + cos_lam * (sin_pitch * t58 + cos_pitch * t62));
+    let t134 = mH * t68 * t133;
+    let t135 = mF * t36 * t40;
+    let t136 = t78 + rR;
+    let t137 = sin_lam * cos_steer * t107 + sin_lam * t75;
+    let t138 = sin_pitch * t136 + cos_pitch * xL
+        + cos_lam
+            * (sin_pitch * t137 + cos_pitch * (-sin_lam * cos_steer * zL + sin_lam * zL)
+                + cos_lam * (sin_pitch * t74 + cos_pitch * t77));
+    let t139 = mL * t81 * t138;
+    let t140 = rR + zC;
+    let t141 = sin_pitch * t140 + cos_pitch * xC;
+    let t142 = mC * t85 * t141;
+    let t143 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t37 + cos_lam * (t89 + cos_pitch * sin_lam * t18));
+    let t144 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t18 + sin_lam * (t37 + t88)));
+    let t145 = IHxx * t143 + IHxz * t144;
+    let t146 = IHyy * t31;
+    let t147 = IHzz * t144 + IHxz * t143;
+    let t148 = ILxx * t143 + ILxz * t144;
+    let t149 = ILyy * t31;
+    let t150 = ILzz * t144 + ILxz * t143;
+    let t151 = IFxx * t143;
+    let t152 = IFyy * t31;
+    let t153 = IFxx * t144;
+    let t154 = -sin_pitch * xH;
+    let t155 = cos_pitch * t131;
+    let t156 = cos_steer * t100 + t59 + t19 + xH;
+    let t157 = cos_lam * (sin_pitch * t156 + cos_pitch * t58);
+    let t158 = cos_lean * sin_steer * w;
+    let t159 = cos_lean * sin_steer * c;
+    let t160 = sin_lean
+        * (t154 + t155
+            + cos_lam * (sin_pitch * sin_lam * t64 + cos_pitch * sin_lam * t156 + t157)
+            + t13) + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam * (t158 + t159 - cos_lean * sin_steer * xH);
+    let t161 = mH * t118 * t160;
+    let t162 = mH * t101 * t133;
+    let t163 = mF * t12 * t23;
+    let t164 = mF * t39 * t40;
+    let t165 = -sin_pitch * xL;
+    let t166 = cos_pitch * t136;
+    let t167 = cos_steer * t107 + t59 + t19 + xL;
+    let t168 = cos_lam * (sin_pitch * t167 + cos_pitch * t74);
+    let t169 = sin_lean
+        * (t165 + t166
+            + cos_lam * (sin_pitch * sin_lam * t79 + cos_pitch * sin_lam * t167 + t168)
+            + t13) + cos_lean * sin_lam * sin_steer * zL
+        + cos_lam * (t158 + t159 - cos_lean * sin_steer * xL);
+    let t170 = mL * t119 * t169;
+    let t171 = mL * t108 * t138;
+    let t172 = -sin_lean * rR;
+    let t173 = mR * t13 * t172;
+    let t174 = -sin_pitch * xB + cos_pitch * t128 + t13;
+    let t175 = sin_lean * t174;
+    let t176 = mB * t13 * t175;
+    let t177 = mH * t13 * t160;
+    let t178 = mF * t13 * t23;
+    let t179 = mL * t13 * t169;
+    let t180 = -sin_pitch * xC + cos_pitch * t140 + t13;
+    let t181 = sin_lean * t180;
+    let t182 = mC * t13 * t181;
+    let t183 = sin_lean * IRyy;
+    let t184 = sin_lean * IByy;
+    let t185 = sin_lean * ICyy;
+    let t186 = mR * t172 * t13;
+    let t187 = mB * t175 * t174;
+    let t188 = sin_lean * t129;
+    let t189 = mB * t129 * t188;
+    let t190 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t191 = t154 + t155 + cos_lam * (sin_pitch * t190 + cos_pitch * t132 + t157)
+        + t13;
+    let t192 = mH * t160 * t191;
+    let t193 = sin_lean * t133;
+    let t194 = mH * t133 * t193;
+    let t195 = mF * t23 * t28;
+    let t196 = mF * t40 * t41;
+    let t197 = sin_lam * cos_steer * zL - sin_lam * zL;
+    let t198 = t165 + t166 + cos_lam * (sin_pitch * t197 + cos_pitch * t137 + t168)
+        + t13;
+    let t199 = mL * t169 * t198;
+    let t200 = sin_lean * t138;
+    let t201 = mL * t138 * t200;
+    let t202 = mC * t181 * t180;
+    let t203 = sin_lean * t141;
+    let t204 = mC * t141 * t203;
+    let t205 = cos_lam * sin_steer;
+    let t206 = -sin_lam * sin_steer;
+    let t207 = IHxx * t205 + IHxz * t206;
+    let t208 = cos_steer * IHyy;
+    let t209 = IHzz * t206 + IHxz * t205;
+    let t210 = ILxx * t205 + ILxz * t206;
+    let t211 = cos_steer * ILyy;
+    let t212 = ILzz * t206 + ILxz * t205;
+    let t213 = IFxx * t205;
+    let t214 = cos_steer * IFyy;
+    let t215 = IFxx * t206;
+    let t216 = mB * t54 * t188;
+    let t217 = cos_lean * (sin_pitch * t52 - cos_pitch * xB);
+    let t218 = mB * t55 * t217;
+    let t219 = mH * t68 * t193;
+    let t220 = cos_lean
+        * (sin_pitch * t57 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t60 + sin_lam * t100)
+                    + cos_pitch * t190
+                    + cos_lam * (sin_pitch * t64 + cos_pitch * t156)));
+    let t221 = mH * t71 * t220;
+    let t222 = mF * t36 * t41;
+    let t223 = mF * t43 * t45;
+    let t224 = mL * t81 * t200;
+    let t225 = cos_lean
+        * (sin_pitch * t73 - cos_pitch * xL
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t75 + sin_lam * t107)
+                    + cos_pitch * t197
+                    + cos_lam * (sin_pitch * t79 + cos_pitch * t167)));
+    let t226 = mL * t82 * t225;
+    let t227 = mC * t85 * t203;
+    let t228 = cos_lean * (sin_pitch * t83 - cos_pitch * xC);
+    let t229 = mC * t86 * t228;
+    let t230 = mH * t118 * t191;
+    let t231 = mH * t101 * t193;
+    let t232 = mH * t103 * t220;
+    let t233 = mF * t12 * t28;
+    let t234 = mF * t39 * t41;
+    let t235 = mF * t44 * t45;
+    let t236 = mL * t119 * t198;
+    let t237 = mL * t108 * t200;
+    let t238 = mL * t110 * t225;
+    Some(
+        0.5 * cos_steer * IFyy * pitch_rate * front_wheel_rate
+            + 0.5 * IFyy * (front_wheel_rate * front_wheel_rate)
+            + lean_rate
+                * (0.5 * lean_rate
+                    * (sin_pitch * (t46 + t47 + t48) + cos_pitch * (t49 + t50 + t51)
+                        + mR * ((cos_lean * rR) * (cos_lean * rR))
+                        + mR * ((sin_lean * rR) * (sin_lean * rR)) + mB * (t54 * t54)
+                        + mB * (t55 * t55) + mH * (t68 * t68) + mH * (t71 * t71)
+                        + mF * (t36 * t36) + mF * (t43 * t43) + mL * (t81 * t81)
+                        + mL * (t82 * t82) + mC * (t85 * t85) + mC * (t86 * t86)
+                        + t87 * t91 + t42 * t92 + t90 * t93 + t87 * t94 + t42 * t95
+                        + t90 * t96 + t87 * t97 + t42 * t98 + t90 * t99)
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t91 + sin_lam * t94 + sin_lam * t97
+                                + cos_lam * t93 + cos_lam * t96 + cos_lam * t99 + t102
+                                + t104 + t105 + t106 + t109 + t111)
+                            + 0.5
+                                * (t102 + t104 + t105 + t106 + t109 + t111 + t87 * t112
+                                    + t90 * t113 + t87 * t114 + t90 * t115 + t87 * t116
+                                    + t90 * t117))
+                    + front_wheel_rate * (0.5 * IFyy * t42 + 0.5 * t98))
+            + steer_rate
+                * (0.5 * steer_rate
+                    * (sin_lam * t112 + sin_lam * t114 + sin_lam * t116 + cos_lam * t113
+                        + cos_lam * t115 + cos_lam * t117 + mH * (t118 * t118)
+                        + mH * (t101 * t101) + mH * (t103 * t103) + mF * (t12 * t12)
+                        + mF * (t39 * t39) + mF * (t44 * t44) + mL * (t119 * t119)
+                        + mL * (t108 * t108) + mL * (t110 * t110))
+                    + rear_wheel_rate
+                        * (mH * t118 * t13 + mF * t12 * t13 + mL * t119 * t13))
+            + yaw_rate
+                * (lean_rate
+                    * (0.5
+                        * (sin_pitch * t122 + sin_pitch * t123 + sin_pitch * t124
+                            + cos_pitch * t125 + cos_pitch * t126 + cos_pitch * t127
+                            + t130 + t134 + t135 + t139 + t142 + t87 * t145 + t42 * t146
+                            + t90 * t147 + t87 * t148 + t42 * t149 + t90 * t150
+                            + t87 * t151 + t42 * t152 + t90 * t153)
+                        + 0.5
+                            * (t130 + t134 + t135 + t139 + t142 + t49 * t121 + t46 * t120
+                                + t91 * t143 + t92 * t31 + t93 * t144 + t94 * t143
+                                + t95 * t31 + t96 * t144 + t50 * t121 + t47 * t120
+                                + t51 * t121 + t48 * t120 + t97 * t143 + t98 * t31
+                                + t99 * t144))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t145 + sin_lam * t148 + sin_lam * t151
+                                + cos_lam * t147 + cos_lam * t150 + cos_lam * t153 + t161
+                                + t162 + t163 + t164 + t170 + t171)
+                            + 0.5
+                                * (t161 + t162 + t163 + t164 + t170 + t171 + t112 * t143
+                                    + t113 * t144 + t114 * t143 + t115 * t144 + t116 * t143
+                                    + t117 * t144))
+                    + rear_wheel_rate
+                        * (0.5 * (t173 + t176 + t177 + t178 + t179 + t182 + t183)
+                            + 0.5 * (t183 + t173 + t176 + t177 + t178 + t179 + t182))
+                    + 0.5 * yaw_rate
+                        * (sin_lean * (t184 + t185 + t183) + mR * (t172 * t172)
+                            + mB * (t175 * t175) + mB * (t129 * t129)
+                            + mH * (t160 * t160) + mH * (t133 * t133) + mF * (t23 * t23)
+                            + mF * (t40 * t40) + mL * (t169 * t169) + mL * (t138 * t138)
+                            + mC * (t181 * t181) + mC * (t141 * t141) + t121 * t125
+                            + t120 * t122 + t143 * t145 + t31 * t146 + t144 * t147
+                            + t143 * t148 + t31 * t149 + t144 * t150 + t121 * t126
+                            + t120 * t123 + t121 * t127 + t120 * t124 + t143 * t151
+                            + t31 * t152 + t144 * t153)
+                    + pitch_rate
+                        * (0.5
+                            * (cos_steer * t146 + cos_steer * t149 + cos_steer * t152
+                                + t186 + t187 + t189 + t192 + t194 + t195 + t196 + t199
+                                + t201 + t202 + t204 + t184 + t145 * t205 + t147 * t206
+                                + t148 * t205 + t150 * t206 + t185 + t183 + t151 * t205
+                                + t153 * t206)
+                            + 0.5
+                                * (t183 + t184 + t185 + t186 + t187 + t189 + t192 + t194
+                                    + t195 + t196 + t199 + t201 + t202 + t204 + t143 * t207
+                                    + t31 * t208 + t144 * t209 + t143 * t210 + t31 * t211
+                                    + t144 * t212 + t143 * t213 + t31 * t214 + t144 * t215))
+                    + front_wheel_rate * (0.5 * IFyy * t31 + 0.5 * t152))
+            + pitch_rate
+                * (lean_rate
+                    * (0.5
+                        * (cos_steer * t92 + cos_steer * t95 + cos_steer * t98 + t216
+                            + t218 + t219 + t221 + t222 + t223 + t224 + t226 + t227
+                            + t229 + t91 * t205 + t93 * t206 + t94 * t205 + t96 * t206
+                            + t97 * t205 + t99 * t206)
+                        + 0.5
+                            * (t216 + t218 + t219 + t221 + t222 + t223 + t224 + t226
+                                + t227 + t229 + t87 * t207 + t42 * t208 + t90 * t209
+                                + t87 * t210 + t42 * t211 + t90 * t212 + t87 * t213
+                                + t42 * t214 + t90 * t215))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t207 + sin_lam * t210 + sin_lam * t213
+                                + cos_lam * t209 + cos_lam * t212 + cos_lam * t215 + t230
+                                + t231 + t232 + t233 + t234 + t235 + t236 + t237 + t238)
+                            + 0.5
+                                * (t230 + t231 + t232 + t233 + t234 + t235 + t236 + t237
+                                    + t238 + t112 * t205 + t113 * t206 + t114 * t205
+                                    + t115 * t206 + t116 * t205 + t117 * t206))
+                    + rear_wheel_rate
+                        * (mR * t13 * t13 + IRyy + mB * t13 * t174 + mH * t13 * t191
+                            + mF * t13 * t28 + mL * t13 * t198 + mC * t13 * t180)
+                    + 0.5 * pitch_rate
+                        * (cos_steer * t208 + cos_steer * t211 + cos_steer * t214
+                            + mR * (t13 * t13) + IRyy + mB * (t174 * t174)
+                            + mB * (t188 * t188) + mB * (t217 * t217) + IByy
+                            + mH * (t191 * t191) + mH * (t193 * t193)
+                            + mH * (t220 * t220) + mF * (t28 * t28) + mF * (t41 * t41)
+                            + mF * (t45 * t45) + mL * (t198 * t198) + mL * (t200 * t200)
+                            + mL * (t225 * t225) + mC * (t180 * t180)
+                            + mC * (t203 * t203) + mC * (t228 * t228) + ICyy
+                            + t205 * t207 + t206 * t209 + t205 * t210 + t206 * t212
+                            + t205 * t213 + t206 * t215) + 0.5 * front_wheel_rate * t214)
+            + 0.5 * (rear_wheel_rate * rear_wheel_rate)
+                * (mR * (t13 * t13) + IRyy + mB * (t13 * t13) + mH * (t13 * t13)
+                    + mF * (t13 * t13) + mL * (t13 * t13) + mC * (t13 * t13)),
+    )
+}
+/// The constrained wheels' contact heights (m), zero in contact.
+#[allow(non_snake_case, clippy::all)]
+pub fn contact_heights(p: &[f64; 40usize], q: &[f64; 6usize]) -> [f64; 1usize] {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_steer * cos_steer;
+    let t2 = 1.0
+        / (1.0
+            + cos_lean
+                * (cos_lean
+                    * (cos_pitch
+                        * (-2.0 * sin_pitch * sin_lam * cos_lam
+                            + cos_pitch * (-1.0 + 2.0 * t0)) - t0
+                        + t1
+                            * (1.0
+                                + cos_pitch
+                                    * (2.0 * sin_pitch * sin_lam * cos_lam
+                                        + cos_pitch * (1.0 - 2.0 * t0)) + t0))
+                    + cos_steer
+                        * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                            - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t1)
+            .sqrt();
+    let t3 = -t2;
+    let t4 = cos_pitch * cos_pitch;
+    let t5 = t1 * t2;
+    [
+        -sin_lean * cos_lam * sin_steer * c
+            + cos_lean
+                * (cos_lean * rF
+                    * (cos_lam
+                        * (cos_pitch
+                            * (-2.0 * sin_pitch * sin_lam * t2
+                                + 2.0 * sin_pitch * sin_lam * t1 * t2)
+                            + cos_lam * (t3 + t4 * (2.0 * t2 - 2.0 * t1 * t2) + t5))
+                        + t4 * (t3 + t5) + t5) - sin_pitch * w + cos_pitch * rR
+                    + cos_lam
+                        * (cos_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                            + cos_lam * (sin_pitch * cos_steer * c - sin_pitch * c)) - rR
+                    + rF
+                        * (cos_pitch * cos_steer
+                            * (-1.0 - 2.0 * sin_lean * sin_lam * sin_steer * t2)
+                            + cos_lam
+                                * (sin_pitch * sin_lam
+                                    + cos_pitch * cos_lam * (-1.0 + cos_steer)
+                                    + cos_steer
+                                        * (-2.0 * sin_lean * sin_pitch * sin_steer * t2
+                                            - sin_pitch * sin_lam))))
+            + rF * (sin_lean * sin_lam * sin_steer + t2 - t1 * t2),
+    ]
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 40usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
@@ -3413,6 +4011,29 @@ fn motion_into(
     );
     solved.map(|d| d.write_into(out)).is_some()
 }
+fn kinetic_energy_of(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+) -> Option<f64> {
+    kinetic_energy(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    )
+}
+fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let heights = contact_heights(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    out[..1usize].copy_from_slice(&heights);
+}
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
             p.try_into().expect("one value per parameter"),
@@ -3468,6 +4089,8 @@ pub const MODEL: crate::Model = crate::Model {
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
         motion_into,
+        kinetic_energy: kinetic_energy_of,
+        contact_heights_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

@@ -12,7 +12,11 @@
 //!
 //! velocity constraints and motion in one pass: 991 additions, 1668 multiplications, 2 divisions, 1 square roots, 12 trigonometric calls
 //!
+//! velocity constraints and kinetic energy in one pass: 550 additions, 917 multiplications, 1 divisions, 1 square roots, 10 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! contact heights: 38 additions, 81 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 45 additions, 70 multiplications, 0 divisions, 0 square roots, 10 trigonometric calls
 //!
@@ -2692,6 +2696,549 @@ pub fn motion(
         ],
     })
 }
+/// The kinetic energy ½ uᵀ M u (J) in one pass with the velocity constraints: A(q),
+/// then the dependent speeds that `dependent_speeds` gives for it (`None` ends the
+/// evaluation with `None`), then the energy at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn kinetic_energy(
+    p: &[f64; 36usize],
+    q: &[f64; 7usize],
+    independent_speeds: &[f64; 4usize],
+    dependent_speeds: impl FnOnce(&[[f64; 7usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<f64> {
+    let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy, mU, xU, zU, IUxx, IUyy, IUzz, IUxz,
+    zP, _, _] = *p;
+    let [_, lean, pitch, steer, _, _, rider_lean] = *q;
+    let [lean_rate, steer_rate, rider_lean_rate, rear_wheel_rate] = *independent_speeds;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_rider_lean, cos_rider_lean) = rider_lean.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+            + cos_steer
+                * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
+    let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
+    let t9 = rF * t6 * t5;
+    let t10 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t11 = sin_lean * t10;
+    let t12 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t13 = -rR;
+    let t14 = -sin_pitch * w;
+    let t15 = -cos_steer * rF;
+    let t16 = t15 + rR;
+    let t17 = cos_pitch * t16;
+    let t18 = 1.0 - cos_steer;
+    let t19 = -c;
+    let t20 = cos_steer * c + t19;
+    let t21 = sin_pitch * t20;
+    let t22 = -1.0 + cos_steer;
+    let t23 = sin_lean
+        * (t14 + t17
+            + cos_lam
+                * (sin_pitch * sin_lam * rF * t18 + cos_pitch * sin_lam * t20
+                    + cos_lam * (t21 + cos_pitch * rF * t22)) + t13)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t24 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t25 = sin_lam * cos_steer * c - sin_lam * c;
+    let t26 = cos_steer * rF;
+    let t27 = t26 - rF;
+    let t28 = t14 + t17
+        + cos_lam
+            * (sin_pitch * t24 + cos_pitch * t25 + cos_lam * (t21 + cos_pitch * t27))
+        + t13;
+    let t29 = cos_pitch * sin_lam;
+    let t30 = sin_pitch * cos_lam + t29;
+    let t31 = sin_lean * cos_steer + cos_lean * sin_steer * t30;
+    let t32 = sin_lean * sin_steer * (-sin_pitch * cos_lam - cos_pitch * sin_lam)
+        + cos_lean * cos_steer;
+    let t33 = t26 + t13;
+    let t34 = -cos_steer * c + c;
+    let t35 = sin_pitch * w + cos_pitch * t33
+        + cos_lam
+            * (sin_pitch * sin_lam * rF * t22 + cos_pitch * sin_lam * t34
+                + cos_lam * (sin_pitch * t34 + cos_pitch * rF * t18)) + rR;
+    let t36 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t35;
+    let t37 = -sin_pitch;
+    let t38 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t37 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t39 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (sin_pitch * c + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t40 = sin_pitch * t16 + cos_pitch * w
+        + cos_lam
+            * (sin_pitch * t25 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                + cos_lam * (sin_pitch * t27 + cos_pitch * t34));
+    let t41 = sin_lean * t40;
+    let t42 = sin_steer * t10;
+    let t43 = sin_lean * t35 + cos_lean * sin_lam * sin_steer * rF
+        - cos_lean * cos_lam * sin_steer * c;
+    let t44 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t45 = cos_lean
+        * (sin_pitch * t33 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t24
+                    + cos_lam * (sin_pitch * (t15 + rF) + cos_pitch * t20)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t7 * t8 + t9 * t11 + t12,
+                0.0,
+                t13,
+                -t7 + t23,
+                -sin_lean * t7 + cos_lean * t9 + t28,
+                -t7 * t31 + t9 * t32,
+            ],
+            [
+                -t9 + t36,
+                t38 * t8 - t9 * t30 + t39,
+                0.0,
+                0.0,
+                t38 + t40,
+                sin_lean * t38 + t41,
+                t38 * t31 - t9 * t42,
+            ],
+            [
+                t7 + t43,
+                -t38 * t11 + t7 * t30 + t44,
+                0.0,
+                0.0,
+                0.0,
+                -cos_lean * t38 + t45,
+                -t38 * t32 + t7 * t42,
+            ],
+        ],
+    )?;
+    let t46 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t47 = sin_pitch * IRxx;
+    let t48 = cos_pitch * IUxx;
+    let t49 = sin_pitch * cos_rider_lean;
+    let t50 = IUxz * t49;
+    let t51 = t48 + t50;
+    let t52 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t53 = cos_pitch * IRxx;
+    let t54 = t13 - zB;
+    let t55 = sin_pitch * xB + cos_pitch * t54 + rR;
+    let t56 = cos_lean * t55;
+    let t57 = sin_lean * t55;
+    let t58 = -cos_steer * zH;
+    let t59 = t58 + t13;
+    let t60 = t58 + zH;
+    let t61 = -w;
+    let t62 = t61 + t19 + xH;
+    let t63 = -xH;
+    let t64 = cos_steer * t62 + w + c + t63;
+    let t65 = cos_steer * zH;
+    let t66 = t65 - zH;
+    let t67 = sin_pitch * xH + cos_pitch * t59
+        + cos_lam
+            * (sin_pitch * sin_lam * t60 + cos_pitch * sin_lam * t64
+                + cos_lam * (sin_pitch * t64 + cos_pitch * t66)) + rR;
+    let t68 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t67
+        + cos_lam
+            * (sin_lean * sin_steer * w + sin_lean * sin_steer * c
+                - sin_lean * sin_steer * xH);
+    let t69 = sin_lean * t67 - cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+                + cos_lean * sin_steer * xH);
+    let t70 = cos_pitch * IUxz + IUzz * t49;
+    let t71 = IFyy * t42;
+    let t72 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t18 + cos_pitch * cos_lam * t22);
+    let t73 = sin_pitch * cos_steer;
+    let t74 = sin_pitch * cos_lam * t18;
+    let t75 = t73 + cos_lam * (t74 + t29 - cos_pitch * sin_lam * cos_steer);
+    let t76 = IHxx * t72 + IHxz * t75;
+    let t77 = IHyy * t42;
+    let t78 = IHzz * t75 + IHxz * t72;
+    let t79 = IFxx * t72;
+    let t80 = IFxx * t75;
+    let t81 = sin_pitch * sin_rider_lean;
+    let t82 = IUyy * t81;
+    let t83 = sin_pitch * xU
+        + cos_pitch * (t13 - cos_rider_lean * zU + zP * (-1.0 + cos_rider_lean)) + rR;
+    let t84 = sin_lean * sin_rider_lean * zU - sin_lean * sin_rider_lean * zP
+        + cos_lean * t83;
+    let t85 = sin_lean * t83 - cos_lean * sin_rider_lean * zU
+        + cos_lean * sin_rider_lean * zP;
+    let t86 = w + c + t63;
+    let t87 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (sin_pitch * t86 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t86)
+                + cos_lean * cos_steer * t62);
+    let t88 = mH * t68 * t87;
+    let t89 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t62
+                + cos_lean * cos_lam * sin_steer * (sin_pitch * t62 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t62));
+    let t90 = mH * t69 * t89;
+    let t91 = mF * t36 * t39;
+    let t92 = mF * t43 * t44;
+    let t93 = sin_lam * IFxx;
+    let t94 = cos_lam * IFxx;
+    let t95 = sin_lam * IHxx + cos_lam * IHxz;
+    let t96 = sin_lam * IHxz + cos_lam * IHzz;
+    let t97 = -zP;
+    let t98 = zU + t97;
+    let t99 = -zU + zP;
+    let t100 = sin_lean * cos_pitch * sin_rider_lean * t98
+        + cos_lean * cos_rider_lean * t99;
+    let t101 = t84 * mU * t100;
+    let t102 = sin_lean * cos_rider_lean * t99
+        + cos_lean * cos_pitch * sin_rider_lean * t99;
+    let t103 = t85 * mU * t102;
+    let t104 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t62 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t86)));
+    let t105 = sin_pitch * sin_rider_lean * t99;
+    let t106 = cos_lean * cos_pitch;
+    let t107 = -cos_lean * sin_pitch;
+    let t108 = IBzz * t106 + IBxz * t107;
+    let t109 = IRxx * t106;
+    let t110 = IUxx * t107;
+    let t111 = -sin_lean * sin_rider_lean + cos_lean * cos_pitch * cos_rider_lean;
+    let t112 = IUxz * t111;
+    let t113 = t110 + t112;
+    let t114 = IBxx * t107 + IBxz * t106;
+    let t115 = IRxx * t107;
+    let t116 = rR + zB;
+    let t117 = sin_pitch * t116 + cos_pitch * xB;
+    let t118 = mB * t56 * t117;
+    let t119 = t65 + rR;
+    let t120 = sin_lam * cos_steer * t86 + sin_lam * t62;
+    let t121 = sin_pitch * t119 + cos_pitch * xH
+        + cos_lam
+            * (sin_pitch * t120 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+                + cos_lam * (sin_pitch * t60 + cos_pitch * t64));
+    let t122 = mH * t68 * t121;
+    let t123 = mF * t36 * t40;
+    let t124 = rR + cos_rider_lean * t98 + zP;
+    let t125 = sin_pitch * t124 + cos_pitch * xU;
+    let t126 = t84 * t125 * mU;
+    let t127 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t37 + cos_lam * (t74 + cos_pitch * sin_lam * t18));
+    let t128 = IFxx * t127;
+    let t129 = IFyy * t31;
+    let t130 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t18 + sin_lam * (t37 + t73)));
+    let t131 = IFxx * t130;
+    let t132 = IHxx * t127 + IHxz * t130;
+    let t133 = IHyy * t31;
+    let t134 = IHzz * t130 + IHxz * t127;
+    let t135 = sin_lean * cos_rider_lean + cos_lean * cos_pitch * sin_rider_lean;
+    let t136 = IUyy * t135;
+    let t137 = IUzz * t111 + IUxz * t107;
+    let t138 = -sin_pitch * xH;
+    let t139 = cos_pitch * t119;
+    let t140 = cos_steer * t86 + t61 + t19 + xH;
+    let t141 = cos_lam * (sin_pitch * t140 + cos_pitch * t60);
+    let t142 = sin_lean
+        * (t138 + t139
+            + cos_lam * (sin_pitch * sin_lam * t66 + cos_pitch * sin_lam * t140 + t141)
+            + t13) + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
+                - cos_lean * sin_steer * xH);
+    let t143 = mH * t104 * t142;
+    let t144 = mH * t87 * t121;
+    let t145 = mF * t39 * t40;
+    let t146 = mF * t23 * t12;
+    let t147 = -sin_lean * rR;
+    let t148 = mR * t13 * t147;
+    let t149 = -sin_pitch * xB + cos_pitch * t116 + t13;
+    let t150 = sin_lean * t149;
+    let t151 = mB * t13 * t150;
+    let t152 = mH * t13 * t142;
+    let t153 = mF * t13 * t23;
+    let t154 = -sin_pitch * xU;
+    let t155 = sin_lean
+        * (t154 + cos_pitch * (rR + cos_rider_lean * zU + zP * (1.0 - cos_rider_lean))
+            + t13) + cos_lean * sin_rider_lean * zU - cos_lean * sin_rider_lean * zP;
+    let t156 = t13 * t155 * mU;
+    let t157 = sin_lean * IRyy;
+    let t158 = sin_lean * IByy;
+    let t159 = mR * t147 * t13;
+    let t160 = mB * t150 * t149;
+    let t161 = sin_lean * t117;
+    let t162 = mB * t117 * t161;
+    let t163 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t164 = t138 + t139 + cos_lam * (sin_pitch * t163 + cos_pitch * t120 + t141)
+        + t13;
+    let t165 = mH * t142 * t164;
+    let t166 = sin_lean * t121;
+    let t167 = mH * t121 * t166;
+    let t168 = mF * t40 * t41;
+    let t169 = mF * t23 * t28;
+    let t170 = t154 + cos_pitch * t124 + t13;
+    let t171 = t155 * mU * t170;
+    let t172 = sin_lean * t125;
+    let t173 = t125 * mU * t172;
+    let t174 = -sin_rider_lean;
+    let t175 = cos_lam * sin_steer;
+    let t176 = -sin_lam * sin_steer;
+    let t177 = IUxz * t174;
+    let t178 = cos_rider_lean * IUyy;
+    let t179 = IUzz * t174;
+    let t180 = cos_steer * IHyy;
+    let t181 = IFxx * t175;
+    let t182 = cos_steer * IFyy;
+    let t183 = IFxx * t176;
+    let t184 = IHxx * t175 + IHxz * t176;
+    let t185 = IHzz * t176 + IHxz * t175;
+    let t186 = t105 * t155 * mU;
+    let t187 = t125 * mU * t100;
+    let t188 = mB * t56 * t161;
+    let t189 = cos_lean * (sin_pitch * t54 - cos_pitch * xB);
+    let t190 = mB * t57 * t189;
+    let t191 = mH * t68 * t166;
+    let t192 = cos_lean
+        * (sin_pitch * t59 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t62 + sin_lam * t86)
+                    + cos_pitch * t163
+                    + cos_lam * (sin_pitch * t66 + cos_pitch * t140)));
+    let t193 = mH * t69 * t192;
+    let t194 = mF * t36 * t41;
+    let t195 = mF * t43 * t45;
+    let t196 = t84 * mU * t172;
+    let t197 = cos_lean
+        * (sin_pitch * (t13 + cos_rider_lean * t99 + t97) - cos_pitch * xU);
+    let t198 = t85 * mU * t197;
+    let t199 = mH * t104 * t164;
+    let t200 = mH * t87 * t166;
+    let t201 = mH * t89 * t192;
+    let t202 = mF * t12 * t28;
+    let t203 = mF * t39 * t41;
+    let t204 = mF * t44 * t45;
+    let t205 = t105 * mU * t170;
+    let t206 = mU * t100 * t172;
+    let t207 = mU * t102 * t197;
+    Some(
+        0.5 * IFyy * (front_wheel_rate * front_wheel_rate)
+            + lean_rate
+                * (0.5 * lean_rate
+                    * (sin_pitch * (t46 + t47) + cos_pitch * (t51 + t52 + t53)
+                        + mR
+                            * ((cos_lean * rR) * (cos_lean * rR)
+                                + (sin_lean * rR) * (sin_lean * rR)) + mB * (t56 * t56)
+                        + mB * (t57 * t57) + mH * (t68 * t68) + mH * (t69 * t69)
+                        + mF * (t36 * t36) + mF * (t43 * t43) + t70 * t49 + t42 * t71
+                        + t72 * t76 + t42 * t77 + t75 * t78 + t79 * t72 + t80 * t75
+                        + t81 * t82 + (t84 * t84) * mU + (t85 * t85) * mU)
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t76 + sin_lam * t79 + cos_lam * t78
+                                + cos_lam * t80 + t88 + t90 + t91 + t92)
+                            + 0.5
+                                * (t88 + t90 + t91 + t92 + t72 * t93 + t75 * t94 + t72 * t95
+                                    + t75 * t96))
+                    + front_wheel_rate * (0.5 * IFyy * t42 + 0.5 * t71)
+                    + rider_lean_rate
+                        * (0.5 * (t101 + t103 + t51) + 0.5 * (t48 + t101 + t103 + t50)))
+            + steer_rate
+                * (0.5 * steer_rate
+                    * (sin_lam * t93 + sin_lam * t95 + cos_lam * t94 + cos_lam * t96
+                        + mH * (t104 * t104) + mH * (t87 * t87) + mH * (t89 * t89)
+                        + mF * (t12 * t12) + mF * (t39 * t39) + mF * (t44 * t44))
+                    + rear_wheel_rate * (mH * t104 * t13 + mF * t13 * t12))
+            + rear_wheel_rate * t105 * t13 * mU * rider_lean_rate
+            + yaw_rate
+                * (lean_rate
+                    * (0.5
+                        * (sin_pitch * t108 + sin_pitch * t109 + cos_pitch * t113
+                            + cos_pitch * t114 + cos_pitch * t115 + t118 + t122 + t123
+                            + t126 + t72 * t128 + t42 * t129 + t75 * t131 + t72 * t132
+                            + t42 * t133 + t75 * t134 + t81 * t136 + t49 * t137)
+                        + 0.5
+                            * (t118 + t122 + t123 + t126 + t51 * t107 + t70 * t111
+                                + t52 * t107 + t46 * t106 + t71 * t31 + t76 * t127
+                                + t77 * t31 + t78 * t130 + t53 * t107 + t47 * t106
+                                + t79 * t127 + t80 * t130 + t82 * t135))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t128 + sin_lam * t132 + cos_lam * t131
+                                + cos_lam * t134 + t143 + t144 + t145 + t146)
+                            + 0.5
+                                * (t143 + t144 + t145 + t146 + t93 * t127 + t94 * t130
+                                    + t95 * t127 + t96 * t130))
+                    + rear_wheel_rate
+                        * (0.5 * (t148 + t151 + t152 + t153 + t156 + t157)
+                            + 0.5 * (t157 + t148 + t151 + t152 + t153 + t156))
+                    + 0.5 * yaw_rate
+                        * (sin_lean * (t158 + t157) + mR * (t147 * t147)
+                            + mB * (t150 * t150) + mB * (t117 * t117)
+                            + mH * (t142 * t142) + mH * (t121 * t121) + mF * (t40 * t40)
+                            + mF * (t23 * t23) + t107 * t113 + t135 * t136 + t111 * t137
+                            + t107 * t114 + t106 * t108 + t107 * t115 + t106 * t109
+                            + t127 * t128 + t31 * t129 + t130 * t131 + t127 * t132
+                            + t130 * t134 + t133 * t31 + (t155 * t155) * mU
+                            + (t125 * t125) * mU)
+                    + pitch_rate
+                        * (0.5
+                            * (cos_steer * t129 + cos_steer * t133 + t159 + t160 + t162
+                                + t165 + t167 + t168 + t169 + t171 + t173 + t137 * t174
+                                + t158 + t157 + t128 * t175 + t131 * t176 + t132 * t175
+                                + t134 * t176 + cos_rider_lean * t136)
+                            + 0.5
+                                * (t157 + t158 + t159 + t160 + t162 + t165 + t167 + t168
+                                    + t169 + t171 + t173 + t107 * t177 + t135 * t178
+                                    + t111 * t179 + t31 * t180 + t127 * t181 + t31 * t182
+                                    + t130 * t183 + t127 * t184 + t130 * t185))
+                    + front_wheel_rate * (0.5 * IFyy * t31 + 0.5 * t129)
+                    + rider_lean_rate
+                        * (0.5 * (t186 + t187 + t113)
+                            + 0.5 * (t186 + t187 + t110 + t112)))
+            + pitch_rate
+                * (0.5 * cos_steer * IFyy * front_wheel_rate
+                    + lean_rate
+                        * (0.5
+                            * (cos_steer * t71 + cos_steer * t77 + t188 + t190 + t191
+                                + t193 + t194 + t195 + t196 + t198 + t70 * t174 + t76 * t175
+                                + t78 * t176 + t79 * t175 + t80 * t176
+                                + cos_rider_lean * t82)
+                            + 0.5
+                                * (cos_pitch * t177 + t188 + t190 + t191 + t193 + t194
+                                    + t195 + t196 + t198 + t72 * t181 + t42 * t182 + t75 * t183
+                                    + t72 * t184 + t42 * t180 + t75 * t185 + t81 * t178
+                                    + t49 * t179))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t184 + sin_lam * t181 + cos_lam * t185
+                                + cos_lam * t183 + t199 + t200 + t201 + t202 + t203 + t204)
+                            + 0.5
+                                * (t199 + t200 + t201 + t202 + t203 + t204 + t93 * t175
+                                    + t94 * t176 + t95 * t175 + t96 * t176))
+                    + rear_wheel_rate
+                        * (mR * t13 * t13 + IRyy + mB * t13 * t149 + mH * t13 * t164
+                            + mF * t13 * t28 + t13 * mU * t170)
+                    + 0.5 * pitch_rate
+                        * (cos_steer * (t180 + t182) + mR * (t13 * t13) + IRyy
+                            + mB * (t149 * t149) + mB * (t161 * t161)
+                            + mB * (t189 * t189) + IByy + mH * (t164 * t164)
+                            + mH * (t166 * t166) + mH * (t192 * t192) + mF * (t28 * t28)
+                            + mF * (t41 * t41) + mF * (t45 * t45) + t174 * t179
+                            + t175 * t184 + t176 * t185 + t175 * t181 + t176 * t183
+                            + cos_rider_lean * t178 + mU * (t170 * t170)
+                            + mU * (t172 * t172) + mU * (t197 * t197))
+                    + 0.5 * front_wheel_rate * t182
+                    + rider_lean_rate
+                        * (0.5 * (t205 + t177 + t206 + t207)
+                            + 0.5 * (t205 + t206 + t207 + t177)))
+            + 0.5 * (rear_wheel_rate * rear_wheel_rate)
+                * (mR * (t13 * t13) + IRyy + mB * (t13 * t13) + mH * (t13 * t13)
+                    + mF * (t13 * t13) + (t13 * t13) * mU)
+            + 0.5 * (rider_lean_rate * rider_lean_rate)
+                * (mU * (t100 * t100) + mU * (t102 * t102) + IUxx + (t105 * t105) * mU),
+    )
+}
+/// The constrained wheels' contact heights (m), zero in contact.
+#[allow(non_snake_case, clippy::all)]
+pub fn contact_heights(p: &[f64; 36usize], q: &[f64; 7usize]) -> [f64; 1usize] {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _,
+    _, _, _, _, _, _, _, _, _, _, _] = *p;
+    let [_, lean, pitch, steer, _, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_steer * cos_steer;
+    let t2 = 1.0
+        / (1.0
+            + cos_lean
+                * (cos_lean
+                    * (cos_pitch
+                        * (-2.0 * sin_pitch * sin_lam * cos_lam
+                            + cos_pitch * (-1.0 + 2.0 * t0)) - t0
+                        + t1
+                            * (1.0
+                                + cos_pitch
+                                    * (2.0 * sin_pitch * sin_lam * cos_lam
+                                        + cos_pitch * (1.0 - 2.0 * t0)) + t0))
+                    + cos_steer
+                        * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                            - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t1)
+            .sqrt();
+    let t3 = -t2;
+    let t4 = cos_pitch * cos_pitch;
+    let t5 = t1 * t2;
+    [
+        -sin_lean * cos_lam * sin_steer * c
+            + cos_lean
+                * (cos_lean * rF
+                    * (cos_lam
+                        * (cos_pitch
+                            * (-2.0 * sin_pitch * sin_lam * t2
+                                + 2.0 * sin_pitch * sin_lam * t1 * t2)
+                            + cos_lam * (t3 + t4 * (2.0 * t2 - 2.0 * t1 * t2) + t5))
+                        + t4 * (t3 + t5) + t5) - sin_pitch * w + cos_pitch * rR
+                    + cos_lam
+                        * (cos_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                            + cos_lam * (sin_pitch * cos_steer * c - sin_pitch * c)) - rR
+                    + rF
+                        * (cos_pitch * cos_steer
+                            * (-1.0 - 2.0 * sin_lean * sin_lam * sin_steer * t2)
+                            + cos_lam
+                                * (sin_pitch * sin_lam
+                                    + cos_pitch * cos_lam * (-1.0 + cos_steer)
+                                    + cos_steer
+                                        * (-2.0 * sin_lean * sin_pitch * sin_steer * t2
+                                            - sin_pitch * sin_lam))))
+            + rF * (sin_lean * sin_lam * sin_steer + t2 - t1 * t2),
+    ]
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 36usize], q: &[f64; 7usize]) -> Contact<1usize, 7usize> {
@@ -3301,6 +3848,29 @@ fn motion_into(
     );
     solved.map(|d| d.write_into(out)).is_some()
 }
+fn kinetic_energy_of(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+) -> Option<f64> {
+    kinetic_energy(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    )
+}
+fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let heights = contact_heights(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    out[..1usize].copy_from_slice(&heights);
+}
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
             p.try_into().expect("one value per parameter"),
@@ -3356,6 +3926,8 @@ pub const MODEL: crate::Model = crate::Model {
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
         motion_into,
+        kinetic_energy: kinetic_energy_of,
+        contact_heights_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

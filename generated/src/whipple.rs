@@ -12,7 +12,11 @@
 //!
 //! velocity constraints and motion in one pass: 800 additions, 1392 multiplications, 2 divisions, 1 square roots, 10 trigonometric calls
 //!
+//! velocity constraints and kinetic energy in one pass: 444 additions, 764 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
 //! contact heights and their Jacobian: 301 additions, 791 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
+//!
+//! contact heights: 38 additions, 81 multiplications, 1 divisions, 1 square roots, 8 trigonometric calls
 //!
 //! potential energy: 36 additions, 59 multiplications, 0 divisions, 0 square roots, 8 trigonometric calls
 //!
@@ -2199,6 +2203,466 @@ pub fn motion(
         ],
     })
 }
+/// The kinetic energy ½ uᵀ M u (J) in one pass with the velocity constraints: A(q),
+/// then the dependent speeds that `dependent_speeds` gives for it (`None` ends the
+/// evaluation with `None`), then the energy at all the speeds.
+#[allow(non_snake_case, clippy::all)]
+pub fn kinetic_energy(
+    p: &[f64; 26usize],
+    q: &[f64; 6usize],
+    independent_speeds: &[f64; 3usize],
+    dependent_speeds: impl FnOnce(&[[f64; 6usize]; 3usize]) -> Option<[f64; 3usize]>,
+) -> Option<f64> {
+    let [w, c, lam, _, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH,
+    mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let [lean_rate, steer_rate, rear_wheel_rate] = *independent_speeds;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_pitch
+        * (-2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (-1.0 + 2.0 * t0));
+    let t2 = -t0;
+    let t3 = cos_steer * cos_steer;
+    let t4 = cos_pitch
+        * (2.0 * sin_pitch * sin_lam * cos_lam + cos_pitch * (1.0 - 2.0 * t0));
+    let t5 = 1.0
+        + cos_lean
+            * (cos_lean * (t1 + t2 + t3 * (1.0 + t4 + t0))
+                + cos_steer
+                    * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t3;
+    let t6 = 1.0 / t5.sqrt();
+    let t7 = rF * t6
+        * (cos_lean
+            * (sin_lean * (t4 + t0 + t3 * (-1.0 + t1 + t2))
+                + cos_lean * cos_steer
+                    * (-2.0 * sin_pitch * cos_lam * sin_steer
+                        - 2.0 * cos_pitch * sin_lam * sin_steer))
+            + cos_steer
+                * (sin_pitch * cos_lam * sin_steer + cos_pitch * sin_lam * sin_steer));
+    let t8 = cos_lean * (-sin_pitch * sin_lam + cos_pitch * cos_lam);
+    let t9 = rF * t6 * t5;
+    let t10 = sin_pitch * sin_lam - cos_pitch * cos_lam;
+    let t11 = sin_lean * t10;
+    let t12 = sin_steer
+        * (sin_pitch * rF
+            + cos_lam
+                * (-sin_pitch * sin_lam * c - cos_pitch * sin_lam * rF
+                    + cos_lam * (-sin_pitch * rF + cos_pitch * c)));
+    let t13 = -rR;
+    let t14 = -sin_pitch * w;
+    let t15 = -cos_steer * rF;
+    let t16 = t15 + rR;
+    let t17 = cos_pitch * t16;
+    let t18 = 1.0 - cos_steer;
+    let t19 = -c;
+    let t20 = cos_steer * c + t19;
+    let t21 = sin_pitch * t20;
+    let t22 = -1.0 + cos_steer;
+    let t23 = sin_lean
+        * (t14 + t17
+            + cos_lam
+                * (sin_pitch * sin_lam * rF * t18 + cos_pitch * sin_lam * t20
+                    + cos_lam * (t21 + cos_pitch * rF * t22)) + t13)
+        - cos_lean * sin_lam * sin_steer * rF + cos_lean * cos_lam * sin_steer * c;
+    let t24 = -sin_lam * cos_steer * rF + sin_lam * rF;
+    let t25 = sin_lam * cos_steer * c - sin_lam * c;
+    let t26 = cos_steer * rF;
+    let t27 = t26 - rF;
+    let t28 = t14 + t17
+        + cos_lam
+            * (sin_pitch * t24 + cos_pitch * t25 + cos_lam * (t21 + cos_pitch * t27))
+        + t13;
+    let t29 = cos_pitch * sin_lam;
+    let t30 = sin_pitch * cos_lam + t29;
+    let t31 = sin_lean * cos_steer + cos_lean * sin_steer * t30;
+    let t32 = sin_lean * sin_steer * (-sin_pitch * cos_lam - cos_pitch * sin_lam)
+        + cos_lean * cos_steer;
+    let t33 = t26 + t13;
+    let t34 = -cos_steer * c + c;
+    let t35 = sin_pitch * w + cos_pitch * t33
+        + cos_lam
+            * (sin_pitch * sin_lam * rF * t22 + cos_pitch * sin_lam * t34
+                + cos_lam * (sin_pitch * t34 + cos_pitch * rF * t18)) + rR;
+    let t36 = -sin_lean * sin_lam * sin_steer * rF + sin_lean * cos_lam * sin_steer * c
+        + cos_lean * t35;
+    let t37 = -sin_pitch;
+    let t38 = rF * t6
+        * (-sin_lean * sin_pitch * sin_lam * sin_steer * cos_steer
+            + sin_lean * cos_pitch * cos_lam * sin_steer * cos_steer
+            + cos_lean
+                * (cos_pitch
+                    * (t37 + sin_pitch * t3
+                        + cos_pitch * cos_lam * (2.0 * sin_lam - 2.0 * sin_lam * t3)
+                        + t0 * (2.0 * sin_pitch - 2.0 * sin_pitch * t3))
+                    + cos_lam * (-sin_lam + sin_lam * t3)));
+    let t39 = sin_lean
+        * (-cos_pitch * sin_steer * rF
+            + cos_lam
+                * (cos_lam * sin_steer * (sin_pitch * c + cos_pitch * rF)
+                    + sin_steer * (-sin_pitch * sin_lam * rF + cos_pitch * sin_lam * c)))
+        + cos_lean * sin_lam * cos_steer * rF - cos_lean * cos_lam * cos_steer * c;
+    let t40 = sin_pitch * t16 + cos_pitch * w
+        + cos_lam
+            * (sin_pitch * t25 + cos_pitch * (sin_lam * cos_steer * rF - sin_lam * rF)
+                + cos_lam * (sin_pitch * t27 + cos_pitch * t34));
+    let t41 = sin_lean * t40;
+    let t42 = sin_steer * t10;
+    let t43 = sin_lean * t35 + cos_lean * sin_lam * sin_steer * rF
+        - cos_lean * cos_lam * sin_steer * c;
+    let t44 = sin_lean * sin_lam * cos_steer * rF - sin_lean * cos_lam * cos_steer * c
+        + cos_lean
+            * (cos_pitch * sin_steer * rF
+                + cos_lam
+                    * (cos_lam * sin_steer * (-sin_pitch * c - cos_pitch * rF)
+                        + sin_steer
+                            * (sin_pitch * sin_lam * rF - cos_pitch * sin_lam * c)));
+    let t45 = cos_lean
+        * (sin_pitch * t33 - cos_pitch * w
+            + cos_lam
+                * (sin_pitch * (-sin_lam * cos_steer * c + sin_lam * c) + cos_pitch * t24
+                    + cos_lam * (sin_pitch * (t15 + rF) + cos_pitch * t20)));
+    let [yaw_rate, pitch_rate, front_wheel_rate] = dependent_speeds(
+        &[
+            [
+                0.0,
+                -t7 * t8 + t9 * t11 + t12,
+                t13,
+                -t7 + t23,
+                -sin_lean * t7 + cos_lean * t9 + t28,
+                -t7 * t31 + t9 * t32,
+            ],
+            [
+                -t9 + t36,
+                t38 * t8 - t9 * t30 + t39,
+                0.0,
+                t38 + t40,
+                sin_lean * t38 + t41,
+                t38 * t31 - t9 * t42,
+            ],
+            [
+                t7 + t43,
+                -t38 * t11 + t7 * t30 + t44,
+                0.0,
+                0.0,
+                -cos_lean * t38 + t45,
+                -t38 * t32 + t7 * t42,
+            ],
+        ],
+    )?;
+    let t46 = sin_pitch * IBzz + cos_pitch * IBxz;
+    let t47 = sin_pitch * IRxx;
+    let t48 = sin_pitch * IBxz + cos_pitch * IBxx;
+    let t49 = cos_pitch * IRxx;
+    let t50 = t13 - zB;
+    let t51 = sin_pitch * xB + cos_pitch * t50 + rR;
+    let t52 = cos_lean * t51;
+    let t53 = sin_lean * t51;
+    let t54 = -cos_steer * zH;
+    let t55 = t54 + t13;
+    let t56 = t54 + zH;
+    let t57 = -w;
+    let t58 = t57 + t19 + xH;
+    let t59 = -xH;
+    let t60 = cos_steer * t58 + w + c + t59;
+    let t61 = cos_steer * zH;
+    let t62 = t61 - zH;
+    let t63 = sin_pitch * xH + cos_pitch * t55
+        + cos_lam
+            * (sin_pitch * sin_lam * t56 + cos_pitch * sin_lam * t60
+                + cos_lam * (sin_pitch * t60 + cos_pitch * t62)) + rR;
+    let t64 = sin_lean * sin_lam * sin_steer * zH + cos_lean * t63
+        + cos_lam
+            * (sin_lean * sin_steer * w + sin_lean * sin_steer * c
+                - sin_lean * sin_steer * xH);
+    let t65 = sin_lean * t63 - cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (-cos_lean * sin_steer * w - cos_lean * sin_steer * c
+                + cos_lean * sin_steer * xH);
+    let t66 = cos_pitch
+        + cos_lam * (sin_pitch * sin_lam * t18 + cos_pitch * cos_lam * t22);
+    let t67 = sin_pitch * cos_steer;
+    let t68 = sin_pitch * cos_lam * t18;
+    let t69 = t67 + cos_lam * (t68 + t29 - cos_pitch * sin_lam * cos_steer);
+    let t70 = IHxx * t66 + IHxz * t69;
+    let t71 = IHyy * t42;
+    let t72 = IHzz * t69 + IHxz * t66;
+    let t73 = IFyy * t42;
+    let t74 = IFxx * t66;
+    let t75 = IFxx * t69;
+    let t76 = w + c + t59;
+    let t77 = sin_lean * cos_pitch * sin_steer * zH - cos_lean * sin_lam * cos_steer * zH
+        + cos_lam
+            * (sin_lean * cos_lam * sin_steer * (sin_pitch * t76 - cos_pitch * zH)
+                + sin_lean * sin_steer
+                    * (sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t76)
+                + cos_lean * cos_steer * t58);
+    let t78 = mH * t64 * t77;
+    let t79 = -sin_lean * sin_lam * cos_steer * zH
+        - cos_lean * cos_pitch * sin_steer * zH
+        + cos_lam
+            * (sin_lean * cos_steer * t58
+                + cos_lean * cos_lam * sin_steer * (sin_pitch * t58 + cos_pitch * zH)
+                + cos_lean * sin_steer
+                    * (-sin_pitch * sin_lam * zH + cos_pitch * sin_lam * t58));
+    let t80 = mH * t65 * t79;
+    let t81 = mF * t36 * t39;
+    let t82 = mF * t43 * t44;
+    let t83 = sin_lam * IHxx + cos_lam * IHxz;
+    let t84 = sin_lam * IHxz + cos_lam * IHzz;
+    let t85 = sin_lam * IFxx;
+    let t86 = cos_lam * IFxx;
+    let t87 = sin_steer
+        * (-sin_pitch * zH
+            + cos_lam
+                * (sin_pitch * sin_lam * t58 + cos_pitch * sin_lam * zH
+                    + cos_lam * (sin_pitch * zH + cos_pitch * t76)));
+    let t88 = cos_lean * cos_pitch;
+    let t89 = -cos_lean * sin_pitch;
+    let t90 = IBzz * t88 + IBxz * t89;
+    let t91 = IRxx * t88;
+    let t92 = IBxx * t89 + IBxz * t88;
+    let t93 = IRxx * t89;
+    let t94 = rR + zB;
+    let t95 = sin_pitch * t94 + cos_pitch * xB;
+    let t96 = mB * t52 * t95;
+    let t97 = t61 + rR;
+    let t98 = sin_lam * cos_steer * t76 + sin_lam * t58;
+    let t99 = sin_pitch * t97 + cos_pitch * xH
+        + cos_lam
+            * (sin_pitch * t98 + cos_pitch * (-sin_lam * cos_steer * zH + sin_lam * zH)
+                + cos_lam * (sin_pitch * t56 + cos_pitch * t60));
+    let t100 = mH * t64 * t99;
+    let t101 = mF * t36 * t40;
+    let t102 = sin_lean * cos_lam * sin_steer
+        + cos_lean * (t37 + cos_lam * (t68 + cos_pitch * sin_lam * t18));
+    let t103 = -sin_lean * sin_lam * sin_steer
+        + cos_lean
+            * (cos_pitch * cos_steer
+                + cos_lam * (cos_pitch * cos_lam * t18 + sin_lam * (t37 + t67)));
+    let t104 = IHxx * t102 + IHxz * t103;
+    let t105 = IHyy * t31;
+    let t106 = IHzz * t103 + IHxz * t102;
+    let t107 = IFxx * t102;
+    let t108 = IFyy * t31;
+    let t109 = IFxx * t103;
+    let t110 = -sin_pitch * xH;
+    let t111 = cos_pitch * t97;
+    let t112 = cos_steer * t76 + t57 + t19 + xH;
+    let t113 = cos_lam * (sin_pitch * t112 + cos_pitch * t56);
+    let t114 = sin_lean
+        * (t110 + t111
+            + cos_lam * (sin_pitch * sin_lam * t62 + cos_pitch * sin_lam * t112 + t113)
+            + t13) + cos_lean * sin_lam * sin_steer * zH
+        + cos_lam
+            * (cos_lean * sin_steer * w + cos_lean * sin_steer * c
+                - cos_lean * sin_steer * xH);
+    let t115 = mH * t87 * t114;
+    let t116 = mH * t77 * t99;
+    let t117 = mF * t23 * t12;
+    let t118 = mF * t40 * t39;
+    let t119 = -sin_lean * rR;
+    let t120 = mR * t13 * t119;
+    let t121 = -sin_pitch * xB + cos_pitch * t94 + t13;
+    let t122 = sin_lean * t121;
+    let t123 = mB * t13 * t122;
+    let t124 = mH * t13 * t114;
+    let t125 = mF * t13 * t23;
+    let t126 = sin_lean * IRyy;
+    let t127 = sin_lean * IByy;
+    let t128 = mR * t119 * t13;
+    let t129 = mB * t122 * t121;
+    let t130 = sin_lean * t95;
+    let t131 = mB * t95 * t130;
+    let t132 = sin_lam * cos_steer * zH - sin_lam * zH;
+    let t133 = t110 + t111 + cos_lam * (sin_pitch * t132 + cos_pitch * t98 + t113) + t13;
+    let t134 = mH * t114 * t133;
+    let t135 = sin_lean * t99;
+    let t136 = mH * t99 * t135;
+    let t137 = mF * t23 * t28;
+    let t138 = mF * t40 * t41;
+    let t139 = cos_lam * sin_steer;
+    let t140 = -sin_lam * sin_steer;
+    let t141 = IHxx * t139 + IHxz * t140;
+    let t142 = cos_steer * IHyy;
+    let t143 = IHzz * t140 + IHxz * t139;
+    let t144 = cos_steer * IFyy;
+    let t145 = IFxx * t139;
+    let t146 = IFxx * t140;
+    let t147 = mB * t52 * t130;
+    let t148 = cos_lean * (sin_pitch * t50 - cos_pitch * xB);
+    let t149 = mB * t53 * t148;
+    let t150 = mH * t64 * t135;
+    let t151 = cos_lean
+        * (sin_pitch * t55 - cos_pitch * xH
+            + cos_lam
+                * (sin_pitch * (sin_lam * cos_steer * t58 + sin_lam * t76)
+                    + cos_pitch * t132
+                    + cos_lam * (sin_pitch * t62 + cos_pitch * t112)));
+    let t152 = mH * t65 * t151;
+    let t153 = mF * t36 * t41;
+    let t154 = mF * t43 * t45;
+    let t155 = mH * t87 * t133;
+    let t156 = mH * t77 * t135;
+    let t157 = mH * t79 * t151;
+    let t158 = mF * t28 * t12;
+    let t159 = mF * t41 * t39;
+    let t160 = mF * t45 * t44;
+    Some(
+        0.5 * IFyy * (front_wheel_rate * front_wheel_rate)
+            + lean_rate
+                * (0.5 * lean_rate
+                    * (sin_pitch * (t46 + t47) + cos_pitch * (t48 + t49)
+                        + mR * ((cos_lean * rR) * (cos_lean * rR))
+                        + mR * ((sin_lean * rR) * (sin_lean * rR)) + mB * (t52 * t52)
+                        + mB * (t53 * t53) + mH * (t64 * t64) + mH * (t65 * t65)
+                        + mF * (t36 * t36) + mF * (t43 * t43) + t66 * t70 + t42 * t71
+                        + t69 * t72 + t42 * t73 + t74 * t66 + t75 * t69)
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t70 + sin_lam * t74 + cos_lam * t72
+                                + cos_lam * t75 + t78 + t80 + t81 + t82)
+                            + 0.5
+                                * (t78 + t80 + t81 + t82 + t66 * t83 + t69 * t84 + t66 * t85
+                                    + t69 * t86))
+                    + front_wheel_rate * (0.5 * IFyy * t42 + 0.5 * t73))
+            + steer_rate
+                * (0.5 * steer_rate
+                    * (sin_lam * t83 + sin_lam * t85 + cos_lam * t84 + cos_lam * t86
+                        + mH * (t87 * t87) + mH * (t77 * t77) + mH * (t79 * t79)
+                        + mF * (t12 * t12) + mF * (t39 * t39) + mF * (t44 * t44))
+                    + rear_wheel_rate * (mH * t87 * t13 + mF * t13 * t12))
+            + yaw_rate
+                * (lean_rate
+                    * (0.5
+                        * (sin_pitch * t90 + sin_pitch * t91 + cos_pitch * t92
+                            + cos_pitch * t93 + t96 + t100 + t101 + t66 * t104
+                            + t42 * t105 + t69 * t106 + t107 * t66 + t108 * t42
+                            + t109 * t69)
+                        + 0.5
+                            * (t96 + t100 + t101 + t48 * t89 + t46 * t88 + t70 * t102
+                                + t71 * t31 + t72 * t103 + t49 * t89 + t47 * t88 + t73 * t31
+                                + t74 * t102 + t75 * t103))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t104 + sin_lam * t107 + cos_lam * t106
+                                + cos_lam * t109 + t115 + t116 + t117 + t118)
+                            + 0.5
+                                * (t115 + t116 + t117 + t118 + t83 * t102 + t84 * t103
+                                    + t102 * t85 + t103 * t86))
+                    + rear_wheel_rate
+                        * (0.5 * (t120 + t123 + t124 + t125 + t126)
+                            + 0.5 * (t126 + t120 + t123 + t124 + t125))
+                    + 0.5 * yaw_rate
+                        * (sin_lean * (t127 + t126) + mR * (t119 * t119)
+                            + mB * (t122 * t122) + mB * (t95 * t95) + mH * (t114 * t114)
+                            + mH * (t99 * t99) + mF * (t23 * t23) + mF * (t40 * t40)
+                            + t89 * t92 + t88 * t90 + t102 * t104 + t31 * t105
+                            + t103 * t106 + t89 * t93 + t88 * t91 + t102 * t107
+                            + t103 * t109 + t108 * t31)
+                    + pitch_rate
+                        * (0.5
+                            * (cos_steer * t105 + cos_steer * t108 + t128 + t129 + t131
+                                + t134 + t136 + t137 + t138 + t127 + t104 * t139
+                                + t106 * t140 + t126 + t107 * t139 + t109 * t140)
+                            + 0.5
+                                * (t126 + t127 + t128 + t129 + t131 + t134 + t136 + t137
+                                    + t138 + t102 * t141 + t31 * t142 + t103 * t143 + t144 * t31
+                                    + t102 * t145 + t103 * t146))
+                    + front_wheel_rate * (0.5 * IFyy * t31 + 0.5 * t108))
+            + pitch_rate
+                * (0.5 * cos_steer * IFyy * front_wheel_rate
+                    + lean_rate
+                        * (0.5
+                            * (cos_steer * t71 + cos_steer * t73 + t147 + t149 + t150
+                                + t152 + t153 + t154 + t70 * t139 + t72 * t140 + t74 * t139
+                                + t75 * t140)
+                            + 0.5
+                                * (t147 + t149 + t150 + t152 + t153 + t154 + t66 * t141
+                                    + t42 * t142 + t69 * t143 + t145 * t66 + t144 * t42
+                                    + t146 * t69))
+                    + steer_rate
+                        * (0.5
+                            * (sin_lam * t141 + sin_lam * t145 + cos_lam * t143
+                                + cos_lam * t146 + t155 + t156 + t157 + t158 + t159 + t160)
+                            + 0.5
+                                * (t155 + t156 + t157 + t158 + t159 + t160 + t83 * t139
+                                    + t84 * t140 + t139 * t85 + t140 * t86))
+                    + rear_wheel_rate
+                        * (mR * t13 * t13 + IRyy + mB * t13 * t121 + mH * t13 * t133
+                            + mF * t13 * t28)
+                    + 0.5 * pitch_rate
+                        * (cos_steer * (t142 + t144) + mR * (t13 * t13) + IRyy
+                            + mB * (t121 * t121) + mB * (t130 * t130)
+                            + mB * (t148 * t148) + IByy + mH * (t133 * t133)
+                            + mH * (t135 * t135) + mH * (t151 * t151) + mF * (t28 * t28)
+                            + mF * (t41 * t41) + mF * (t45 * t45) + t139 * t141
+                            + t140 * t143 + t139 * t145 + t140 * t146)
+                    + 0.5 * front_wheel_rate * t144)
+            + 0.5 * (rear_wheel_rate * rear_wheel_rate)
+                * (mR * (t13 * t13) + IRyy + mB * (t13 * t13) + mH * (t13 * t13)
+                    + mF * (t13 * t13)),
+    )
+}
+/// The constrained wheels' contact heights (m), zero in contact.
+#[allow(non_snake_case, clippy::all)]
+pub fn contact_heights(p: &[f64; 26usize], q: &[f64; 6usize]) -> [f64; 1usize] {
+    let [w, c, lam, _, rR, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, rF, _, _, _,
+    ] = *p;
+    let [_, lean, pitch, steer, _, _] = *q;
+    let (sin_lam, cos_lam) = lam.sin_cos();
+    let (sin_lean, cos_lean) = lean.sin_cos();
+    let (sin_pitch, cos_pitch) = pitch.sin_cos();
+    let (sin_steer, cos_steer) = steer.sin_cos();
+    let t0 = cos_lam * cos_lam;
+    let t1 = cos_steer * cos_steer;
+    let t2 = 1.0
+        / (1.0
+            + cos_lean
+                * (cos_lean
+                    * (cos_pitch
+                        * (-2.0 * sin_pitch * sin_lam * cos_lam
+                            + cos_pitch * (-1.0 + 2.0 * t0)) - t0
+                        + t1
+                            * (1.0
+                                + cos_pitch
+                                    * (2.0 * sin_pitch * sin_lam * cos_lam
+                                        + cos_pitch * (1.0 - 2.0 * t0)) + t0))
+                    + cos_steer
+                        * (-2.0 * sin_lean * sin_pitch * cos_lam * sin_steer
+                            - 2.0 * sin_lean * cos_pitch * sin_lam * sin_steer)) - t1)
+            .sqrt();
+    let t3 = -t2;
+    let t4 = cos_pitch * cos_pitch;
+    let t5 = t1 * t2;
+    [
+        -sin_lean * cos_lam * sin_steer * c
+            + cos_lean
+                * (cos_lean * rF
+                    * (cos_lam
+                        * (cos_pitch
+                            * (-2.0 * sin_pitch * sin_lam * t2
+                                + 2.0 * sin_pitch * sin_lam * t1 * t2)
+                            + cos_lam * (t3 + t4 * (2.0 * t2 - 2.0 * t1 * t2) + t5))
+                        + t4 * (t3 + t5) + t5) - sin_pitch * w + cos_pitch * rR
+                    + cos_lam
+                        * (cos_pitch * (sin_lam * cos_steer * c - sin_lam * c)
+                            + cos_lam * (sin_pitch * cos_steer * c - sin_pitch * c)) - rR
+                    + rF
+                        * (cos_pitch * cos_steer
+                            * (-1.0 - 2.0 * sin_lean * sin_lam * sin_steer * t2)
+                            + cos_lam
+                                * (sin_pitch * sin_lam
+                                    + cos_pitch * cos_lam * (-1.0 + cos_steer)
+                                    + cos_steer
+                                        * (-2.0 * sin_lean * sin_pitch * sin_steer * t2
+                                            - sin_pitch * sin_lam))))
+            + rF * (sin_lean * sin_lam * sin_steer + t2 - t1 * t2),
+    ]
+}
 /// The constrained wheels' contact heights and their Jacobian in q.
 #[allow(non_snake_case, clippy::all)]
 pub fn contact(p: &[f64; 26usize], q: &[f64; 6usize]) -> Contact<1usize, 6usize> {
@@ -2787,6 +3251,29 @@ fn motion_into(
     );
     solved.map(|d| d.write_into(out)).is_some()
 }
+fn kinetic_energy_of(
+    p: &[f64],
+    q: &[f64],
+    independent_speeds: &[f64],
+    dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+) -> Option<f64> {
+    kinetic_energy(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+        independent_speeds.try_into().expect("one value per independent speed"),
+        |a| {
+            let mut speeds = [0.0; 3usize];
+            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
+        },
+    )
+}
+fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {
+    let heights = contact_heights(
+        p.try_into().expect("one value per parameter"),
+        q.try_into().expect("one value per coordinate"),
+    );
+    out[..1usize].copy_from_slice(&heights);
+}
 fn contact_into(p: &[f64], q: &[f64], out: &mut [f64]) {
     contact(
             p.try_into().expect("one value per parameter"),
@@ -2842,6 +3329,8 @@ pub const MODEL: crate::Model = crate::Model {
         velocity_constraints_dual_into: velocity_constraints_into::<Dual>,
         dynamics_dual_into: dynamics_into::<Dual>,
         motion_into,
+        kinetic_energy: kinetic_energy_of,
+        contact_heights_into,
         contact_into,
         potential_energy: potential_energy_of,
         steady_speeds_into,

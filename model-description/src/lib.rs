@@ -286,6 +286,17 @@ pub struct Nonlinear {
         dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
         out: &mut [f64],
     ) -> bool,
+    /// The kinetic energy ½ uᵀ M u (J) in one pass with the velocity constraints: A(q)
+    /// (row-major) goes to `dependent_speeds` as in [`Nonlinear::motion_into`]; `None` when it
+    /// gives no dependent speeds.
+    pub kinetic_energy: fn(
+        p: &[f64],
+        q: &[f64],
+        independent_speeds: &[f64],
+        dependent_speeds: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+    ) -> Option<f64>,
+    /// Writes the contact heights (m, zero in contact).
+    pub contact_heights_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
     /// Writes the contact heights and their Jacobian as [`Contact::write_into`].
     pub contact_into: fn(p: &[f64], q: &[f64], out: &mut [f64]),
     /// The potential energy of gravity and the joint springs (J).

@@ -40,6 +40,20 @@ fn right_hand_side(c: &mut Criterion) {
     c.bench_function("whipple generated dynamics M, f, b, contact velocity", |b| {
         b.iter(|| generated::whipple::dynamics(black_box(&p), black_box(&q), black_box(&u6), black_box(&inputs)))
     });
+    // The right-hand side's generated part alone: the dependent speeds handed back as known.
+    let independent: [f64; 3] = u.as_slice().try_into().expect("3 independent speeds");
+    let dependent: [f64; 3] = all_speeds[3..].try_into().expect("3 dependent speeds");
+    c.bench_function("whipple generated constraints and dynamics in one pass", |b| {
+        b.iter(|| {
+            generated::whipple::motion(
+                black_box(&p),
+                black_box(&q),
+                black_box(&independent),
+                black_box(&inputs),
+                |_| Some(black_box(dependent)),
+            )
+        })
+    });
 }
 
 fn ten_seconds(c: &mut Criterion) {

@@ -76,6 +76,8 @@ impl<const I: usize, const D: usize> Elimination for Fixed<I, D> {
         speeds: &mut [f64],
     ) -> Result<(), EquationsError> {
         let u = I + D;
+        // Sliced to its length once, so that the indexing below needs no checks.
+        let a = &a[..D * u];
         let a_i = SMatrix::<f64, D, I>::from_fn(|r, c| a[r * u + c]);
         let a_d = SMatrix::<f64, D, D>::from_fn(|r, c| a[r * u + I + c]);
         self.constraint_factor =
@@ -89,6 +91,7 @@ impl<const I: usize, const D: usize> Elimination for Fixed<I, D> {
 
     fn accelerations(&mut self, dynamics: &[f64], rates: &mut Rates) -> Result<(), EquationsError> {
         let u = I + D;
+        let dynamics = &dynamics[..u * u + u + D + 3];
         let mass = |row: usize, column: usize| dynamics[row * u + column];
         let m_ii = SMatrix::<f64, I, I>::from_fn(mass);
         let m_id = SMatrix::<f64, I, D>::from_fn(|r, c| mass(r, I + c));

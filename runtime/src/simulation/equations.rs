@@ -181,9 +181,9 @@ impl Equations {
 
     /// The largest contact height |h(q)| (m).
     pub fn contact_residual(&mut self, q: &[f64]) -> f64 {
-        let h = self.model.nonlinear.holonomic;
-        (self.model.nonlinear.contact_into)(&self.parameters, q, &mut self.contact);
-        self.contact[..h].iter().fold(0.0, |m, r| m.max(r.abs()))
+        let heights = &mut self.contact[..self.model.nonlinear.holonomic];
+        (self.model.nonlinear.contact_heights_into)(&self.parameters, q, heights);
+        heights.iter().fold(0.0, |m, r| m.max(r.abs()))
     }
 
     /// Sets the dependent coordinates of `q` so that every wheel touches the ground, by
@@ -228,24 +228,15 @@ impl Equations {
     /// Speeds, accelerations, contact velocity and kinetic energy at coordinates `q`,
     /// independent speeds `u_i` and inputs, each as long as the model has them.
     pub fn rates(&mut self, q: &[f64], independent_speeds: &[f64], inputs: &[f64]) -> Result<&Rates, EquationsError> {
-        let ni = independent_speeds.len();
-        let (elimination, speeds) = (&mut self.elimination, &mut self.rates.speeds);
         let mut singular = None;
         // One pass of the generated code: the dependent speeds are solved from A(q) between
         // the constraints and the dynamics, which share their sines, cosines and intermediates.
-        let mut dependent_speeds = |a: &[f64], dependent: &mut [f64]| {
-            match elimination.dependent_speeds(a, independent_speeds, speeds) {
-                Ok(()) => dependent.copy_from_slice(&speeds[ni..]),
-                Err(e) => singular = Some(e),
-            }
-            singular.is_none()
-        };
         let solved = (self.model.nonlinear.motion_into)(
             &self.parameters,
             q,
             independent_speeds,
             inputs,
-            &mut dependent_speeds,
+            &mut dependent_speeds(&mut *self.elimination, independent_speeds, &mut self.rates.speeds, &mut singular),
             &mut self.dynamics,
         );
         if let Some(e) = singular {
@@ -259,6 +250,22 @@ impl Equations {
             return Err(EquationsError::NonFinite { what: "equations of motion" });
         }
         Ok(&self.rates)
+    }
+
+    /// The kinetic energy ½ uᵀ M u at coordinates `q` and independent speeds `u_i` (J), with
+    /// less work than [`Equations::rates`] (no forcing, no accelerations).
+    pub fn kinetic_energy(&mut self, q: &[f64], independent_speeds: &[f64]) -> Result<f64, EquationsError> {
+        let mut singular = None;
+        let energy = (self.model.nonlinear.kinetic_energy)(
+            &self.parameters,
+            q,
+            independent_speeds,
+            &mut dependent_speeds(&mut *self.elimination, independent_speeds, &mut self.rates.speeds, &mut singular),
+        );
+        if let Some(e) = singular {
+            return Err(e);
+        }
+        energy.filter(|e| e.is_finite()).ok_or(EquationsError::NonFinite { what: "kinetic energy" })
     }
 
     /// Gravity's and the joint springs' potential energy at `q` (J).
@@ -287,5 +294,26 @@ impl Equations {
     /// Index of the input `name`.
     pub fn input_index(&self, name: &str) -> Option<usize> {
         self.model.nonlinear.inputs.iter().position(|i| i.name == name)
+    }
+}
+
+/// The callback of a one-pass evaluator: the elimination's first step, from A(q) and the
+/// independent speeds, writes every speed into `speeds` and hands back the dependent ones; a
+/// singular A_d goes to `singular` and ends the pass.
+fn dependent_speeds<'a>(
+    elimination: &'a mut dyn Elimination,
+    independent_speeds: &'a [f64],
+    speeds: &'a mut [f64],
+    singular: &'a mut Option<EquationsError>,
+) -> impl FnMut(&[f64], &mut [f64]) -> bool + 'a {
+    move |a, dependent| match elimination.dependent_speeds(a, independent_speeds, speeds) {
+        Ok(()) => {
+            dependent.copy_from_slice(&speeds[independent_speeds.len()..]);
+            true
+        }
+        Err(e) => {
+            *singular = Some(e);
+            false
+        }
     }
 }

@@ -563,7 +563,6 @@ pub fn simulate(
         [0.0, 0.0].into_iter().chain(state.coordinates.iter().copied()).chain(state.speeds.iter().copied()).collect();
     let mut inputs = vec![0.0; n.inputs.len()];
     let mut closed_loop_inputs = inputs.clone();
-    let no_inputs = vec![0.0; n.inputs.len()];
     let model = equations.model;
 
     // Integrate piecewise between the inputs' jumps, so that no step straddles one. Jumps
@@ -668,7 +667,7 @@ pub fn simulate(
     let mut initial = None;
     for (t, state) in sample_times.iter().zip(sampled.chunks(width)) {
         let (q, u) = (&state[2..2 + nq], &state[2 + nq..]);
-        let kinetic = equations.rates(q, u, &no_inputs)?.kinetic_energy;
+        let kinetic = equations.kinetic_energy(q, u)?;
         let potential = equations.potential_energy(q);
         let energy = kinetic + potential;
         let (e0, k0) = *initial.get_or_insert_with(|| {

@@ -120,11 +120,12 @@ fn jacobian_of_the_nonlinear_equations_is_the_linear_model_for_random_bicycles()
 }
 
 /// The one pass gives A(q) to its callback and, at the dependent speeds the callback solves,
-/// the M, f, b and contact velocity that the separate evaluators give at all the speeds: an
-/// identity in every argument, so random values of each do (angles up to 1 rad, so that the
-/// contact geometry is defined), for every model.
+/// the M, f, b and contact velocity that the separate evaluators give at all the speeds; the
+/// kinetic energy's pass gives ½ uᵀ M u of that M, and the contact heights are the residual of
+/// the contact evaluator: identities in every argument, so random values of each do (angles up
+/// to 1 rad, so that the contact geometry is defined), for every model.
 #[test]
-fn the_one_pass_evaluator_equals_the_separate_evaluators() {
+fn the_one_pass_evaluators_equal_the_separate_evaluators() {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(0x0e_7a55);
     for model in models::all() {
         let n = &model.nonlinear;
@@ -154,7 +155,23 @@ fn the_one_pass_evaluator_equals_the_separate_evaluators() {
             assert!((n.motion_into)(&p, &q, &independent, &inputs, &mut solve, &mut one_pass));
             let mut separate = vec![0.0; width];
             (n.dynamics_into)(&p, &q, &speeds, &inputs, &mut separate);
-            for (got, want) in given.iter().zip(&a).chain(one_pass.iter().zip(&separate)) {
+            let mass = DMatrix::from_row_slice(nu, nu, &separate[..nu * nu]);
+            let u = DVector::from_column_slice(&speeds);
+            let kinetic = 0.5 * u.dot(&(&mass * &u));
+            let mut solve_again = |a: &[f64], dependent: &mut [f64]| {
+                let same = a.iter().zip(&given).all(|(x, y)| (x - y).abs() <= 1e-12 * y.abs().max(1.0));
+                assert!(same, "the same A(q) in both passes");
+                dependent.copy_from_slice(&speeds[ni..]);
+                true
+            };
+            let one_pass_kinetic = (n.kinetic_energy)(&p, &q, &independent, &mut solve_again).expect("speeds given");
+            let mut contact = vec![0.0; n.holonomic * (1 + nq)];
+            (n.contact_into)(&p, &q, &mut contact);
+            let mut heights = vec![0.0; n.holonomic];
+            (n.contact_heights_into)(&p, &q, &mut heights);
+            let pairs = given.iter().zip(&a).chain(one_pass.iter().zip(&separate));
+            let pairs = pairs.chain([(&one_pass_kinetic, &kinetic)]).chain(heights.iter().zip(&contact));
+            for (got, want) in pairs {
                 assert!(got.is_finite() && want.is_finite(), "{}: {got} against {want}", model.name);
                 worst = worst.max((got - want).abs() / want.abs().max(1.0));
             }
@@ -167,5 +184,6 @@ fn the_one_pass_evaluator_equals_the_separate_evaluators() {
         let mut out = vec![f64::NAN; nu * nu + nu + nc + 3];
         let refused = (n.motion_into)(&p, &q, &vec![1.0; ni], &vec![0.0; n.inputs.len()], &mut |_, _| false, &mut out);
         assert!(!refused && out.iter().all(|x| x.is_nan()), "{}", model.name);
+        assert_eq!((n.kinetic_energy)(&p, &q, &vec![1.0; ni], &mut |_, _| false), None, "{}", model.name);
     }
 }
