@@ -44,6 +44,13 @@ pub(super) struct Scratch {
     stacked: Vec<f64>,
 }
 
+impl Scratch {
+    /// Buffers for `pieces` pending pieces without growing.
+    pub(super) fn with_capacity(pieces: usize) -> Self {
+        Self { pieces: Vec::with_capacity(pieces), stacked: Vec::with_capacity(pieces * (MAX_DEGREE + 1)) }
+    }
+}
+
 /// Calls `found` on each root of odd multiplicity of `Σ b[i] B_i(t)` in `(0, 1)`, ascending;
 /// `b` holds at most [`MAX_DEGREE`] + 1 coefficients.
 pub(super) fn isolate(b: &[f64], scratch: &mut Scratch, mut found: impl FnMut(Isolated)) {

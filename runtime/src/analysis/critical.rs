@@ -128,6 +128,9 @@ impl Stability {
     }
 }
 
+/// Roots an event function usually has on a speed range, to size its buffers once.
+const FEW_ROOTS: usize = 8;
+
 /// The critical speeds of `form` on `[0, max_speed]` (m/s).
 pub fn stability(form: &CanonicalForm, max_speed: f64) -> Result<Stability, AnalysisError> {
     CharacteristicPolynomial::new(form)?.stability(max_speed)
@@ -154,9 +157,10 @@ impl CharacteristicPolynomial {
             return Err(AnalysisError::SpeedAboveLimit { what: "maximum speed", value: max_speed });
         }
         let mut functions = EventFunctions::new(self, sampled);
-        // One buffer for the roots of each function in turn.
-        let mut speeds = Vec::new();
-        let mut crossings = Vec::new();
+        // One buffer for the roots of each function in turn; both sized once for the usual
+        // few roots, so that they seldom grow.
+        let mut speeds = Vec::with_capacity(FEW_ROOTS);
+        let mut crossings = Vec::with_capacity(2 * FEW_ROOTS);
         for event in [Event::RealCrossing, Event::OscillatoryCrossing] {
             functions.roots(event, max_speed, &mut speeds);
             crossings.extend(speeds.iter().map(|&speed| Crossing { speed, event }));
@@ -229,7 +233,7 @@ impl<'a> EventFunctions<'a> {
             coefficients: [0.0; 2 * MAX_DOF + 1],
             pair: ([0.0; 2 * MAX_DOF + 1], [0.0; 2 * MAX_DOF + 1]),
             matrix: vec![0.0; degree * degree],
-            isolation: Scratch::default(),
+            isolation: Scratch::with_capacity(FEW_ROOTS),
         }
     }
 
