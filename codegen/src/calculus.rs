@@ -52,6 +52,13 @@ impl<'a> Calculus<'a> {
         self.algebra.reduce(&self.partial_q(e, c))
     }
 
+    /// ∂e/∂q for the coordinate `name`, not multiplied out: for a value that is substituted
+    /// (and simplified) next, where expanding the whole derivative first would be wasted work.
+    pub fn d_dq_unexpanded(&self, e: &Atom, name: &str) -> Atom {
+        let c = self.coordinates.iter().find(|c| c.name == name).expect("a non-ignorable coordinate");
+        self.partial_q(e, c)
+    }
+
     fn partial_q(&self, e: &Atom, c: &CoordinateSymbols) -> Atom {
         let mut d = e.derivative(c.value);
         if let Some(t) = c.trig {
@@ -70,6 +77,11 @@ impl<'a> Calculus<'a> {
 
     /// de/dt, with every coordinate's rate its speed and every speed's rate its acceleration.
     pub fn d_dt(&self, e: &Atom) -> Atom {
+        self.algebra.reduce(&self.d_dt_unexpanded(e))
+    }
+
+    /// [`Calculus::d_dt`] not multiplied out, for a term of a sum that is.
+    fn d_dt_unexpanded(&self, e: &Atom) -> Atom {
         let mut d = int(0);
         for c in &self.coordinates {
             d += self.partial_q(e, c) * var(c.rate);
@@ -77,10 +89,15 @@ impl<'a> Calculus<'a> {
         for &(speed, acceleration) in &self.speeds {
             d += e.derivative(speed) * var(acceleration);
         }
-        self.algebra.reduce(&d)
+        d
     }
 
     pub fn d_dt_vector(&self, v: &Vector) -> Vector {
         [0, 1, 2].map(|i| self.d_dt(&v[i]))
+    }
+
+    /// [`Calculus::d_dt_vector`] not multiplied out, for a term of a sum that is.
+    pub fn d_dt_vector_unexpanded(&self, v: &Vector) -> Vector {
+        [0, 1, 2].map(|i| self.d_dt_unexpanded(&v[i]))
     }
 }

@@ -32,7 +32,9 @@ pub struct Dynamics {
     pub bodies: Vec<BodyMotion>,
     /// The generalized active forces of the inputs and joint springs, per speed.
     pub applied: Vec<Atom>,
-    /// F_r + F*_r for each speed, unconstrained.
+    /// F_r + F*_r for each speed, unconstrained, as a sum of the bodies' and the applied
+    /// forces' contributions, not multiplied out: its users differentiate it and evaluate it
+    /// at the steady motion first, where it is small.
     pub generalized_forces: Vec<Atom>,
     /// Height of each constrained wheel's contact point above the ground (zero when in contact).
     pub holonomic: Vec<Atom>,
@@ -105,7 +107,7 @@ fn massive_bodies(model: &Model, symbols: &Symbols, kin: &Kinematics) -> Vec<Mas
 fn body_motion(body: Massive, algebra: &Algebra, kin: &Kinematics, calculus: &Calculus) -> BodyMotion {
     let working_rate = kin.angular_velocity[kin.working_frame].as_ref().expect("working frame");
     let v = &kin.velocity[body.centre];
-    let acceleration = algebra.reduce_vector(&add(&calculus.d_dt_vector(v), &cross(working_rate, v)));
+    let acceleration = algebra.reduce_vector(&add(&calculus.d_dt_vector_unexpanded(v), &cross(working_rate, v)));
     let to_body = kin.rotation[body.inertia_frame].as_ref().expect("below the heading frame");
     let omega = algebra.reduce_vector(&apply_transpose(to_body, &body.angular_velocity));
     let frame_rate = algebra.reduce_vector(&apply_transpose(
@@ -113,7 +115,8 @@ fn body_motion(body: Massive, algebra: &Algebra, kin: &Kinematics, calculus: &Ca
         kin.angular_velocity[body.inertia_frame].as_ref().expect("below the heading frame"),
     ));
     let momentum = algebra.reduce_vector(&apply(&body.inertia, &omega));
-    let momentum_rate = algebra.reduce_vector(&add(&calculus.d_dt_vector(&momentum), &cross(&frame_rate, &momentum)));
+    let momentum_rate =
+        algebra.reduce_vector(&add(&calculus.d_dt_vector_unexpanded(&momentum), &cross(&frame_rate, &momentum)));
     BodyMotion {
         mass: body.mass,
         centre: body.centre,
@@ -142,7 +145,7 @@ impl Dynamics {
                 let v_r = body.velocity.clone().map(|c| c.derivative(u));
                 let omega_r = body.angular_velocity.clone().map(|c| c.derivative(u));
                 let contribution = dot(&v_r, &weight) - dot(&v_r, &inertia_force) - dot(&omega_r, &body.momentum_rate);
-                forces[r] = algebra.reduce(&(&forces[r] + contribution));
+                forces[r] = &forces[r] + contribution;
             }
         }
         // A generalized force Q on a coordinate q contributes Q ∂q̇/∂u_r: Q on q's own speed.
@@ -162,7 +165,7 @@ impl Dynamics {
             applied[r] = algebra.reduce(&(&applied[r] + torque));
         }
         for (force, q) in forces.iter_mut().zip(&applied) {
-            *force = algebra.reduce(&(&*force + q));
+            *force = &*force + q;
         }
 
         let mut holonomic = Vec::new();

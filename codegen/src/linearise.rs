@@ -197,7 +197,11 @@ pub fn linearise(
             dynamics
                 .holonomic
                 .iter()
-                .map(|f| cs.iter().map(|&c| at_rest_value(&calculus.d_dq(f, &model.coordinates[c].name))).collect())
+                .map(|f| {
+                    cs.iter()
+                        .map(|&c| at_rest_value(&calculus.d_dq_unexpanded(f, &model.coordinates[c].name)))
+                        .collect()
+                })
                 .collect()
         };
         let f_held_inv = inverse(&grad(&held), algebra)
@@ -218,7 +222,7 @@ pub fn linearise(
     for &c in &coordinates {
         let name = &model.coordinates[c].name;
         let d = |m: &Mat| -> Mat {
-            m.iter().map(|r| r.iter().map(|e| at_rest_value(&calculus.d_dq(e, name))).collect()).collect()
+            m.iter().map(|r| r.iter().map(|e| at_rest_value(&calculus.d_dq_unexpanded(e, name))).collect()).collect()
         };
         let inner: Mat = matmul(&d(&a_d), &b0, ni)
             .iter()
@@ -275,7 +279,7 @@ pub fn linearise(
         .map(|g| {
             let mut v = zeros(nx);
             for &c in &coordinates {
-                axpy(&mut v, &steady_value(&calculus.d_dq(g, &model.coordinates[c].name)), &delta_q[&c]);
+                axpy(&mut v, &steady_value(&calculus.d_dq_unexpanded(g, &model.coordinates[c].name)), &delta_q[&c]);
             }
             for (s, name) in all_speeds.iter().enumerate() {
                 axpy(&mut v, &steady_value(&g.derivative(symbols.speed[*name])), &delta_u[s]);
