@@ -402,7 +402,7 @@ pub fn model_module(
         #head
         use crate::{
             Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring, MissingParameter, Nonlinear,
-            Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
+            Parameter, ParameterSource, Role, Roles, Scalar, Wheel, fixed_size_speeds,
         };
 
         pub const NAME: &str = #name;
@@ -552,10 +552,7 @@ pub fn model_module(
                 q.try_into().expect("one value per coordinate"),
                 independent_speeds.try_into().expect("one value per independent speed"),
                 inputs.try_into().expect("one value per input"),
-                |a| {
-                    let mut speeds = [0.0; #nd];
-                    dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-                },
+                fixed_size_speeds(dependent_speeds),
             );
             solved.map(|d| d.write_into(out)).is_some()
         }
@@ -570,10 +567,7 @@ pub fn model_module(
                 p.try_into().expect("one value per parameter"),
                 q.try_into().expect("one value per coordinate"),
                 independent_speeds.try_into().expect("one value per independent speed"),
-                |a| {
-                    let mut speeds = [0.0; #nd];
-                    dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-                },
+                fixed_size_speeds(dependent_speeds),
             )
         }
 

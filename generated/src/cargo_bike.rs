@@ -24,6 +24,7 @@
 use crate::{
     Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring,
     MissingParameter, Nonlinear, Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
+    fixed_size_speeds,
 };
 pub const NAME: &str = "cargo_bike";
 pub const DESCRIPTION: &str = "Cargo bicycle: the Whipple bicycle with a load box fixed to the front frame and a child seat with a child fixed to the rear frame";
@@ -4004,10 +4005,7 @@ fn motion_into(
         q.try_into().expect("one value per coordinate"),
         independent_speeds.try_into().expect("one value per independent speed"),
         inputs.try_into().expect("one value per input"),
-        |a| {
-            let mut speeds = [0.0; 3usize];
-            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-        },
+        fixed_size_speeds(dependent_speeds),
     );
     solved.map(|d| d.write_into(out)).is_some()
 }
@@ -4021,10 +4019,7 @@ fn kinetic_energy_of(
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
         independent_speeds.try_into().expect("one value per independent speed"),
-        |a| {
-            let mut speeds = [0.0; 3usize];
-            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-        },
+        fixed_size_speeds(dependent_speeds),
     )
 }
 fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {

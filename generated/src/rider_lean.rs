@@ -24,6 +24,7 @@
 use crate::{
     Body, Canonical, Contact, Coordinate, Dual, Dynamics, Input, JointSpring,
     MissingParameter, Nonlinear, Parameter, ParameterSource, Role, Roles, Scalar, Wheel,
+    fixed_size_speeds,
 };
 pub const NAME: &str = "rider_lean";
 pub const DESCRIPTION: &str = "Whipple bicycle whose rider's upper body leans about a hip roll axis, held by a torsional spring and damper";
@@ -3841,10 +3842,7 @@ fn motion_into(
         q.try_into().expect("one value per coordinate"),
         independent_speeds.try_into().expect("one value per independent speed"),
         inputs.try_into().expect("one value per input"),
-        |a| {
-            let mut speeds = [0.0; 3usize];
-            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-        },
+        fixed_size_speeds(dependent_speeds),
     );
     solved.map(|d| d.write_into(out)).is_some()
 }
@@ -3858,10 +3856,7 @@ fn kinetic_energy_of(
         p.try_into().expect("one value per parameter"),
         q.try_into().expect("one value per coordinate"),
         independent_speeds.try_into().expect("one value per independent speed"),
-        |a| {
-            let mut speeds = [0.0; 3usize];
-            dependent_speeds(a.as_flattened(), &mut speeds).then_some(speeds)
-        },
+        fixed_size_speeds(dependent_speeds),
     )
 }
 fn contact_heights_into(p: &[f64], q: &[f64], out: &mut [f64]) {

@@ -231,6 +231,17 @@ impl<const U: usize, const C: usize, S: Copy> Dynamics<U, C, S> {
     }
 }
 
+/// A one-pass evaluator's callback on arrays from [`Nonlinear::motion_into`]'s on slices: A(q)
+/// row-major in, the D dependent speeds out, `None` where `solve` returns false.
+pub fn fixed_size_speeds<const C: usize, const U: usize, const D: usize>(
+    solve: &mut dyn FnMut(&[f64], &mut [f64]) -> bool,
+) -> impl FnOnce(&[[f64; U]; C]) -> Option<[f64; D]> + '_ {
+    move |a| {
+        let mut speeds = [0.0; D];
+        solve(a.as_flattened(), &mut speeds).then_some(speeds)
+    }
+}
+
 /// The H constrained wheels' contact heights (zero in contact) and their Jacobian in the Q coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact<const H: usize, const Q: usize> {
