@@ -65,6 +65,99 @@ fn axis(ctx: &Context, s: &Spanned<String>, what: &str) -> Result<Axis, SpecErro
     }
 }
 
+/// Names the generated evaluators give their own arguments, values and items: a parameter,
+/// coordinate, speed or input of the same name would shadow one of them (or be shadowed) in
+/// the emitted code.
+const RESERVED: [&str; 45] = [
+    "p",
+    "q",
+    "u",
+    "v",
+    "inputs",
+    "out",
+    "independent_speeds",
+    "dependent_speeds",
+    "S",
+    "Some",
+    "None",
+    "Ok",
+    "Err",
+    "Option",
+    "Result",
+    "Body",
+    "Canonical",
+    "Contact",
+    "Coordinate",
+    "Dual",
+    "Dynamics",
+    "Input",
+    "JointSpring",
+    "MissingParameter",
+    "Nonlinear",
+    "Parameter",
+    "ParameterSource",
+    "Parameters",
+    "Role",
+    "Roles",
+    "Scalar",
+    "Wheel",
+    "NAME",
+    "DESCRIPTION",
+    "PARAMETERS",
+    "CANONICAL_COORDINATES",
+    "COORDINATES",
+    "SPEEDS",
+    "INPUTS",
+    "GRAVITY",
+    "BODIES",
+    "WHEELS",
+    "JOINT_SPRINGS",
+    "ROLES",
+    "MODEL",
+];
+
+/// Rust's keywords, which no binding may be named.
+const KEYWORDS: [&str; 52] = [
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
+    "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "Self",
+    "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while", "abstract", "become",
+    "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+/// Checks that `name` (of a `kind`) can name a value in the generated code: a letter, then
+/// letters, digits or `_`; not a keyword; none of the evaluators' own names ([`RESERVED`],
+/// `t` and digits, `sin_…`, `cos_…`).
+fn check_name(ctx: &Context, name: &Spanned<String>, kind: &str) -> Result<(), SpecError> {
+    let text = name.get_ref().as_str();
+    let mut chars = text.chars();
+    let is_name =
+        chars.next().is_some_and(|c| c.is_ascii_alphabetic()) && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !is_name {
+        return Err(ctx.error(
+            name,
+            format!("{kind} `{text}`: a name is a letter, then letters, digits or `_` (e.g. `rR` or `lean_rate`)"),
+        ));
+    }
+    if KEYWORDS.contains(&text) {
+        return Err(ctx.error(name, format!("{kind} `{text}`: a Rust keyword cannot name a value; rename it")));
+    }
+    let temporary =
+        text.strip_prefix('t').is_some_and(|digits| !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()));
+    let generated = RESERVED.contains(&text)
+        || temporary
+        || ["sin_", "cos_", "unused_value_"].iter().any(|prefix| text.starts_with(prefix));
+    if generated {
+        return Err(ctx.error(
+            name,
+            format!(
+                "{kind} `{text}`: the name is taken by the generated evaluators (their arguments p, q, u, v, inputs, \
+                 their intermediates t0, t1, …, sin_x and cos_x, their types and constants); rename it"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks that every name in `names` is unique, across the kinds that share a namespace.
 fn unique<'a>(
     ctx: &Context,
@@ -95,6 +188,12 @@ pub fn validate(file: File, text: &str, path: &Path) -> Result<Model, SpecError>
             .map(|p| (&p.name, "parameter"))
             .chain(file.coordinates.iter().map(|c| (&c.name, "coordinate"))),
     )?;
+    let values = file.parameters.iter().map(|p| (&p.name, "parameter"));
+    let values = values.chain(file.coordinates.iter().map(|c| (&c.name, "coordinate")));
+    let values = values.chain(file.speeds.independent.iter().chain(&file.speeds.dependent).map(|s| (s, "speed")));
+    for (name, kind) in values.chain(file.inputs.iter().map(|i| (&i.name, "input"))) {
+        check_name(&ctx, name, kind)?;
+    }
 
     let gravity = ctx.parameter(&file.ground.gravity, "gravity")?;
     let down = axis(&ctx, &file.ground.down, "ground.down")?;

@@ -135,3 +135,22 @@ fn plausible_range_must_be_two_increasing_finite_numbers() {
         );
     }
 }
+
+/// A name the generated code could not bind, or that would shadow one of its own, is refused
+/// where it is declared: `v` would have shadowed the forward speed of `steady_speeds` and
+/// given wrong numbers without a compile error.
+#[test]
+fn names_must_be_free_identifiers_of_the_generated_code() {
+    let text = whipple();
+    let cases = [
+        ("name = \"c\"", "name = \"v\"", &["parameter `v`", "taken by the generated evaluators"][..]),
+        ("name = \"lean\"", "name = \"t3\"", &["coordinate `t3`", "taken by the generated evaluators"][..]),
+        ("name = \"lean\"", "name = \"sin_lean\"", &["coordinate `sin_lean`", "taken"][..]),
+        ("name = \"lean_torque\"", "name = \"match\"", &["input `match`", "Rust keyword"][..]),
+        ("independent = [\"lean_rate\"", "independent = [\"lean-rate\"", &["speed `lean-rate`", "a letter, then"][..]),
+        ("independent = [\"lean_rate\"", "independent = [\"2lean\"", &["speed `2lean`", "a letter, then"][..]),
+    ];
+    for (from, to, words) in cases {
+        assert_names(&edited(from, to), line_of(&text, from), words);
+    }
+}
